@@ -1,0 +1,215 @@
+# aefin: nonlinear aeroelastic analysis of a control fin with an actuator.
+#
+#   make            build libaefin_rt.a, libaefin.a and the aefin command
+#   make test       build and run every test (needs tools/install-deps.sh)
+#   make demo       run the main job on the bundled case
+#   make bench      timing ratios, printed side by side
+#   make sanitize   the unit tests under AddressSanitizer + UBSan
+#   make embedded   cross-compile the runtime for Cortex-M7 and Cortex-M4F
+#   make install    PREFIX=/usr/local DESTDIR= (headers, libs, aefin, .pc)
+#   make uninstall  remove what install put there
+#   make clean      remove build/ and out/
+#
+# Honoured: CC, CFLAGS, CPPFLAGS, LDFLAGS, LDLIBS, AR, PREFIX, DESTDIR,
+# ARM_CC (cross compiler). Objects go to build/ (BUILD=...).
+
+PREFIX  ?= /usr/local
+DESTDIR ?=
+LIBDIR  ?= $(PREFIX)/lib
+INCDIR  ?= $(PREFIX)/include
+BINDIR  ?= $(PREFIX)/bin
+PCDIR   ?= $(LIBDIR)/pkgconfig
+
+CFLAGS  ?= -O2 -g
+AR      ?= ar
+ARFLAGS  = rcs
+NM      ?= nm
+ARM_CC  ?= arm-none-eabi-gcc
+ARM_AR  ?= arm-none-eabi-ar
+ARM_NM  ?= arm-none-eabi-nm
+ARM_SIZE ?= arm-none-eabi-size
+INSTALL ?= install
+
+BUILD   ?= build
+VERSION := $(shell sed -n 's/^\#define AEF_VERSION_STRING "\(.*\)"/\1/p' include/aefin/rt/version.h)
+
+# Warning sets of DESIGN.md. The runtime's are the strictest; the offline
+# side keeps them too (DESIGN.md allows it to drop -Wconversion; it does not
+# need to). Tests relax -Wconversion for cmocka's macros.
+RT_WARN   := -std=c99 -pedantic -Wall -Wextra -Werror -Wconversion \
+             -Wdouble-promotion -Wshadow -Wvla -Wcast-qual -Wmissing-prototypes
+TOOL_WARN := $(RT_WARN)
+TEST_WARN := -std=c99 -pedantic -Wall -Wextra -Werror -Wdouble-promotion \
+             -Wshadow -Wvla -Wcast-qual -Wmissing-prototypes
+POSIX     := -D_POSIX_C_SOURCE=200809L
+DEPFLAGS   = -MMD -MP
+SAN_FLAGS ?=
+ALL_CPPFLAGS = -Iinclude $(CPPFLAGS)
+
+# ---- sources ----
+RT_SRC    := $(sort $(wildcard src/rt/*.c))
+LIB_SRC   := $(sort $(wildcard src/fem/*.c src/aero/*.c src/flutter/*.c \
+               src/rfa/*.c src/actuator/*.c src/sim/*.c src/io/*.c))
+TOOL_SRC  := $(sort $(wildcard tools/*.c))
+TEST_SRC  := $(sort $(wildcard tests/unit/test_*.c))
+SUPP_SRC  := $(sort $(wildcard tests/support/*.c))
+BENCH_SRC := $(sort $(wildcard tests/bench/bench_*.c))
+
+obj = $(patsubst %.c,$(BUILD)/obj/%.o,$(1))
+RT_OBJ    := $(call obj,$(RT_SRC))
+LIB_OBJ   := $(call obj,$(LIB_SRC))
+TOOL_OBJ  := $(call obj,$(TOOL_SRC))
+SUPP_OBJ  := $(call obj,$(SUPP_SRC))
+
+RT_LIB  := $(BUILD)/lib/libaefin_rt.a
+LIB     := $(BUILD)/lib/libaefin.a
+AEFIN   := $(BUILD)/bin/aefin
+TESTS   := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(TEST_SRC))
+BENCHES := $(patsubst tests/bench/%.c,$(BUILD)/bench/%,$(BENCH_SRC))
+
+LIB_LIBS  := -lm
+TEST_LIBS := -lcmocka -lm
+
+.PHONY: all test check demo bench sanitize embedded install uninstall clean \
+        deps-check test-install
+.DELETE_ON_ERROR:
+.SECONDARY:
+
+all: $(RT_LIB) $(LIB) $(AEFIN)
+
+# ---- host objects ----
+$(BUILD)/obj/src/rt/%.o: src/rt/%.c
+	@mkdir -p $(@D)
+	$(CC) $(RT_WARN) $(ALL_CPPFLAGS) $(CFLAGS) $(SAN_FLAGS) $(DEPFLAGS) -c $< -o $@
+
+$(BUILD)/obj/src/%.o: src/%.c
+	@mkdir -p $(@D)
+	$(CC) $(TOOL_WARN) $(POSIX) $(ALL_CPPFLAGS) $(CFLAGS) $(SAN_FLAGS) $(DEPFLAGS) -c $< -o $@
+
+$(BUILD)/obj/tools/%.o: tools/%.c
+	@mkdir -p $(@D)
+	$(CC) $(TOOL_WARN) $(POSIX) $(ALL_CPPFLAGS) $(CFLAGS) $(SAN_FLAGS) $(DEPFLAGS) -c $< -o $@
+
+$(BUILD)/obj/tests/%.o: tests/%.c
+	@mkdir -p $(@D)
+	$(CC) $(TEST_WARN) $(POSIX) $(ALL_CPPFLAGS) -Itests/support $(CFLAGS) $(SAN_FLAGS) $(DEPFLAGS) -c $< -o $@
+
+$(RT_LIB): $(RT_OBJ)
+	@mkdir -p $(@D)
+	rm -f $@
+	$(AR) $(ARFLAGS) $@ $^
+
+$(LIB): $(LIB_OBJ)
+	@mkdir -p $(@D)
+	rm -f $@
+	$(AR) $(ARFLAGS) $@ $^
+
+$(AEFIN): $(TOOL_OBJ) $(LIB) $(RT_LIB)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(SAN_FLAGS) $(LDFLAGS) $(TOOL_OBJ) $(LIB) $(RT_LIB) $(LIB_LIBS) $(LDLIBS) -o $@
+
+$(BUILD)/tests/%: $(BUILD)/obj/tests/unit/%.o $(SUPP_OBJ) $(LIB) $(RT_LIB)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(SAN_FLAGS) $(LDFLAGS) $< $(SUPP_OBJ) $(LIB) $(RT_LIB) $(TEST_LIBS) $(LDLIBS) -o $@
+
+$(BUILD)/bench/%: $(BUILD)/obj/tests/bench/%.o $(SUPP_OBJ) $(LIB) $(RT_LIB)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(LDFLAGS) $< $(SUPP_OBJ) $(LIB) $(RT_LIB) $(TEST_LIBS) $(LDLIBS) -o $@
+
+# ---- embedded: the runtime for Cortex-M7 (double FPU) and Cortex-M4F ----
+ARM_COMMON := -mthumb -O2 -g -ffunction-sections -fdata-sections -fno-common
+ARM_M7     := -mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard
+ARM_M4F    := -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard
+ARM_TARGETS := m7 m4f
+
+define arm_target
+ARM_OBJ_$(1) := $$(patsubst %.c,$(BUILD)/arm/$(1)/obj/%.o,$$(RT_SRC))
+ARM_LIB_$(1) := $(BUILD)/arm/$(1)/libaefin_rt.a
+$(BUILD)/arm/$(1)/obj/%.o: %.c
+	@mkdir -p $$(@D)
+	$$(ARM_CC) $$(RT_WARN) $$(ARM_COMMON) $$(ARM_$(2)) -Iinclude $$(DEPFLAGS) -c $$< -o $$@
+$$(ARM_LIB_$(1)): $$(ARM_OBJ_$(1))
+	rm -f $$@
+	$$(ARM_AR) $$(ARFLAGS) $$@ $$^
+endef
+$(eval $(call arm_target,m7,M7))
+$(eval $(call arm_target,m4f,M4F))
+ARM_LIBS := $(ARM_LIB_m7) $(ARM_LIB_m4f)
+
+embedded: deps-check $(ARM_LIBS)
+	@for t in $(ARM_TARGETS); do \
+	  $(ARM_SIZE) -t $(BUILD)/arm/$$t/libaefin_rt.a | tail -n 1 | \
+	  awk -v t=$$t '{ printf "runtime for cortex-%s: code %d B, data %d B, bss %d B\n", t, $$1, $$2, $$3 }'; \
+	done
+
+# ---- tests ----
+# The runtime-symbol test reads its object list (host and ARM) from a file.
+$(BUILD)/tests/test_rt_symbols.args: $(RT_OBJ) $(ARM_LIBS) $(BUILD)/obj/tests/unit/rt_symbols_bad.o
+	@mkdir -p $(@D)
+	@{ echo "--expect-bad $(NM) $(BUILD)/obj/tests/unit/rt_symbols_bad.o"; \
+	   for o in $(RT_OBJ); do echo "$(NM) $$o"; done; \
+	   for o in $(ARM_OBJ_m7) $(ARM_OBJ_m4f); do echo "$(ARM_NM) $$o"; done; } > $@
+
+deps-check:
+	@tools/install-deps.sh --check >/dev/null || { \
+	  tools/install-deps.sh --check; \
+	  echo "make: run tools/install-deps.sh (as root) to install them" >&2; exit 1; }
+
+test: deps-check all $(TESTS) $(BUILD)/tests/test_rt_symbols.args
+	@MAKE="$(MAKE)" tests/run-tests.sh $(TESTS) tests/install/run.sh
+
+check: test
+
+test-install: all
+	@MAKE="$(MAKE)" tests/install/run.sh
+
+sanitize:
+	@$(MAKE) --no-print-directory BUILD=build/sanitize \
+	  SAN_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" \
+	  CFLAGS="-O1 -g" sanitize-run
+
+.PHONY: sanitize-run
+# (the symbol test inspects objects, it runs no runtime code: not repeated)
+SAN_TESTS := $(filter-out %/test_rt_symbols,$(TESTS))
+sanitize-run: deps-check $(SAN_TESTS)
+	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	 tests/run-tests.sh $(SAN_TESTS)
+
+demo: deps-check $(AEFIN)
+	$(AEFIN) df -o out/df
+
+bench: $(BENCHES)
+	@for b in $(BENCHES); do $$b || exit 1; done
+
+# ---- install ----
+HEADERS := $(sort $(shell find include/aefin -name '*.h'))
+
+install: all
+	@for h in $(HEADERS); do \
+	  $(INSTALL) -D -m 644 $$h "$(DESTDIR)$(INCDIR)/$${h#include/}" || exit 1; \
+	done
+	$(INSTALL) -D -m 644 $(LIB) "$(DESTDIR)$(LIBDIR)/libaefin.a"
+	$(INSTALL) -D -m 644 $(RT_LIB) "$(DESTDIR)$(LIBDIR)/libaefin_rt.a"
+	$(INSTALL) -D -m 755 $(AEFIN) "$(DESTDIR)$(BINDIR)/aefin"
+	@# pkg-config files name the final PREFIX (not DESTDIR): made here, so
+	@# they always match the PREFIX of this install.
+	$(INSTALL) -d "$(DESTDIR)$(PCDIR)"
+	@for pc in aefin aefin-rt; do \
+	  sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
+	      -e 's|@INCDIR@|$(INCDIR)|g' -e 's|@VERSION@|$(VERSION)|g' \
+	      tools/$$pc.pc.in > "$(DESTDIR)$(PCDIR)/$$pc.pc" || exit 1; \
+	  chmod 644 "$(DESTDIR)$(PCDIR)/$$pc.pc"; \
+	done
+
+uninstall:
+	@for h in $(HEADERS); do rm -f "$(DESTDIR)$(INCDIR)/$${h#include/}"; done
+	rm -f "$(DESTDIR)$(LIBDIR)/libaefin.a" "$(DESTDIR)$(LIBDIR)/libaefin_rt.a" \
+	      "$(DESTDIR)$(BINDIR)/aefin" "$(DESTDIR)$(PCDIR)/aefin.pc" \
+	      "$(DESTDIR)$(PCDIR)/aefin-rt.pc"
+	-@rmdir "$(DESTDIR)$(INCDIR)/aefin/rt" "$(DESTDIR)$(INCDIR)/aefin" 2>/dev/null || true
+
+clean:
+	rm -rf build out
+
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

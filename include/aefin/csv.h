@@ -1,0 +1,49 @@
+/*
+ * aefin offline: CSV result files.
+ *
+ * Format (every CSV aefin writes):
+ *   # aefin <version>: <title>            free-text comment lines start '#'
+ *   # units: <unit 1>,<unit 2>,...        one unit per column ("-" = none)
+ *   <name 1>,<name 2>,...                 the header row
+ *   <v1>,<v2>,...                         data rows, doubles as %.17g
+ * Doubles round-trip exactly; no timestamps, so equal inputs give
+ * byte-identical files. Written through aef_afile_t: the file appears only
+ * when aef_csv_close() succeeds.
+ *
+ * Memory: the aef_csv_t is the caller's; it owns its open file until
+ * close or abort.
+ */
+#ifndef AEFIN_CSV_H
+#define AEFIN_CSV_H
+
+#include <stddef.h>
+
+#include "aefin/afile.h"
+
+typedef struct aef_csv {
+    aef_afile_t file;
+    size_t ncol;
+} aef_csv_t;
+
+/*
+ * aef_csv_open: start a CSV at path with ncol >= 1 columns; names[] and
+ * units[] hold ncol strings each (no commas or newlines: AEF_ERR_RANGE).
+ * title may be NULL. Other errors as aef_afile_open.
+ */
+aef_status_t aef_csv_open(aef_csv_t *csv, const char *path, const char *title,
+                          size_t ncol, const char *const names[],
+                          const char *const units[]);
+
+/* aef_csv_comment: one more '#' line (before or between rows). */
+aef_status_t aef_csv_comment(aef_csv_t *csv, const char *text);
+
+/* aef_csv_row: one row of ncol values (NaN and Inf are written as nan/inf). */
+aef_status_t aef_csv_row(aef_csv_t *csv, const double *values);
+
+/* aef_csv_close: finish and move the file into place (AEF_ERR_IO). */
+aef_status_t aef_csv_close(aef_csv_t *csv);
+
+/* aef_csv_abort: discard the file. */
+void aef_csv_abort(aef_csv_t *csv);
+
+#endif /* AEFIN_CSV_H */

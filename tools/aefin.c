@@ -1,0 +1,68 @@
+/* The `aefin` command: dispatch to one subcommand per file (cmd_*.c). */
+#include <stdio.h>
+#include <string.h>
+
+#include "aefin/rt/version.h"
+#include "cli.h"
+#include "commands.h"
+
+typedef struct subcommand {
+    const char *name;
+    int (*run)(int argc, char **argv);
+    const char *summary;
+} subcommand_t;
+
+static const subcommand_t subcommands[] = {
+    {"df", aef_cmd_df,
+     "freeplay describing-function curves (CSV, and PNG with gnuplot)"},
+};
+
+static void usage(FILE *fp)
+{
+    size_t i;
+    fprintf(fp,
+            "usage: aefin [--quiet] <command> [options]\n"
+            "       aefin --version | --help\n\n"
+            "commands:\n");
+    for (i = 0; i < sizeof subcommands / sizeof subcommands[0]; ++i) {
+        fprintf(fp, "  %-10s %s\n", subcommands[i].name,
+                subcommands[i].summary);
+    }
+    fprintf(fp, "\n'aefin <command> --help' describes a command's options.\n");
+}
+
+int main(int argc, char **argv)
+{
+    int i = 1;
+    size_t c;
+    while (i < argc && argv[i][0] == '-') {
+        if (strcmp(argv[i], "--version") == 0) {
+            printf("aefin %s\n", AEF_VERSION_STRING);
+            return 0;
+        }
+        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+            usage(stdout);
+            return 0;
+        }
+        if (strcmp(argv[i], "--quiet") == 0 || strcmp(argv[i], "-q") == 0) {
+            aef_cli_quiet = 1;
+            ++i;
+            continue;
+        }
+        fprintf(stderr, "aefin: unknown option '%s'\n", argv[i]);
+        usage(stderr);
+        return 2;
+    }
+    if (i >= argc) {
+        usage(stderr);
+        return 2;
+    }
+    for (c = 0; c < sizeof subcommands / sizeof subcommands[0]; ++c) {
+        if (strcmp(argv[i], subcommands[c].name) == 0) {
+            return subcommands[c].run(argc - i, argv + i);
+        }
+    }
+    fprintf(stderr, "aefin: unknown command '%s'\n", argv[i]);
+    usage(stderr);
+    return 2;
+}

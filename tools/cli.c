@@ -1,0 +1,79 @@
+/* Helpers shared by the `aefin` subcommands (see cli.h). */
+#include "cli.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+int aef_cli_quiet = 0;
+
+void aef_cli_progress(const char *cmd, const char *fmt, ...)
+{
+    va_list ap;
+    if (aef_cli_quiet) {
+        return;
+    }
+    fprintf(stderr, "aefin %s: ", cmd);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+}
+
+void aef_cli_error(const char *cmd, const char *fmt, ...)
+{
+    va_list ap;
+    fprintf(stderr, "aefin %s: error: ", cmd);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+}
+
+int aef_cli_double(const char *cmd, const char *name, const char *text,
+                   double lo, double hi, double *value)
+{
+    char *end;
+    double v;
+    if (text == NULL) {
+        aef_cli_error(cmd, "%s: missing value", name);
+        return 1;
+    }
+    errno = 0;
+    v = strtod(text, &end);
+    if (end == text || *end != '\0' || errno != 0 || !isfinite(v)) {
+        aef_cli_error(cmd, "%s: '%s' is not a finite number", name, text);
+        return 1;
+    }
+    if (v < lo || v > hi) {
+        aef_cli_error(cmd, "%s: %g is outside [%g, %g]", name, v, lo, hi);
+        return 1;
+    }
+    *value = v;
+    return 0;
+}
+
+int aef_cli_int(const char *cmd, const char *name, const char *text, long lo,
+                long hi, long *value)
+{
+    char *end;
+    long v;
+    if (text == NULL) {
+        aef_cli_error(cmd, "%s: missing value", name);
+        return 1;
+    }
+    errno = 0;
+    v = strtol(text, &end, 10);
+    if (end == text || *end != '\0' || errno != 0) {
+        aef_cli_error(cmd, "%s: '%s' is not an integer", name, text);
+        return 1;
+    }
+    if (v < lo || v > hi) {
+        aef_cli_error(cmd, "%s: %ld is outside [%ld, %ld]", name, v, lo, hi);
+        return 1;
+    }
+    *value = v;
+    return 0;
+}

@@ -1,0 +1,38 @@
+/*
+ * Helpers shared by the `aefin` subcommands: progress and error messages,
+ * and numeric option parsing with a clear message on bad input.
+ */
+#ifndef AEFIN_TOOLS_CLI_H
+#define AEFIN_TOOLS_CLI_H
+
+#include "aefin/rt/status.h"
+
+/* Set by --quiet: silences aef_cli_progress. */
+extern int aef_cli_quiet;
+
+/* "aefin <cmd>: ..." on stderr unless quiet. */
+void aef_cli_progress(const char *cmd, const char *fmt, ...)
+#ifdef __GNUC__
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/* "aefin <cmd>: error: ..." on stderr, always. */
+void aef_cli_error(const char *cmd, const char *fmt, ...)
+#ifdef __GNUC__
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/*
+ * aef_cli_double: parse text as a finite double in [lo, hi] for option
+ * name; on failure prints an error naming the option and returns nonzero.
+ */
+int aef_cli_double(const char *cmd, const char *name, const char *text,
+                   double lo, double hi, double *value);
+
+/* aef_cli_int: as aef_cli_double for an integer in [lo, hi]. */
+int aef_cli_int(const char *cmd, const char *name, const char *text, long lo,
+                long hi, long *value);
+
+#endif /* AEFIN_TOOLS_CLI_H */

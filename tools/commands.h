@@ -1,0 +1,11 @@
+/*
+ * The `aefin` command's subcommands. Each takes the arguments after its
+ * name (argv[0] is the subcommand's name) and returns the process exit
+ * status: 0 success, 1 failure of the work, 2 bad usage.
+ */
+#ifndef AEFIN_TOOLS_COMMANDS_H
+#define AEFIN_TOOLS_COMMANDS_H
+
+int aef_cmd_df(int argc, char **argv);
+
+#endif /* AEFIN_TOOLS_COMMANDS_H */
