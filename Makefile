@@ -150,12 +150,16 @@ $(BUILD)/tests/test_rt_symbols.args: $(RT_OBJ) $(ARM_LIBS) $(BUILD)/obj/tests/un
 	   for o in $(RT_OBJ); do echo "$(NM) $$o"; done; \
 	   for o in $(ARM_OBJ_m7) $(ARM_OBJ_m4f); do echo "$(ARM_NM) $$o"; done; } > $@
 
+$(BUILD)/tests/test_cmd_df.args: $(AEFIN)
+	@mkdir -p $(@D)
+	@echo "$(AEFIN)" > $@
+
 deps-check:
 	@tools/install-deps.sh --check >/dev/null || { \
 	  tools/install-deps.sh --check; \
 	  echo "make: run tools/install-deps.sh (as root) to install them" >&2; exit 1; }
 
-test: deps-check all $(TESTS) $(BUILD)/tests/test_rt_symbols.args
+test: deps-check all $(TESTS) $(BUILD)/tests/test_rt_symbols.args $(BUILD)/tests/test_cmd_df.args
 	@MAKE="$(MAKE)" tests/run-tests.sh $(TESTS) tests/install/run.sh
 
 check: test
@@ -171,7 +175,7 @@ sanitize:
 .PHONY: sanitize-run
 # (the symbol test inspects objects, it runs no runtime code: not repeated)
 SAN_TESTS := $(filter-out %/test_rt_symbols,$(TESTS))
-sanitize-run: deps-check $(SAN_TESTS)
+sanitize-run: deps-check $(SAN_TESTS) $(BUILD)/tests/test_cmd_df.args
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	 tests/run-tests.sh $(SAN_TESTS)
