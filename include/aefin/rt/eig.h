@@ -1,0 +1,30 @@
+/*
+ * aefin runtime: eigenvalues of a real general matrix, without LAPACK, for
+ * stability checks in firmware and tests: balancing (Parlett-Reinsch),
+ * reduction to Hessenberg form by stabilized elementary similarity
+ * transformations, and the Francis double-shift QR iteration (Wilkinson &
+ * Reinsch, Handbook for Automatic Computation II, 1971).
+ */
+#ifndef AEFIN_RT_EIG_H
+#define AEFIN_RT_EIG_H
+
+#include "aefin/rt/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/*
+ * aef_eig_real: eigenvalues of the n x n row-major matrix a (destroyed).
+ * wr, wi: n entries each; a complex pair is stored adjacent, positive
+ * imaginary part first. AEF_ERR_NULL, AEF_ERR_RANGE (n = 0),
+ * AEF_ERR_NONFINITE (a non-finite entry), AEF_ERR_NOCONV (no convergence in
+ * 30 iterations for some eigenvalue). Work O(n^3), no allocation.
+ */
+aef_status_t aef_eig_real(double *a, unsigned n, double *wr, double *wi);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* AEFIN_RT_EIG_H */

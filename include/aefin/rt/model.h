@@ -1,0 +1,165 @@
+/*
+ * aefin runtime: the model table, a read-only view of one fin model at one
+ * Mach number (DESIGN.md, "The model table").
+ *
+ * Generalized coordinates q = [xi (nm modal); extra mechanical DOFs (na)],
+ * n = nm + na. The structure obeys
+ *
+ *   M q'' + C q' + K q + sum_j c_j^T f_j(c_j . q) = q_dyn [Q(p) xi; 0] + B u
+ *
+ * with the joints' piecewise-linear springs f_j (aefin/rt/df.h) kept out of
+ * K, and the minimum-state aerodynamics on the modal block,
+ *
+ *   Q(p) = A0 + A1 p + A2 p^2 + D (p I - R)^-1 E p,   p = s b_ref / U,
+ *
+ * q_dyn = rho U^2 / 2. Units: SI. M in kg (or kg m^2 for rotations) per unit
+ * q, K in N/m (N m/rad), C in N s/m; Q in generalized force per unit q_dyn and
+ * unit q (m^2 for a force per metre of a translation...): whatever unit the
+ * modes carry, q_dyn Q q must be a generalized force like K q. B: generalized
+ * force per unit input (input 0 is by convention the actuator command torque
+ * in N m, input 1 an external root moment in N m). root_row: root pitch in
+ * rad = root_row . q.
+ *
+ * Storage: every matrix is row-major (element (i, j) of an r x c matrix at
+ * [i * c + j]); arrays with no element are NULL. A model is either a C
+ * source table (const data compiled into firmware, written by the offline
+ * table writer) or a view of a binary blob (aef_model_from_blob) whose
+ * pointers point into the blob: the blob must outlive the view and must not
+ * change while viewed. Its storage should be memory without a declared type
+ * (malloc, a file mapping) or an array of double or uint64_t, so that
+ * reading it as doubles is well defined. Nothing here allocates.
+ *
+ * Blob layout (format version AEF_TABLE_FORMAT, native byte order, every
+ * double 8-byte aligned; the blob itself must start on an 8-byte boundary):
+ *
+ *   0   char[8]  magic "AEFINMDL"
+ *   8   u32      format version
+ *   12  u32      byte-order mark 0x01020304 as written
+ *   16  u32      header size in bytes (AEF_BLOB_HEADER_SIZE)
+ *   20  u32      total size in bytes
+ *   24  u32      CRC-32 (IEEE 802.3) of bytes [0, 24) and [28, total)
+ *   28  u32      flags (0)
+ *   32  u32 x 6  nm, na, nl, nj, nu, n_lco
+ *   56  char[16] tool version (NUL-padded)
+ *   72  u8[32]   hash of the inputs the table was made from
+ *   104 f64 x 4  b_ref (m), mach, k_min, k_max (reduced frequencies)
+ *   136 {u32 offset, u32 count} x AEF_BLOB_NSECTIONS, in aef_blob_section_t
+ *       order: byte offset and number of doubles of each array
+ *   296 data
+ */
+#ifndef AEFIN_RT_MODEL_H
+#define AEFIN_RT_MODEL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "aefin/rt/config.h"
+#include "aefin/rt/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Version of the table format (C source and blob). A C source table checks
+ * it at compile time; aef_model_from_blob at load time. */
+#define AEF_TABLE_FORMAT 1
+
+#define AEF_BLOB_MAGIC "AEFINMDL"
+#define AEF_BLOB_BYTE_ORDER 0x01020304u
+#define AEF_BLOB_HEADER_SIZE 296u
+#define AEF_TOOL_VERSION_LEN 16
+#define AEF_INPUT_HASH_LEN 32
+
+/* Array sections of a blob, in stored order. */
+typedef enum aef_blob_section {
+    AEF_SEC_M, AEF_SEC_C, AEF_SEC_K, AEF_SEC_B, AEF_SEC_ROOT_ROW,
+    AEF_SEC_JOINT_C, AEF_SEC_JOINT_K, AEF_SEC_JOINT_K_GAP,
+    AEF_SEC_JOINT_DELTA, AEF_SEC_JOINT_OFFSET, AEF_SEC_JOINT_PRELOAD,
+    AEF_SEC_A0, AEF_SEC_A1, AEF_SEC_A2, AEF_SEC_D, AEF_SEC_E, AEF_SEC_R,
+    AEF_SEC_LCO_AMP, AEF_SEC_LCO_SPEED, AEF_SEC_LCO_FREQ,
+    AEF_BLOB_NSECTIONS
+} aef_blob_section_t;
+
+typedef struct aef_model {
+    /* dimensions */
+    unsigned nm;    /* modal coordinates, 1..AEF_MAX_MODES */
+    unsigned na;    /* extra mechanical DOFs, 0..AEF_MAX_EXTRA_DOFS */
+    unsigned nl;    /* aerodynamic lag states, 0..AEF_MAX_LAGS */
+    unsigned nj;    /* joints, 0..AEF_MAX_JOINTS */
+    unsigned nu;    /* inputs, 0..AEF_MAX_INPUTS */
+    unsigned n_lco; /* LCO monitoring points, 0 or 2..AEF_MAX_LCO_POINTS */
+    /* scalars */
+    double b_ref;   /* reference semichord of p = s b_ref / U, m, > 0 */
+    double mach;    /* Mach number of the aerodynamics, [0, 1) */
+    double k_min;   /* reduced-frequency range of the fit, */
+    double k_max;   /*   0 <= k_min <= k_max, omega b_ref / U */
+    /* structure, n x n with n = nm + na */
+    const double *M; /* symmetric positive definite */
+    const double *C;
+    const double *K; /* symmetric */
+    const double *B;        /* n x nu */
+    const double *root_row; /* n */
+    /* joints */
+    const double *joint_c;       /* nj x n: eps_j = joint_c[j] . q */
+    const double *joint_k;       /* nj: contact stiffness, > 0 */
+    const double *joint_k_gap;   /* nj: stiffness in the gap, >= 0 */
+    const double *joint_delta;   /* nj: half-gap, >= 0 */
+    const double *joint_offset;  /* nj: gap centre */
+    const double *joint_preload; /* nj: force step at contact, >= 0 */
+    /* aerodynamics on the modal block */
+    const double *A0, *A1, *A2; /* nm x nm */
+    const double *D;            /* nm x nl */
+    const double *E;            /* nl x nm */
+    const double *R;            /* nl: lag roots, < 0 */
+    /* optional LCO branch (describing-function analysis), n_lco points */
+    const double *lco_amp;   /* joint amplitude / half-gap */
+    const double *lco_speed; /* U / U_flutter */
+    const double *lco_freq;  /* f / f_flutter */
+    /* provenance */
+    char tool_version[AEF_TOOL_VERSION_LEN];       /* NUL-padded */
+    unsigned char input_hash[AEF_INPUT_HASH_LEN];
+} aef_model_t;
+
+/*
+ * aef_model_check: validate a model (C source or viewed): every dimension
+ * against the compile-time maxima (AEF_ERR_DIM), array presence against the
+ * dimensions (AEF_ERR_NULL), finiteness of every number (AEF_ERR_NONFINITE),
+ * M and K symmetric to 1e-12 of their largest entry (AEF_ERR_ASYMMETRIC),
+ * M positive definite (AEF_ERR_NOT_PD, by Cholesky), joints and scalars in
+ * range (AEF_ERR_RANGE: k > 0, k_gap, delta, preload >= 0, R < 0, b_ref > 0,
+ * 0 <= mach < 1, 0 <= k_min <= k_max, tool_version NUL-terminated).
+ * Work O(n^3) for the Cholesky of M on the stack (no allocation).
+ */
+aef_status_t aef_model_check(const aef_model_t *model);
+
+/*
+ * aef_model_from_blob: check a blob and view it. blob must be 8-byte aligned
+ * (AEF_ERR_ALIGN); len its length in bytes. Checks, in this order: magic
+ * (AEF_ERR_MAGIC), format version (AEF_ERR_VERSION), byte order
+ * (AEF_ERR_BYTEORDER), header size (AEF_ERR_LAYOUT), total size equal to len
+ * (AEF_ERR_TRUNCATED), CRC-32 (AEF_ERR_CRC), dimensions (AEF_ERR_DIM), every
+ * section's offset, alignment, count and bounds, sections in order without
+ * overlap (AEF_ERR_LAYOUT), then aef_model_check. Never reads outside
+ * [blob, blob + len). On success *model views the blob; on failure *model is
+ * unchanged.
+ */
+aef_status_t aef_model_from_blob(const void *blob, size_t len,
+                                 aef_model_t *model);
+
+/* Number of doubles of section s for a model of these dimensions. */
+size_t aef_model_section_count(const aef_model_t *model,
+                               aef_blob_section_t s);
+
+/* Pointer to section s of a model (NULL when its count is 0). */
+const double *aef_model_section(const aef_model_t *model,
+                                aef_blob_section_t s);
+
+/* aef_crc32: CRC-32 (IEEE 802.3, reflected, init and final xor 0xFFFFFFFF)
+ * of len bytes, continuing from crc (start with 0). */
+uint32_t aef_crc32(uint32_t crc, const void *data, size_t len);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* AEFIN_RT_MODEL_H */

@@ -1,0 +1,141 @@
+/*
+ * aefin runtime: the aeroelastic state space of a model table at one flight
+ * condition (airspeed U, density rho).
+ *
+ * States x = [q (n); q' (n); x_a (nl)], nx = 2 n + nl. With
+ * q_dyn = rho U^2/2 and the DESIGN.md matrices on the modal block
+ *   Mbar = M - q_dyn (b/U)^2 A2,  Cbar = C - q_dyn (b/U) A1,
+ *   Kbar = K - q_dyn A0 + sum_j k_gap_j c_j^T c_j,
+ * the motion is
+ *   q''  = Mbar^-1 (-Kbar q - Cbar q' + q_dyn D x_a + B u
+ *                   - sum_j c_j^T (dk_j [j in contact] eps_j + f0_j))
+ *   x_a' = (U/b) R x_a + E xi'
+ * where eps_j = c_j . q, dk_j = k_j - k_gap_j, and f0_j is the constant part
+ * of joint j's force law in its region (aef_ssm_joint_constant). So in each
+ * region combination the system is affine, x' = A_c x + [0; Bv v; 0], with
+ * the forcing v = [u (nu); f0 (nj)]. A configuration c is a bit mask of the
+ * joints in contact (bit j: joint j on either contact side).
+ *
+ * Memory: aef_ssm_t is the caller's (static storage is fine); it keeps a
+ * pointer to the model, which must outlive it. No allocation, no stdio.
+ * Sizes: see sizeof(aef_ssm_t) (about 8 (AEF_MAX_DOFS AEF_MAX_STATES +
+ * 2 AEF_MAX_DOFS^2) bytes).
+ */
+#ifndef AEFIN_RT_SSM_H
+#define AEFIN_RT_SSM_H
+
+#include "aefin/rt/config.h"
+#include "aefin/rt/model.h"
+#include "aefin/rt/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define AEF_MAX_FORCING (AEF_MAX_INPUTS + AEF_MAX_JOINTS)
+
+/* Relative pivot below which Mbar counts as singular (its LU pivots span
+ * more than 1e13: below that a double solve keeps fewer than ~3 digits). */
+#define AEF_SSM_PIVOT_RTOL 1e-13
+
+typedef struct aef_ssm {
+    const aef_model_t *model;
+    unsigned n, nm, nl, nj, nu;
+    unsigned nx; /* states, 2 n + nl */
+    unsigned nv; /* forcing inputs, nu + nj */
+    double U, rho, qdyn; /* m/s, kg/m^3, Pa */
+    double u_over_b;     /* U / b_ref, 1/s */
+    /* accelerations: q'' = Z x + Bv v (gap configuration), n x nx, n x nv */
+    double Z[AEF_MAX_DOFS * AEF_MAX_STATES];
+    double Bv[AEF_MAX_DOFS * AEF_MAX_FORCING];
+    double dk[AEF_MAX_JOINTS]; /* k_j - k_gap_j */
+    double lu[AEF_MAX_DOFS * AEF_MAX_DOFS]; /* LU of Mbar, row-major */
+    unsigned piv[AEF_MAX_DOFS];
+} aef_ssm_t;
+
+/*
+ * aef_ssm_build: form the state space of a checked model (aef_model_check
+ * is run again here) at airspeed U > 0 (m/s) and density rho >= 0 (kg/m^3).
+ * Errors: AEF_ERR_NULL, AEF_ERR_NONFINITE, AEF_ERR_RANGE (U <= 0, rho < 0),
+ * AEF_ERR_SINGULAR (Mbar singular or pivots spanning more than
+ * 1/AEF_SSM_PIVOT_RTOL), or the model's check status. Cost O(n^3 + n^2 nx).
+ */
+aef_status_t aef_ssm_build(aef_ssm_t *ssm, const aef_model_t *model, double U,
+                           double rho);
+
+/* Relative displacement eps_j = c_j . q (m or rad) and its rate of joint j
+ * at state x; j < nj (not checked: internal use by validated callers). */
+double aef_ssm_joint_eps(const aef_ssm_t *ssm, unsigned j, const double *x);
+double aef_ssm_joint_rate(const aef_ssm_t *ssm, unsigned j, const double *x);
+
+/* Region of joint j at relative displacement eps: +1 contact above the gap,
+ * -1 contact below, 0 in the gap (|eps - offset| <= delta). */
+int aef_ssm_region(const aef_ssm_t *ssm, unsigned j, double eps);
+
+/* Constant term f0 of joint j's force in region r (N or N m): the force is
+ * k_gap eps + (r != 0) dk eps + f0. */
+double aef_ssm_joint_constant(const aef_ssm_t *ssm, unsigned j, int region);
+
+/* Configuration bit mask of a region vector (nj entries). */
+unsigned aef_ssm_config(const aef_ssm_t *ssm, const int *regions);
+
+/*
+ * aef_ssm_apply: dx = A_c x + [0; acc; 0] for configuration c, where acc
+ * (n entries, may be NULL for none) is an added acceleration. x and dx must
+ * not overlap. Cost ~ n nx + nl nm.
+ */
+void aef_ssm_apply(const aef_ssm_t *ssm, unsigned config, const double *x,
+                   const double *acc, double *dx);
+
+/* aef_ssm_forcing: acc = Bv v, v = [u (nu); f0 (nj)], acc of n entries. */
+void aef_ssm_forcing(const aef_ssm_t *ssm, const double *v, double *acc);
+
+/*
+ * aef_ssm_rhs: the full piecewise-linear right-hand side at state x and
+ * inputs u (nu entries; NULL for zero): regions from x, then dx. This is the
+ * function a reference integrator (CVODE) integrates. Writes the regions to
+ * regions_out (nj entries) when not NULL.
+ */
+void aef_ssm_rhs(const aef_ssm_t *ssm, const double *x, const double *u,
+                 double *dx, int *regions_out);
+
+/* aef_ssm_norm_inf: infinity norm of A_c (1/s), for step-size control. */
+double aef_ssm_norm_inf(const aef_ssm_t *ssm, unsigned config);
+
+/*
+ * aef_ssm_taylor: exact propagation of x' = A_c x + [0; acc; 0] over tau
+ * seconds from x0, as `substeps` Taylor segments of AEF_TAYLOR_TERMS terms
+ * (substeps >= ceil(||A_c|| tau / AEF_TAYLOR_THETA) keeps the truncation
+ * below 1e-18 relative per segment). x_end, x0 may be the same array.
+ * coef (optional, NULL for none): for a single segment (substeps = 1),
+ * receives the polynomial of each joint's eps in normalized time
+ * s = t/tau, eps_j(s tau) = sum_k coef[j * (AEF_TAYLOR_TERMS + 1) + k] s^k.
+ * work: 2 nx doubles. Cost substeps * AEF_TAYLOR_TERMS applies.
+ */
+#define AEF_TAYLOR_TERMS 16
+#define AEF_TAYLOR_THETA 0.5
+void aef_ssm_taylor(const aef_ssm_t *ssm, unsigned config, const double *x0,
+                    const double *acc, double tau, unsigned substeps,
+                    double *x_end, double *coef, double *work);
+
+/*
+ * aef_ssm_dense: A_c as a dense nx x nx row-major matrix into a (caller's,
+ * nx * nx doubles).
+ */
+void aef_ssm_dense(const aef_ssm_t *ssm, unsigned config, double *a);
+
+/*
+ * aef_ssm_eigenvalues: eigenvalues (1/s) of A_c, e.g. config 0 (all joints
+ * in the gap) or (1 << nj) - 1 (all in contact). wr, wi: nx entries each,
+ * complex pairs adjacent with positive imaginary part first; work: nx * nx
+ * doubles. AEF_ERR_RANGE for a config outside [0, 2^nj), AEF_ERR_NOCONV
+ * when the QR iteration does not converge (30 iterations per eigenvalue).
+ */
+aef_status_t aef_ssm_eigenvalues(const aef_ssm_t *ssm, unsigned config,
+                                 double *wr, double *wi, double *work);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* AEFIN_RT_SSM_H */

@@ -1,0 +1,38 @@
+/*
+ * aefin offline: writing model tables (aefin/rt/model.h) for the runtime,
+ * as a binary blob (test computers; read with aef_model_from_blob) and as
+ * C source (firmware; compiled in as const data).
+ *
+ * Both forms are exact (blob: the doubles' bytes; C: hex floating
+ * literals) and deterministic: the same model gives byte-identical output.
+ * Every writer validates the model first (aef_model_check) and returns its
+ * status on failure. Files are written atomically (aefin/afile.h).
+ */
+#ifndef AEFIN_TABLE_H
+#define AEFIN_TABLE_H
+
+#include <stddef.h>
+
+#include "aefin/rt/model.h"
+
+/*
+ * aef_table_blob: serialize a model into a new heap buffer, 8-byte aligned
+ * (from malloc); *blob is the caller's to free(). *len its size in bytes.
+ * AEF_ERR_NOMEM, or the model's check status.
+ */
+aef_status_t aef_table_blob(const aef_model_t *model, void **blob,
+                            size_t *len);
+
+/* aef_table_write_blob: aef_table_blob, written to path. */
+aef_status_t aef_table_write_blob(const aef_model_t *model, const char *path);
+
+/*
+ * aef_table_write_c: C source defining `const aef_model_t <symbol>` (and
+ * its arrays, static) at c_path, and a header declaring it at h_path. The
+ * source checks AEF_TABLE_FORMAT and the compile-time maxima with #error.
+ * symbol: a C identifier of at most 64 characters (AEF_ERR_RANGE).
+ */
+aef_status_t aef_table_write_c(const aef_model_t *model, const char *symbol,
+                               const char *c_path, const char *h_path);
+
+#endif /* AEFIN_TABLE_H */

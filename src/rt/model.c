@@ -1,0 +1,330 @@
+/* aefin runtime: model tables, validation and blob views (aefin/rt/model.h). */
+#include "aefin/rt/model.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "aefin/rt/df.h"
+
+/* Offsets of the blob header fields (documented in model.h). */
+enum {
+    OFF_VERSION = 8,
+    OFF_BOM = 12,
+    OFF_HEADER_SIZE = 16,
+    OFF_TOTAL = 20,
+    OFF_CRC = 24,
+    OFF_FLAGS = 28,
+    OFF_DIMS = 32,
+    OFF_TOOL = 56,
+    OFF_HASH = 72,
+    OFF_SCALARS = 104,
+    OFF_SECTIONS = 136
+};
+
+size_t aef_model_section_count(const aef_model_t *m, aef_blob_section_t s)
+{
+    size_t n = (size_t)m->nm + m->na;
+    switch (s) {
+    case AEF_SEC_M:
+    case AEF_SEC_C:
+    case AEF_SEC_K:
+        return n * n;
+    case AEF_SEC_B:
+        return n * m->nu;
+    case AEF_SEC_ROOT_ROW:
+        return n;
+    case AEF_SEC_JOINT_C:
+        return (size_t)m->nj * n;
+    case AEF_SEC_JOINT_K:
+    case AEF_SEC_JOINT_K_GAP:
+    case AEF_SEC_JOINT_DELTA:
+    case AEF_SEC_JOINT_OFFSET:
+    case AEF_SEC_JOINT_PRELOAD:
+        return m->nj;
+    case AEF_SEC_A0:
+    case AEF_SEC_A1:
+    case AEF_SEC_A2:
+        return (size_t)m->nm * m->nm;
+    case AEF_SEC_D:
+    case AEF_SEC_E:
+        return (size_t)m->nm * m->nl;
+    case AEF_SEC_R:
+        return m->nl;
+    case AEF_SEC_LCO_AMP:
+    case AEF_SEC_LCO_SPEED:
+    case AEF_SEC_LCO_FREQ:
+        return m->n_lco;
+    case AEF_BLOB_NSECTIONS:
+        break;
+    }
+    return 0;
+}
+
+/* Where each section's pointer lives in aef_model_t, in section order. */
+static const size_t section_offset[AEF_BLOB_NSECTIONS] = {
+    offsetof(aef_model_t, M),
+    offsetof(aef_model_t, C),
+    offsetof(aef_model_t, K),
+    offsetof(aef_model_t, B),
+    offsetof(aef_model_t, root_row),
+    offsetof(aef_model_t, joint_c),
+    offsetof(aef_model_t, joint_k),
+    offsetof(aef_model_t, joint_k_gap),
+    offsetof(aef_model_t, joint_delta),
+    offsetof(aef_model_t, joint_offset),
+    offsetof(aef_model_t, joint_preload),
+    offsetof(aef_model_t, A0),
+    offsetof(aef_model_t, A1),
+    offsetof(aef_model_t, A2),
+    offsetof(aef_model_t, D),
+    offsetof(aef_model_t, E),
+    offsetof(aef_model_t, R),
+    offsetof(aef_model_t, lco_amp),
+    offsetof(aef_model_t, lco_speed),
+    offsetof(aef_model_t, lco_freq),
+};
+
+const double *aef_model_section(const aef_model_t *model, aef_blob_section_t s)
+{
+    const double *p = NULL;
+    if (model != NULL && (unsigned)s < AEF_BLOB_NSECTIONS) {
+        memcpy(&p, (const char *)model + section_offset[s], sizeof p);
+    }
+    return p;
+}
+
+static void set_section(aef_model_t *model, unsigned s, const double *p)
+{
+    memcpy((char *)model + section_offset[s], &p, sizeof p);
+}
+
+static aef_status_t check_dims(const aef_model_t *m)
+{
+    if (m->nm < 1 || m->nm > AEF_MAX_MODES || m->na > AEF_MAX_EXTRA_DOFS ||
+        m->nl > AEF_MAX_LAGS || m->nj > AEF_MAX_JOINTS ||
+        m->nu > AEF_MAX_INPUTS || m->n_lco == 1 ||
+        m->n_lco > AEF_MAX_LCO_POINTS) {
+        return AEF_ERR_DIM;
+    }
+    return AEF_OK;
+}
+
+/* Symmetry to 1e-12 of the largest magnitude (rounding of a symmetric
+ * assembly is ~1e-16 relative; 1e-12 leaves room for a user's matrices
+ * printed with 13 digits). */
+static aef_status_t check_symmetric(const double *a, unsigned n)
+{
+    double amax = 0.0;
+    unsigned i, j;
+    for (i = 0; i < n * n; ++i) {
+        double v = fabs(a[i]);
+        amax = v > amax ? v : amax;
+    }
+    for (i = 0; i < n; ++i) {
+        for (j = 0; j < i; ++j) {
+            if (fabs(a[i * n + j] - a[j * n + i]) > 1e-12 * amax) {
+                return AEF_ERR_ASYMMETRIC;
+            }
+        }
+    }
+    return AEF_OK;
+}
+
+/* Positive definiteness by Cholesky, packed lower triangle on the stack. */
+static aef_status_t check_pd(const double *a, unsigned n)
+{
+    double l[AEF_MAX_DOFS * (AEF_MAX_DOFS + 1) / 2];
+    unsigned i, j, k;
+#define L_(r, c) l[(size_t)(r) * ((r) + 1) / 2 + (c)]
+    for (i = 0; i < n; ++i) {
+        for (j = 0; j <= i; ++j) {
+            double s = a[i * n + j];
+            for (k = 0; k < j; ++k) {
+                s -= L_(i, k) * L_(j, k);
+            }
+            if (i == j) {
+                /* relative floor: a pivot lost to rounding is not PD */
+                if (!(s > 1e-14 * fabs(a[i * n + i]))) {
+                    return AEF_ERR_NOT_PD;
+                }
+                L_(i, i) = sqrt(s);
+            } else {
+                L_(i, j) = s / L_(j, j);
+            }
+        }
+    }
+#undef L_
+    return AEF_OK;
+}
+
+aef_status_t aef_model_check(const aef_model_t *m)
+{
+    aef_status_t st;
+    unsigned s, n, j;
+    size_t i;
+    if (m == NULL) {
+        return AEF_ERR_NULL;
+    }
+    st = check_dims(m);
+    if (st != AEF_OK) {
+        return st;
+    }
+    for (s = 0; s < AEF_BLOB_NSECTIONS; ++s) {
+        size_t count = aef_model_section_count(m, (aef_blob_section_t)s);
+        const double *p = aef_model_section(m, (aef_blob_section_t)s);
+        if (count > 0 && p == NULL) {
+            return AEF_ERR_NULL;
+        }
+        for (i = 0; i < count; ++i) {
+            if (!isfinite(p[i])) {
+                return AEF_ERR_NONFINITE;
+            }
+        }
+    }
+    if (!isfinite(m->b_ref) || !isfinite(m->mach) || !isfinite(m->k_min) ||
+        !isfinite(m->k_max)) {
+        return AEF_ERR_NONFINITE;
+    }
+    if (!(m->b_ref > 0.0) || m->mach < 0.0 || m->mach >= 1.0 ||
+        m->k_min < 0.0 || m->k_max < m->k_min ||
+        memchr(m->tool_version, '\0', sizeof m->tool_version) == NULL) {
+        return AEF_ERR_RANGE;
+    }
+    for (j = 0; j < m->nl; ++j) {
+        if (!(m->R[j] < 0.0)) {
+            return AEF_ERR_RANGE;
+        }
+    }
+    for (j = 0; j < m->nj; ++j) {
+        aef_df_spring_t sp;
+        sp.k = m->joint_k[j];
+        sp.k_gap = m->joint_k_gap[j];
+        sp.delta = m->joint_delta[j];
+        sp.offset = m->joint_offset[j];
+        sp.preload = m->joint_preload[j];
+        st = aef_df_spring_check(&sp);
+        if (st != AEF_OK) {
+            return st;
+        }
+    }
+    n = m->nm + m->na;
+    st = check_symmetric(m->M, n);
+    if (st == AEF_OK) {
+        st = check_symmetric(m->K, n);
+    }
+    if (st == AEF_OK) {
+        st = check_pd(m->M, n);
+    }
+    return st;
+}
+
+static uint32_t get_u32(const unsigned char *p)
+{
+    uint32_t v;
+    memcpy(&v, p, sizeof v);
+    return v;
+}
+
+static double get_f64(const unsigned char *p)
+{
+    double v;
+    memcpy(&v, p, sizeof v);
+    return v;
+}
+
+aef_status_t aef_model_from_blob(const void *blob, size_t len,
+                                 aef_model_t *model)
+{
+    const unsigned char *b = blob;
+    aef_model_t m;
+    uint32_t crc, next_free;
+    unsigned s;
+    aef_status_t st;
+    if (blob == NULL || model == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (((uintptr_t)blob & 7u) != 0) {
+        return AEF_ERR_ALIGN;
+    }
+    if (len < OFF_BOM + 4) {
+        return len >= 8 && memcmp(b, AEF_BLOB_MAGIC, 8) != 0
+                   ? AEF_ERR_MAGIC
+                   : AEF_ERR_TRUNCATED;
+    }
+    if (memcmp(b, AEF_BLOB_MAGIC, 8) != 0) {
+        return AEF_ERR_MAGIC;
+    }
+    if (get_u32(b + OFF_VERSION) != AEF_TABLE_FORMAT) {
+        return AEF_ERR_VERSION;
+    }
+    if (get_u32(b + OFF_BOM) != AEF_BLOB_BYTE_ORDER) {
+        return AEF_ERR_BYTEORDER;
+    }
+    if (len < AEF_BLOB_HEADER_SIZE) {
+        return AEF_ERR_TRUNCATED;
+    }
+    if (get_u32(b + OFF_HEADER_SIZE) != AEF_BLOB_HEADER_SIZE) {
+        return AEF_ERR_LAYOUT;
+    }
+    if ((size_t)get_u32(b + OFF_TOTAL) != len) {
+        return AEF_ERR_TRUNCATED;
+    }
+    crc = aef_crc32(0, b, OFF_CRC);
+    crc = aef_crc32(crc, b + OFF_CRC + 4, len - (OFF_CRC + 4));
+    if (crc != get_u32(b + OFF_CRC)) {
+        return AEF_ERR_CRC;
+    }
+    if (get_u32(b + OFF_FLAGS) != 0) {
+        return AEF_ERR_LAYOUT;
+    }
+    memset(&m, 0, sizeof m);
+    m.nm = get_u32(b + OFF_DIMS);
+    m.na = get_u32(b + OFF_DIMS + 4);
+    m.nl = get_u32(b + OFF_DIMS + 8);
+    m.nj = get_u32(b + OFF_DIMS + 12);
+    m.nu = get_u32(b + OFF_DIMS + 16);
+    m.n_lco = get_u32(b + OFF_DIMS + 20);
+    st = check_dims(&m);
+    if (st != AEF_OK) {
+        return st;
+    }
+    memcpy(m.tool_version, b + OFF_TOOL, AEF_TOOL_VERSION_LEN);
+    memcpy(m.input_hash, b + OFF_HASH, AEF_INPUT_HASH_LEN);
+    m.b_ref = get_f64(b + OFF_SCALARS);
+    m.mach = get_f64(b + OFF_SCALARS + 8);
+    m.k_min = get_f64(b + OFF_SCALARS + 16);
+    m.k_max = get_f64(b + OFF_SCALARS + 24);
+    /* Sections: stored in order, aligned, no overlap, inside the blob. The
+     * dimensions were bounded above, so count * 8 cannot overflow. */
+    next_free = AEF_BLOB_HEADER_SIZE;
+    for (s = 0; s < AEF_BLOB_NSECTIONS; ++s) {
+        uint32_t off = get_u32(b + OFF_SECTIONS + 8 * s);
+        uint32_t count = get_u32(b + OFF_SECTIONS + 8 * s + 4);
+        size_t want = aef_model_section_count(&m, (aef_blob_section_t)s);
+        if ((size_t)count != want) {
+            return AEF_ERR_LAYOUT;
+        }
+        if (count == 0) {
+            if (off != 0) {
+                return AEF_ERR_LAYOUT;
+            }
+            set_section(&m, s, NULL);
+            continue;
+        }
+        if ((off & 7u) != 0 || off < next_free || (size_t)off > len ||
+            (size_t)count > (len - off) / 8) {
+            return AEF_ERR_LAYOUT;
+        }
+        set_section(&m, s, (const double *)(const void *)(b + off));
+        next_free = off + 8u * count;
+    }
+    if ((size_t)next_free != len) {
+        return AEF_ERR_LAYOUT; /* trailing bytes nobody accounts for */
+    }
+    st = aef_model_check(&m);
+    if (st != AEF_OK) {
+        return st;
+    }
+    *model = m;
+    return AEF_OK;
+}

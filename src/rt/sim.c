@@ -1,0 +1,449 @@
+/* aefin runtime: real-time integrator with freeplay joints (sim.h). */
+#include "aefin/rt/sim.h"
+
+#include <math.h>
+#include <string.h>
+
+#define TERMS (AEF_TAYLOR_TERMS + 1)
+#define MAX_SUBSTEPS 1000000.0
+#define SAMPLES 8        /* sign samples per segment for a crossing */
+#define ROOT_ITERS 100   /* Illinois iterations (converges in ~10) */
+#define ROOT_TOL 1e-14   /* on normalized time within a segment */
+
+static unsigned substeps_for(double norm, double tau)
+{
+    double m = ceil(norm * tau / AEF_TAYLOR_THETA);
+    return m < 1.0 ? 1u : (unsigned)m;
+}
+
+static void discretize(aef_sim_t *sim, unsigned c)
+{
+    const aef_ssm_t *s = &sim->ssm;
+    const unsigned nx = s->nx, nv = s->nv, row = nx + nv;
+    double *pg = sim->pg[c];
+    unsigned k, i;
+    for (k = 0; k < nx + nv; ++k) {
+        memset(sim->seg, 0, nx * sizeof sim->seg[0]);
+        if (k < nx) { /* column k of Phi: response to the unit state e_k */
+            sim->seg[k] = 1.0;
+            aef_ssm_taylor(s, c, sim->seg, NULL, sim->h, sim->sub[c], sim->x1,
+                           NULL, sim->work);
+        } else { /* column of Gamma: unit forcing from rest */
+            for (i = 0; i < s->n; ++i) {
+                sim->acc[i] = s->Bv[i * nv + (k - nx)];
+            }
+            aef_ssm_taylor(s, c, sim->seg, sim->acc, sim->h, sim->sub[c],
+                           sim->x1, NULL, sim->work);
+        }
+        for (i = 0; i < nx; ++i) {
+            pg[i * row + k] = sim->x1[i];
+        }
+    }
+}
+
+static void update_regions(aef_sim_t *sim)
+{
+    unsigned j;
+    for (j = 0; j < sim->ssm.nj; ++j) {
+        sim->region[j] =
+            aef_ssm_region(&sim->ssm, j, aef_ssm_joint_eps(&sim->ssm, j, sim->x));
+    }
+}
+
+aef_status_t aef_sim_set_condition(aef_sim_t *sim, double U, double rho,
+                                   double h)
+{
+    aef_status_t st;
+    unsigned c;
+    if (sim == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (!isfinite(h)) {
+        return AEF_ERR_NONFINITE;
+    }
+    if (!(h > 0.0)) {
+        return AEF_ERR_RANGE;
+    }
+    sim->ready = 0;
+    st = aef_ssm_build(&sim->ssm, sim->ssm.model, U, rho);
+    if (st != AEF_OK) {
+        return st;
+    }
+    sim->h = h;
+    sim->nconf = 1u << sim->ssm.nj;
+    for (c = 0; c < sim->nconf; ++c) {
+        sim->norm[c] = aef_ssm_norm_inf(&sim->ssm, c);
+        if (!(sim->norm[c] * h / AEF_TAYLOR_THETA < MAX_SUBSTEPS)) {
+            return AEF_ERR_RANGE;
+        }
+        sim->sub[c] = substeps_for(sim->norm[c], h);
+    }
+    for (c = 0; c < sim->nconf; ++c) {
+        discretize(sim, c);
+    }
+    sim->ready = 1;
+    return AEF_OK;
+}
+
+aef_status_t aef_sim_init(aef_sim_t *sim, const aef_model_t *model, double U,
+                          double rho, double h)
+{
+    if (sim == NULL || model == NULL) {
+        return AEF_ERR_NULL;
+    }
+    memset(sim, 0, sizeof *sim);
+    sim->ssm.model = model;
+    return aef_sim_set_condition(sim, U, rho, h);
+}
+
+aef_status_t aef_sim_set_state(aef_sim_t *sim, const double *x, double t)
+{
+    unsigned i;
+    if (sim == NULL || x == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (!sim->ready) {
+        return AEF_ERR_RANGE;
+    }
+    if (!isfinite(t)) {
+        return AEF_ERR_NONFINITE;
+    }
+    for (i = 0; i < sim->ssm.nx; ++i) {
+        if (!isfinite(x[i])) {
+            return AEF_ERR_NONFINITE;
+        }
+    }
+    memcpy(sim->x, x, sim->ssm.nx * sizeof sim->x[0]);
+    sim->t = t;
+    update_regions(sim);
+    sim->ready = 1; /* clears a divergence */
+    return AEF_OK;
+}
+
+aef_status_t aef_sim_set_bounds(aef_sim_t *sim, double max_joint,
+                                double max_state)
+{
+    if (sim == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (!isfinite(max_joint) || !isfinite(max_state)) {
+        return AEF_ERR_NONFINITE;
+    }
+    if (max_joint < 0.0 || max_state < 0.0) {
+        return AEF_ERR_RANGE;
+    }
+    sim->bound_joint = max_joint;
+    sim->bound_state = max_state;
+    return AEF_OK;
+}
+
+/* y(s) - threshold side function of joint j: > 0 once it has left region r
+ * through the given threshold. which = +1: upper threshold, -1: lower. */
+static double leave_fn(const double *coef, double offset, double delta,
+                       int region, int which, double s)
+{
+    double p = 0.0;
+    int k;
+    for (k = TERMS - 1; k >= 0; --k) {
+        p = p * s + coef[k];
+    }
+    p -= offset;
+    if (region == 0) {
+        return which > 0 ? p - delta : -delta - p;
+    }
+    return region > 0 ? delta - p : p + delta;
+}
+
+/* Earliest s in (0, 1] where leave_fn becomes > 0; returns 0 if none. */
+static double first_crossing(const double *coef, double offset, double delta,
+                             int region, int which)
+{
+    double a = 0.0, fa = 0.0, b = 0.0, fb = 0.0;
+    int k, it, side = 0;
+    for (k = 1; k <= SAMPLES; ++k) {
+        b = (double)k / SAMPLES;
+        fb = leave_fn(coef, offset, delta, region, which, b);
+        if (fb > 0.0) {
+            break;
+        }
+        a = b;
+        fa = fb;
+    }
+    if (!(fb > 0.0)) {
+        return 0.0;
+    }
+    if (a == 0.0) {
+        fa = leave_fn(coef, offset, delta, region, which, 0.0);
+        if (fa > 0.0) {
+            fa = 0.0; /* just switched here: treat the start as inside */
+        }
+    }
+    /* Illinois: regula falsi with halving of the stale end */
+    for (it = 0; it < ROOT_ITERS && b - a > ROOT_TOL; ++it) {
+        double c = (fa == fb) ? 0.5 * (a + b) : (a * fb - b * fa) / (fb - fa);
+        double fc;
+        if (!(c > a && c < b)) {
+            c = 0.5 * (a + b);
+        }
+        fc = leave_fn(coef, offset, delta, region, which, c);
+        if (fc > 0.0) {
+            b = c;
+            fb = fc;
+            if (side == -1) {
+                fa *= 0.5;
+            }
+            side = -1;
+        } else {
+            a = c;
+            fa = fc;
+            if (side == 1) {
+                fb *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    return b > 0.0 ? b : ROOT_TOL;
+}
+
+/* Does the cubic Hermite interpolant of joint displacement y (values y0, y1,
+ * rates d0, d1 over a step h) leave the region r at an interior extremum? */
+static int grazes(double y0, double d0, double y1, double d1, double h,
+                  double delta, int r)
+{
+    double c1 = h * d0, c2 = 3.0 * (y1 - y0) - h * (2.0 * d0 + d1);
+    double c3 = 2.0 * (y0 - y1) + h * (d0 + d1);
+    double qa = 3.0 * c3, qb = 2.0 * c2, qc = c1, roots[2];
+    int nroot = 0, i;
+    if (qa != 0.0) {
+        double disc = qb * qb - 4.0 * qa * qc;
+        if (disc >= 0.0) {
+            double sq = sqrt(disc);
+            double q = -0.5 * (qb + (qb >= 0.0 ? sq : -sq));
+            roots[nroot++] = q / qa;
+            if (q != 0.0) {
+                roots[nroot++] = qc / q;
+            }
+        }
+    } else if (qb != 0.0) {
+        roots[nroot++] = -qc / qb;
+    }
+    for (i = 0; i < nroot; ++i) {
+        double s = roots[i];
+        if (s > 0.0 && s < 1.0) {
+            double y = y0 + s * (c1 + s * (c2 + s * c3));
+            if ((r == 0 && (y > delta || y < -delta)) || (r > 0 && y < delta) ||
+                (r < 0 && y > -delta)) {
+                return 1;
+            }
+        }
+    }
+    return 0;
+}
+
+static void forcing(aef_sim_t *sim, const double *u, const int *regions,
+                    double *v)
+{
+    unsigned k, j;
+    for (k = 0; k < sim->ssm.nu; ++k) {
+        v[k] = u != NULL ? u[k] : 0.0;
+    }
+    for (j = 0; j < sim->ssm.nj; ++j) {
+        v[sim->ssm.nu + j] = aef_ssm_joint_constant(&sim->ssm, j, regions[j]);
+    }
+}
+
+/* Redo the step from sim->x by exact segments with located switches;
+ * result in sim->x1 and sim->region. */
+static void slow_step(aef_sim_t *sim, const double *u)
+{
+    const aef_ssm_t *s = &sim->ssm;
+    const aef_model_t *m = s->model;
+    const double h = sim->h;
+    double done = 0.0, v[AEF_MAX_FORCING];
+    unsigned nsw = 0, j;
+    double *xs = sim->x1;
+    memcpy(xs, sim->x, s->nx * sizeof xs[0]);
+    while (h - done > 1e-13 * h) {
+        const unsigned c = aef_ssm_config(s, sim->region);
+        const double rem = h - done;
+        unsigned msub, i;
+        double dt;
+        int switched = 0;
+        forcing(sim, u, sim->region, v);
+        aef_ssm_forcing(s, v, sim->acc);
+        if (nsw >= AEF_MAX_SWITCHES_PER_STEP) {
+            aef_ssm_taylor(s, c, xs, sim->acc, rem,
+                           substeps_for(sim->norm[c], rem), xs, NULL, sim->work);
+            ++sim->switch_overflows; /* regions refreshed from the end state */
+            break;
+        }
+        msub = substeps_for(sim->norm[c], rem);
+        dt = rem / (double)msub;
+        for (i = 0; i < msub && !switched; ++i) {
+            double s_best = 2.0;
+            unsigned j_best = 0;
+            int r_best = 0;
+            aef_ssm_taylor(s, c, xs, sim->acc, dt, 1, sim->seg, sim->coef,
+                           sim->work);
+            for (j = 0; j < s->nj; ++j) {
+                const double *cf = sim->coef + j * TERMS;
+                const int r = sim->region[j];
+                int which;
+                for (which = -1; which <= 1; which += 2) {
+                    double sc;
+                    if (r != 0 && which != -r) {
+                        continue; /* in contact: only the threshold behind */
+                    }
+                    sc = first_crossing(cf, m->joint_offset[j],
+                                        m->joint_delta[j], r, which);
+                    if (sc > 0.0 && sc < s_best) {
+                        s_best = sc;
+                        j_best = j;
+                        /* into contact from the gap; out of contact into the
+                         * gap, or through a zero gap to the other side */
+                        r_best = (r == 0) ? which
+                                 : (m->joint_delta[j] > 0.0) ? 0 : -r;
+                    }
+                }
+            }
+            if (s_best <= 1.0) {
+                aef_ssm_taylor(s, c, xs, sim->acc, s_best * dt, 1, xs, NULL,
+                               sim->work);
+                done += s_best * dt;
+                sim->region[j_best] = r_best;
+                ++nsw;
+                ++sim->switches;
+                switched = 1;
+            } else {
+                memcpy(xs, sim->seg, s->nx * sizeof xs[0]);
+                done += dt;
+            }
+        }
+    }
+}
+
+aef_status_t aef_sim_step(aef_sim_t *sim, const double *u)
+{
+    const aef_ssm_t *s;
+    unsigned nx, nv, row, i, k, j, c;
+    int slow = 0;
+    if (sim == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (!sim->ready) {
+        return AEF_ERR_RANGE;
+    }
+    s = &sim->ssm;
+    nx = s->nx;
+    nv = s->nv;
+    row = nx + nv;
+    if (u != NULL) {
+        for (k = 0; k < s->nu; ++k) {
+            if (!isfinite(u[k])) {
+                return AEF_ERR_NONFINITE;
+            }
+        }
+    }
+    if (sim->ready == 2) {
+        return AEF_DIVERGED;
+    }
+    /* fast path: one product with [Phi | Gamma] of the current configuration */
+    c = aef_ssm_config(s, sim->region);
+    memcpy(sim->xv, sim->x, nx * sizeof sim->xv[0]);
+    forcing(sim, u, sim->region, sim->xv + nx);
+    {
+        const double *pg = sim->pg[c];
+        const double *xv = sim->xv;
+        double *x1 = sim->x1;
+        for (i = 0; i + 1 < nx; i += 2) {
+            const double *r0 = pg + (size_t)i * row, *r1 = r0 + row;
+            double a0 = 0.0, a1 = 0.0;
+            for (k = 0; k < row; ++k) {
+                a0 += r0[k] * xv[k];
+                a1 += r1[k] * xv[k];
+            }
+            x1[i] = a0;
+            x1[i + 1] = a1;
+        }
+        if (i < nx) {
+            const double *r0 = pg + (size_t)i * row;
+            double a0 = 0.0;
+            for (k = 0; k < row; ++k) {
+                a0 += r0[k] * xv[k];
+            }
+            x1[i] = a0;
+        }
+    }
+    for (j = 0; j < s->nj && !slow; ++j) {
+        const double e1 = aef_ssm_joint_eps(s, j, sim->x1);
+        if (aef_ssm_region(s, j, e1) != sim->region[j]) {
+            slow = 1;
+        } else {
+            const double off = s->model->joint_offset[j];
+            slow = grazes(aef_ssm_joint_eps(s, j, sim->x) - off,
+                          aef_ssm_joint_rate(s, j, sim->x), e1 - off,
+                          aef_ssm_joint_rate(s, j, sim->x1), sim->h,
+                          s->model->joint_delta[j], sim->region[j]);
+        }
+    }
+    if (slow) {
+        slow_step(sim, u);
+        ++sim->slow_steps;
+    }
+    memcpy(sim->x, sim->x1, nx * sizeof sim->x[0]);
+    if (slow) {
+        update_regions(sim);
+    }
+    sim->t += sim->h;
+    ++sim->steps;
+    /* divergence guard */
+    for (i = 0; i < nx; ++i) {
+        if (!isfinite(sim->x[i]) ||
+            (sim->bound_state > 0.0 && fabs(sim->x[i]) > sim->bound_state)) {
+            sim->ready = 2;
+            return AEF_DIVERGED;
+        }
+    }
+    if (sim->bound_joint > 0.0) {
+        for (j = 0; j < s->nj; ++j) {
+            if (fabs(aef_ssm_joint_eps(s, j, sim->x)) > sim->bound_joint) {
+                sim->ready = 2;
+                return AEF_DIVERGED;
+            }
+        }
+    }
+    return AEF_OK;
+}
+
+const double *aef_sim_state(const aef_sim_t *sim)
+{
+    return sim != NULL ? sim->x : NULL;
+}
+
+aef_status_t aef_sim_joint(const aef_sim_t *sim, unsigned j, double *eps)
+{
+    if (sim == NULL || eps == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (j >= sim->ssm.nj) {
+        return AEF_ERR_RANGE;
+    }
+    *eps = aef_ssm_joint_eps(&sim->ssm, j, sim->x);
+    return AEF_OK;
+}
+
+aef_status_t aef_sim_root_pitch(const aef_sim_t *sim, double *theta)
+{
+    const double *r;
+    double a = 0.0;
+    unsigned i;
+    if (sim == NULL || theta == NULL) {
+        return AEF_ERR_NULL;
+    }
+    r = sim->ssm.model->root_row;
+    for (i = 0; i < sim->ssm.n; ++i) {
+        a += r[i] * sim->x[i];
+    }
+    *theta = a;
+    return AEF_OK;
+}

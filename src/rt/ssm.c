@@ -1,0 +1,395 @@
+/* aefin runtime: aeroelastic state space at a flight condition (ssm.h). */
+#include "aefin/rt/ssm.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "aefin/rt/eig.h"
+
+/* LU with partial pivoting of the n x n row-major a, in place. */
+static aef_status_t lu_factor(double *a, unsigned n, unsigned *piv)
+{
+    double pmax = 0.0, pmin = HUGE_VAL;
+    unsigned i, j, k;
+    for (k = 0; k < n; ++k) {
+        unsigned p = k;
+        double best = fabs(a[k * n + k]);
+        for (i = k + 1; i < n; ++i) {
+            if (fabs(a[i * n + k]) > best) {
+                best = fabs(a[i * n + k]);
+                p = i;
+            }
+        }
+        piv[k] = p;
+        if (!(best > 0.0)) {
+            return AEF_ERR_SINGULAR;
+        }
+        if (p != k) {
+            for (j = 0; j < n; ++j) {
+                double t = a[k * n + j];
+                a[k * n + j] = a[p * n + j];
+                a[p * n + j] = t;
+            }
+        }
+        pmax = best > pmax ? best : pmax;
+        pmin = best < pmin ? best : pmin;
+        for (i = k + 1; i < n; ++i) {
+            double f = a[i * n + k] / a[k * n + k];
+            a[i * n + k] = f;
+            for (j = k + 1; j < n; ++j) {
+                a[i * n + j] -= f * a[k * n + j];
+            }
+        }
+    }
+    return (pmin < AEF_SSM_PIVOT_RTOL * pmax) ? AEF_ERR_SINGULAR : AEF_OK;
+}
+
+/* Solve (LU) X = B in place for ncols columns of b (row stride `stride`). */
+static void lu_solve(const double *lu, const unsigned *piv, unsigned n,
+                     double *b, unsigned stride, unsigned ncols)
+{
+    unsigned c, i, k;
+    for (c = 0; c < ncols; ++c) {
+        for (k = 0; k < n; ++k) {
+            if (piv[k] != k) {
+                double t = b[k * stride + c];
+                b[k * stride + c] = b[piv[k] * stride + c];
+                b[piv[k] * stride + c] = t;
+            }
+        }
+        for (i = 1; i < n; ++i) {
+            double s = b[i * stride + c];
+            for (k = 0; k < i; ++k) {
+                s -= lu[i * n + k] * b[k * stride + c];
+            }
+            b[i * stride + c] = s;
+        }
+        for (i = n; i-- > 0;) {
+            double s = b[i * stride + c];
+            for (k = i + 1; k < n; ++k) {
+                s -= lu[i * n + k] * b[k * stride + c];
+            }
+            b[i * stride + c] = s / lu[i * n + i];
+        }
+    }
+}
+
+aef_status_t aef_ssm_build(aef_ssm_t *s, const aef_model_t *m, double U,
+                           double rho)
+{
+    aef_status_t st;
+    unsigned n, nm, nx, nv, i, k, j;
+    double half_rho_b2, half_rho_ub, qdyn;
+    if (s == NULL || m == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (!isfinite(U) || !isfinite(rho)) {
+        return AEF_ERR_NONFINITE;
+    }
+    if (!(U > 0.0) || rho < 0.0) {
+        return AEF_ERR_RANGE;
+    }
+    st = aef_model_check(m);
+    if (st != AEF_OK) {
+        return st;
+    }
+    nm = m->nm;
+    n = m->nm + m->na;
+    nx = 2 * n + m->nl;
+    nv = m->nu + m->nj;
+    qdyn = 0.5 * rho * U * U;
+    half_rho_b2 = 0.5 * rho * m->b_ref * m->b_ref; /* q_dyn (b/U)^2 */
+    half_rho_ub = 0.5 * rho * U * m->b_ref;        /* q_dyn (b/U) */
+    if (!isfinite(qdyn)) {
+        return AEF_ERR_RANGE;
+    }
+    s->model = m;
+    s->n = n;
+    s->nm = nm;
+    s->nl = m->nl;
+    s->nj = m->nj;
+    s->nu = m->nu;
+    s->nx = nx;
+    s->nv = nv;
+    s->U = U;
+    s->rho = rho;
+    s->qdyn = qdyn;
+    s->u_over_b = U / m->b_ref;
+
+    /* Mbar, and the right-hand sides [-Kbar, -Cbar, q_dyn D] -> Z and
+     * [B, -c_j^T] -> Bv, solved in place. */
+    for (i = 0; i < n; ++i) {
+        for (k = 0; k < n; ++k) {
+            double mb = m->M[i * n + k], cb = m->C[i * n + k];
+            double kb = m->K[i * n + k];
+            if (i < nm && k < nm) {
+                mb -= half_rho_b2 * m->A2[i * nm + k];
+                cb -= half_rho_ub * m->A1[i * nm + k];
+                kb -= qdyn * m->A0[i * nm + k];
+            }
+            for (j = 0; j < m->nj; ++j) {
+                kb += m->joint_k_gap[j] * m->joint_c[j * n + i] *
+                      m->joint_c[j * n + k];
+            }
+            s->lu[i * n + k] = mb;
+            s->Z[i * nx + k] = -kb;
+            s->Z[i * nx + n + k] = -cb;
+        }
+        for (k = 0; k < m->nl; ++k) {
+            s->Z[i * nx + 2 * n + k] = (i < nm) ? qdyn * m->D[i * m->nl + k] : 0.0;
+        }
+        for (k = 0; k < m->nu; ++k) {
+            s->Bv[i * nv + k] = m->B[i * m->nu + k];
+        }
+        for (j = 0; j < m->nj; ++j) {
+            s->Bv[i * nv + m->nu + j] = -m->joint_c[j * n + i];
+        }
+    }
+    for (j = 0; j < m->nj; ++j) {
+        s->dk[j] = m->joint_k[j] - m->joint_k_gap[j];
+    }
+    st = lu_factor(s->lu, n, s->piv);
+    if (st != AEF_OK) {
+        return st;
+    }
+    lu_solve(s->lu, s->piv, n, s->Z, nx, nx);
+    lu_solve(s->lu, s->piv, n, s->Bv, nv, nv);
+    for (i = 0; i < n * nx; ++i) {
+        if (!isfinite(s->Z[i])) {
+            return AEF_ERR_SINGULAR;
+        }
+    }
+    return AEF_OK;
+}
+
+double aef_ssm_joint_eps(const aef_ssm_t *s, unsigned j, const double *x)
+{
+    const double *c = s->model->joint_c + (size_t)j * s->n;
+    double e = 0.0;
+    unsigned i;
+    for (i = 0; i < s->n; ++i) {
+        e += c[i] * x[i];
+    }
+    return e;
+}
+
+double aef_ssm_joint_rate(const aef_ssm_t *s, unsigned j, const double *x)
+{
+    return aef_ssm_joint_eps(s, j, x + s->n);
+}
+
+int aef_ssm_region(const aef_ssm_t *s, unsigned j, double eps)
+{
+    double y = eps - s->model->joint_offset[j];
+    double d = s->model->joint_delta[j];
+    return (y > d) ? 1 : (y < -d) ? -1 : 0;
+}
+
+double aef_ssm_joint_constant(const aef_ssm_t *s, unsigned j, int region)
+{
+    const aef_model_t *m = s->model;
+    double e = m->joint_offset[j];
+    if (region == 0) {
+        return -m->joint_k_gap[j] * e;
+    }
+    return -m->joint_k[j] * e +
+           (double)region * (m->joint_preload[j] - s->dk[j] * m->joint_delta[j]);
+}
+
+unsigned aef_ssm_config(const aef_ssm_t *s, const int *regions)
+{
+    unsigned j, c = 0;
+    for (j = 0; j < s->nj; ++j) {
+        if (regions[j] != 0) {
+            c |= 1u << j;
+        }
+    }
+    return c;
+}
+
+void aef_ssm_apply(const aef_ssm_t *s, unsigned config, const double *x,
+                   const double *acc, double *dx)
+{
+    const unsigned n = s->n, nx = s->nx, nm = s->nm;
+    const double *xa = x + 2 * n;
+    unsigned i, k, j;
+    for (i = 0; i < n; ++i) {
+        dx[i] = x[n + i];
+    }
+    for (i = 0; i < n; ++i) {
+        const double *z = s->Z + (size_t)i * nx;
+        double a = acc != NULL ? acc[i] : 0.0;
+        for (k = 0; k < nx; ++k) {
+            a += z[k] * x[k];
+        }
+        dx[n + i] = a;
+    }
+    for (j = 0; j < s->nj; ++j) {
+        if (config & (1u << j)) {
+            double f = s->dk[j] * aef_ssm_joint_eps(s, j, x);
+            const double *col = s->Bv + s->nu + j;
+            for (i = 0; i < n; ++i) {
+                dx[n + i] += f * col[(size_t)i * s->nv];
+            }
+        }
+    }
+    for (k = 0; k < s->nl; ++k) {
+        const double *e = s->model->E + (size_t)k * nm;
+        double a = s->u_over_b * s->model->R[k] * xa[k];
+        for (i = 0; i < nm; ++i) {
+            a += e[i] * x[n + i];
+        }
+        dx[2 * n + k] = a;
+    }
+}
+
+void aef_ssm_forcing(const aef_ssm_t *s, const double *v, double *acc)
+{
+    unsigned i, k;
+    for (i = 0; i < s->n; ++i) {
+        double a = 0.0;
+        for (k = 0; k < s->nv; ++k) {
+            a += s->Bv[i * s->nv + k] * v[k];
+        }
+        acc[i] = a;
+    }
+}
+
+void aef_ssm_rhs(const aef_ssm_t *s, const double *x, const double *u,
+                 double *dx, int *regions_out)
+{
+    double v[AEF_MAX_FORCING], acc[AEF_MAX_DOFS];
+    unsigned j, k, config = 0;
+    for (k = 0; k < s->nu; ++k) {
+        v[k] = u != NULL ? u[k] : 0.0;
+    }
+    for (j = 0; j < s->nj; ++j) {
+        int r = aef_ssm_region(s, j, aef_ssm_joint_eps(s, j, x));
+        v[s->nu + j] = aef_ssm_joint_constant(s, j, r);
+        config |= (r != 0) ? (1u << j) : 0u;
+        if (regions_out != NULL) {
+            regions_out[j] = r;
+        }
+    }
+    aef_ssm_forcing(s, v, acc);
+    aef_ssm_apply(s, config, x, acc, dx);
+}
+
+double aef_ssm_norm_inf(const aef_ssm_t *s, unsigned config)
+{
+    const unsigned n = s->n, nx = s->nx;
+    double norm = 1.0; /* q rows: q' = q' */
+    unsigned i, k, j;
+    for (i = 0; i < n; ++i) {
+        double r = 0.0;
+        for (k = 0; k < nx; ++k) {
+            r += fabs(s->Z[i * nx + k]);
+        }
+        for (j = 0; j < s->nj; ++j) {
+            if (config & (1u << j)) {
+                double c1 = 0.0;
+                for (k = 0; k < n; ++k) {
+                    c1 += fabs(s->model->joint_c[j * n + k]);
+                }
+                r += fabs(s->dk[j] * s->Bv[i * s->nv + s->nu + j]) * c1;
+            }
+        }
+        norm = r > norm ? r : norm;
+    }
+    for (k = 0; k < s->nl; ++k) {
+        double r = fabs(s->u_over_b * s->model->R[k]);
+        for (i = 0; i < s->nm; ++i) {
+            r += fabs(s->model->E[k * s->nm + i]);
+        }
+        norm = r > norm ? r : norm;
+    }
+    return norm;
+}
+
+void aef_ssm_taylor(const aef_ssm_t *s, unsigned config, const double *x0,
+                    const double *acc, double tau, unsigned substeps,
+                    double *x_end, double *coef, double *work)
+{
+    const unsigned nx = s->nx, stride = AEF_TAYLOR_TERMS + 1;
+    double *v = work, *w = work + nx, dt;
+    unsigned step, k, i, j;
+    if (substeps < 1) {
+        substeps = 1;
+    }
+    dt = tau / (double)substeps;
+    if (x_end != x0) {
+        memcpy(x_end, x0, nx * sizeof *x_end);
+    }
+    for (step = 0; step < substeps; ++step) {
+        /* v_1 = dt (A x + g); v_{k+1} = dt/(k+1) A v_k; x(dt) = x + sum v_k */
+        aef_ssm_apply(s, config, x_end, acc, v);
+        if (coef != NULL) {
+            for (j = 0; j < s->nj; ++j) {
+                coef[j * stride] = aef_ssm_joint_eps(s, j, x_end);
+            }
+        }
+        for (k = 1; k <= AEF_TAYLOR_TERMS; ++k) {
+            double *t;
+            if (k > 1) {
+                aef_ssm_apply(s, config, v, NULL, w);
+                t = v;
+                v = w;
+                w = t;
+            }
+            {
+                const double f = dt / (double)k;
+                for (i = 0; i < nx; ++i) {
+                    v[i] *= f;
+                }
+            }
+            for (i = 0; i < nx; ++i) {
+                x_end[i] += v[i];
+            }
+            if (coef != NULL) {
+                for (j = 0; j < s->nj; ++j) {
+                    coef[j * stride + k] = aef_ssm_joint_eps(s, j, v);
+                }
+            }
+        }
+    }
+}
+
+void aef_ssm_dense(const aef_ssm_t *s, unsigned config, double *a)
+{
+    const unsigned n = s->n, nx = s->nx, nm = s->nm;
+    unsigned i, k, j;
+    memset(a, 0, (size_t)nx * nx * sizeof *a);
+    for (i = 0; i < n; ++i) {
+        a[i * nx + n + i] = 1.0;
+        for (k = 0; k < nx; ++k) {
+            a[(n + i) * nx + k] = s->Z[i * nx + k];
+        }
+        for (j = 0; j < s->nj; ++j) {
+            if (config & (1u << j)) {
+                double f = s->dk[j] * s->Bv[i * s->nv + s->nu + j];
+                for (k = 0; k < n; ++k) {
+                    a[(n + i) * nx + k] += f * s->model->joint_c[j * n + k];
+                }
+            }
+        }
+    }
+    for (k = 0; k < s->nl; ++k) {
+        a[(2 * n + k) * nx + 2 * n + k] = s->u_over_b * s->model->R[k];
+        for (i = 0; i < nm; ++i) {
+            a[(2 * n + k) * nx + n + i] = s->model->E[k * nm + i];
+        }
+    }
+}
+
+aef_status_t aef_ssm_eigenvalues(const aef_ssm_t *s, unsigned config,
+                                 double *wr, double *wi, double *work)
+{
+    if (s == NULL || wr == NULL || wi == NULL || work == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (config >= (1u << s->nj)) {
+        return AEF_ERR_RANGE;
+    }
+    aef_ssm_dense(s, config, work);
+    return aef_eig_real(work, s->nx, wr, wi);
+}
