@@ -68,7 +68,7 @@ TESTS   := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 BENCHES := $(patsubst tests/bench/%.c,$(BUILD)/bench/%,$(BENCH_SRC))
 
 LIB_LIBS  := -lm
-TEST_LIBS := -lcmocka -lm
+TEST_LIBS := -lcmocka -llapacke -lm
 
 .PHONY: all test check demo bench sanitize embedded install uninstall clean \
         deps-check test-install
@@ -92,7 +92,7 @@ $(BUILD)/obj/tools/%.o: tools/%.c
 
 $(BUILD)/obj/tests/%.o: tests/%.c
 	@mkdir -p $(@D)
-	$(CC) $(TEST_WARN) $(POSIX) $(ALL_CPPFLAGS) -Itests/support $(CFLAGS) $(SAN_FLAGS) $(DEPFLAGS) -c $< -o $@
+	$(CC) $(TEST_WARN) $(POSIX) $(ALL_CPPFLAGS) -Itests/support -I$(BUILD)/gen $(CFLAGS) $(SAN_FLAGS) $(DEPFLAGS) -c $< -o $@
 
 $(RT_LIB): $(RT_OBJ)
 	@mkdir -p $(@D)
@@ -110,7 +110,28 @@ $(AEFIN): $(TOOL_OBJ) $(LIB) $(RT_LIB)
 
 $(BUILD)/tests/%: $(BUILD)/obj/tests/unit/%.o $(SUPP_OBJ) $(LIB) $(RT_LIB)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(SAN_FLAGS) $(LDFLAGS) $< $(SUPP_OBJ) $(LIB) $(RT_LIB) $(TEST_LIBS) $(LDLIBS) -o $@
+	$(CC) $(CFLAGS) $(SAN_FLAGS) $(LDFLAGS) $(filter %.o,$^) $(LIB) $(RT_LIB) $(TEST_LIBS) $(LDLIBS) -o $@
+
+# Generated test tables: the typical section with pitch freeplay, written
+# by the offline writers as C source and blob. The C source is compiled
+# with the runtime's flags, as firmware would.
+GEN_DIR := $(BUILD)/gen
+GEN_TOOL := $(BUILD)/bin/gen_tables
+$(GEN_TOOL): $(BUILD)/obj/tests/gen/gen_tables.o $(LIB) $(RT_LIB)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(SAN_FLAGS) $(LDFLAGS) $< $(LIB) $(RT_LIB) $(LIB_LIBS) $(LDLIBS) -o $@
+$(GEN_DIR)/.stamp: $(GEN_TOOL)
+	@mkdir -p $(@D)
+	$(GEN_TOOL) $(GEN_DIR)
+	@touch $@
+$(GEN_DIR)/section_fp.c $(GEN_DIR)/section_fp.h $(GEN_DIR)/section_fp.blob: $(GEN_DIR)/.stamp
+$(BUILD)/obj/gen/section_fp.o: $(GEN_DIR)/section_fp.c
+	@mkdir -p $(@D)
+	$(CC) $(RT_WARN) $(ALL_CPPFLAGS) $(CFLAGS) $(SAN_FLAGS) -c $< -o $@
+$(BUILD)/obj/tests/unit/test_model.o: $(GEN_DIR)/.stamp
+$(BUILD)/tests/test_model: $(BUILD)/obj/gen/section_fp.o
+$(BUILD)/tests/test_model.args: $(GEN_DIR)/.stamp
+	@echo "$(GEN_DIR)/section_fp.blob" > $@
 
 $(BUILD)/bench/%: $(BUILD)/obj/tests/bench/%.o $(SUPP_OBJ) $(LIB) $(RT_LIB)
 	@mkdir -p $(@D)
@@ -159,7 +180,8 @@ deps-check:
 	  tools/install-deps.sh --check; \
 	  echo "make: run tools/install-deps.sh (as root) to install them" >&2; exit 1; }
 
-test: deps-check all $(TESTS) $(BUILD)/tests/test_rt_symbols.args $(BUILD)/tests/test_cmd_df.args
+TEST_ARGS = $(BUILD)/tests/test_cmd_df.args $(BUILD)/tests/test_model.args
+test: deps-check all $(TESTS) $(BUILD)/tests/test_rt_symbols.args $(TEST_ARGS)
 	@MAKE="$(MAKE)" tests/run-tests.sh $(TESTS) tests/install/run.sh
 
 check: test
@@ -175,7 +197,7 @@ sanitize:
 .PHONY: sanitize-run
 # (the symbol test inspects objects, it runs no runtime code: not repeated)
 SAN_TESTS := $(filter-out %/test_rt_symbols,$(TESTS))
-sanitize-run: deps-check $(SAN_TESTS) $(BUILD)/tests/test_cmd_df.args
+sanitize-run: deps-check $(SAN_TESTS) $(TEST_ARGS)
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	 tests/run-tests.sh $(SAN_TESTS)

@@ -1,0 +1,361 @@
+/*
+ * Tests of the model tables (src/rt/model.c, src/rt/crc32.c) and their
+ * writers (src/io/table_write.c): exact round trips C source <-> blob <->
+ * model, and rejection of every corruption with its own status.
+ *
+ * Argument (from test_model.args): the blob written at build time next to
+ * the C source compiled into this program (tests/gen/gen_tables.c).
+ */
+#include "aef_test.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "aefin/rt/model.h"
+#include "aefin/table.h"
+#include "aefin/typical_section.h"
+#include "section_fp.h"
+
+static const char *blob_path;
+
+static aef_section_t sec;
+
+static void build_section(double freeplay)
+{
+    aef_section_params_t p;
+    aef_section_params_default(&p);
+    p.freeplay = freeplay;
+    assert_int_equal(aef_section_build(&p, &sec), AEF_OK);
+}
+
+static void refresh_crc(unsigned char *b, size_t len)
+{
+    uint32_t crc = aef_crc32(0, b, 24);
+    crc = aef_crc32(crc, b + 28, len - 28);
+    memcpy(b + 24, &crc, 4);
+}
+
+static void put_u32(unsigned char *b, size_t off, uint32_t v)
+{
+    memcpy(b + off, &v, 4);
+}
+
+static void put_f64(unsigned char *b, size_t off, double v)
+{
+    memcpy(b + off, &v, 8);
+}
+
+static uint32_t section_offset(const unsigned char *b, unsigned s)
+{
+    uint32_t v;
+    memcpy(&v, b + 136 + 8 * s, 4);
+    return v;
+}
+
+/* Two models hold the same numbers, bit for bit. */
+static void assert_same_model(const aef_model_t *a, const aef_model_t *b)
+{
+    unsigned s;
+    assert_int_equal(a->nm, b->nm);
+    assert_int_equal(a->na, b->na);
+    assert_int_equal(a->nl, b->nl);
+    assert_int_equal(a->nj, b->nj);
+    assert_int_equal(a->nu, b->nu);
+    assert_int_equal(a->n_lco, b->n_lco);
+    assert_memory_equal(&a->b_ref, &b->b_ref, sizeof(double));
+    assert_memory_equal(&a->mach, &b->mach, sizeof(double));
+    assert_memory_equal(&a->k_min, &b->k_min, sizeof(double));
+    assert_memory_equal(&a->k_max, &b->k_max, sizeof(double));
+    assert_memory_equal(a->tool_version, b->tool_version, AEF_TOOL_VERSION_LEN);
+    assert_memory_equal(a->input_hash, b->input_hash, AEF_INPUT_HASH_LEN);
+    for (s = 0; s < AEF_BLOB_NSECTIONS; ++s) {
+        size_t n = aef_model_section_count(a, (aef_blob_section_t)s);
+        assert_int_equal(n, aef_model_section_count(b, (aef_blob_section_t)s));
+        if (n > 0) {
+            assert_memory_equal(aef_model_section(a, (aef_blob_section_t)s),
+                                aef_model_section(b, (aef_blob_section_t)s),
+                                n * sizeof(double));
+        }
+    }
+}
+
+static void test_crc32_vectors(void **state)
+{
+    (void)state;
+    /* the standard check value of CRC-32/ISO-HDLC */
+    assert_int_equal(aef_crc32(0, "123456789", 9), 0xCBF43926u);
+    assert_int_equal(aef_crc32(0, "", 0), 0u);
+    /* chaining equals one pass */
+    assert_int_equal(aef_crc32(aef_crc32(0, "1234", 4), "56789", 5),
+                     0xCBF43926u);
+}
+
+static void test_blob_round_trip(void **state)
+{
+    void *blob, *again;
+    size_t len, len2;
+    aef_model_t view;
+    (void)state;
+    build_section(0.01);
+    assert_int_equal(aef_table_blob(&sec.model, &blob, &len), AEF_OK);
+    assert_int_equal(aef_model_from_blob(blob, len, &view), AEF_OK);
+    assert_same_model(&view, &sec.model);
+    /* the view points into the blob: no copy */
+    assert_true((const unsigned char *)view.M >= (const unsigned char *)blob);
+    assert_true((const unsigned char *)view.M < (const unsigned char *)blob + len);
+    assert_int_equal(aef_table_blob(&view, &again, &len2), AEF_OK);
+    assert_int_equal(len, len2);
+    assert_memory_equal(blob, again, len);
+    free(blob);
+    free(again);
+}
+
+static void test_c_source_round_trip(void **state)
+{
+    FILE *fp;
+    unsigned char *file;
+    void *blob;
+    size_t len, flen;
+    aef_model_t view;
+    (void)state;
+    /* the compiled C table is valid and equals the blob written with it */
+    assert_int_equal(aef_model_check(&aef_table_section_fp), AEF_OK);
+    fp = fopen(blob_path, "rb");
+    assert_non_null(fp);
+    fseek(fp, 0, SEEK_END);
+    flen = (size_t)ftell(fp);
+    fseek(fp, 0, SEEK_SET);
+    file = malloc(flen);
+    assert_non_null(file);
+    assert_int_equal(fread(file, 1, flen, fp), flen);
+    fclose(fp);
+    assert_int_equal(aef_model_from_blob(file, flen, &view), AEF_OK);
+    assert_same_model(&view, &aef_table_section_fp);
+    /* and serializing the C table gives the file's bytes */
+    assert_int_equal(aef_table_blob(&aef_table_section_fp, &blob, &len), AEF_OK);
+    assert_int_equal(len, flen);
+    assert_memory_equal(blob, file, len);
+    /* and it is the section the builder makes */
+    build_section(0.01);
+    memcpy(sec.model.input_hash, view.input_hash, AEF_INPUT_HASH_LEN);
+    assert_same_model(&view, &sec.model);
+    free(blob);
+    free(file);
+}
+
+/* The status a blob with bit `bit` flipped must give. */
+static aef_status_t expected_for_flip(size_t bit)
+{
+    size_t byte = bit / 8;
+    if (byte < 8) return AEF_ERR_MAGIC;
+    if (byte < 12) return AEF_ERR_VERSION;
+    if (byte < 16) return AEF_ERR_BYTEORDER;
+    if (byte < 20) return AEF_ERR_LAYOUT;    /* header size */
+    if (byte < 24) return AEF_ERR_TRUNCATED; /* total size != length */
+    return AEF_ERR_CRC;                      /* everything else, CRC too */
+}
+
+static void test_every_bit_flip(void **state)
+{
+    unsigned char *blob;
+    size_t len, bit;
+    aef_model_t view, untouched;
+    (void)state;
+    build_section(0.01);
+    assert_int_equal(aef_table_blob(&sec.model, (void **)&blob, &len), AEF_OK);
+    memset(&untouched, 0x5A, sizeof untouched);
+    for (bit = 0; bit < 8 * len; ++bit) {
+        aef_status_t st;
+        view = untouched;
+        blob[bit / 8] ^= (unsigned char)(1u << (bit % 8));
+        st = aef_model_from_blob(blob, len, &view);
+        blob[bit / 8] ^= (unsigned char)(1u << (bit % 8));
+        if (st != expected_for_flip(bit)) {
+            print_error("bit %lu (byte %lu): %s, expected %s\n",
+                        (unsigned long)bit, (unsigned long)(bit / 8),
+                        aef_status_str(st),
+                        aef_status_str(expected_for_flip(bit)));
+            fail();
+        }
+        assert_memory_equal(&view, &untouched, sizeof view);
+    }
+    assert_int_equal(aef_model_from_blob(blob, len, &view), AEF_OK);
+    free(blob);
+}
+
+static void test_every_truncation(void **state)
+{
+    unsigned char *blob, *longer;
+    size_t len, n;
+    aef_model_t view;
+    (void)state;
+    build_section(0.01);
+    assert_int_equal(aef_table_blob(&sec.model, (void **)&blob, &len), AEF_OK);
+    for (n = 0; n < len; ++n) {
+        assert_int_equal(aef_model_from_blob(blob, n, &view), AEF_ERR_TRUNCATED);
+    }
+    /* trailing bytes are not silently accepted either */
+    longer = calloc(1, len + 8);
+    assert_non_null(longer);
+    memcpy(longer, blob, len);
+    assert_int_equal(aef_model_from_blob(longer, len + 8, &view),
+                     AEF_ERR_TRUNCATED);
+    free(longer);
+    free(blob);
+}
+
+/* Apply a patch (then fix the CRC) and expect a status. */
+typedef void (*patch_fn)(unsigned char *b, size_t len);
+
+static void expect_patched(patch_fn patch, aef_status_t want)
+{
+    unsigned char *blob;
+    size_t len;
+    aef_model_t view;
+    assert_int_equal(aef_table_blob(&sec.model, (void **)&blob, &len), AEF_OK);
+    patch(blob, len);
+    refresh_crc(blob, len);
+    assert_int_equal(aef_model_from_blob(blob, len, &view), want);
+    free(blob);
+}
+
+static void p_nm_big(unsigned char *b, size_t len) { (void)len; put_u32(b, 32, AEF_MAX_MODES + 1); }
+static void p_nj_big(unsigned char *b, size_t len) { (void)len; put_u32(b, 44, AEF_MAX_JOINTS + 1); }
+static void p_nl_big(unsigned char *b, size_t len) { (void)len; put_u32(b, 40, AEF_MAX_LAGS + 1); }
+static void p_lco_one(unsigned char *b, size_t len) { (void)len; put_u32(b, 52, 1); }
+static void p_nm_huge(unsigned char *b, size_t len) { (void)len; put_u32(b, 32, 0xFFFFFFFFu); }
+static void p_flags(unsigned char *b, size_t len) { (void)len; put_u32(b, 28, 1); }
+static void p_misalign(unsigned char *b, size_t len)
+{
+    (void)len;
+    put_u32(b, 136 + 8 * AEF_SEC_K, section_offset(b, AEF_SEC_K) + 4);
+}
+static void p_overlap(unsigned char *b, size_t len)
+{
+    (void)len;
+    put_u32(b, 136 + 8 * AEF_SEC_K, section_offset(b, AEF_SEC_C));
+}
+static void p_past_end(unsigned char *b, size_t len)
+{
+    put_u32(b, 136 + 8 * AEF_SEC_R, (uint32_t)len);
+}
+static void p_count(unsigned char *b, size_t len)
+{
+    (void)len;
+    put_u32(b, 136 + 8 * AEF_SEC_M + 4, 3);
+}
+static void p_nan(unsigned char *b, size_t len)
+{
+    (void)len;
+    put_f64(b, section_offset(b, AEF_SEC_K), (double)NAN);
+}
+static void p_asym(unsigned char *b, size_t len)
+{
+    (void)len;
+    put_f64(b, section_offset(b, AEF_SEC_M) + 8, 1.5); /* M[0][1] only */
+}
+static void p_not_pd(unsigned char *b, size_t len)
+{
+    (void)len;
+    put_f64(b, section_offset(b, AEF_SEC_M), -1.0);
+}
+static void p_pos_root(unsigned char *b, size_t len)
+{
+    (void)len;
+    put_f64(b, section_offset(b, AEF_SEC_R), 0.1);
+}
+static void p_zero_k(unsigned char *b, size_t len)
+{
+    (void)len;
+    put_f64(b, section_offset(b, AEF_SEC_JOINT_K), 0.0);
+}
+static void p_bref(unsigned char *b, size_t len) { (void)len; put_f64(b, 104, 0.0); }
+static void p_mach(unsigned char *b, size_t len) { (void)len; put_f64(b, 112, 1.0); }
+static void p_tool(unsigned char *b, size_t len) { (void)len; memset(b + 56, 'x', 16); }
+
+static void test_patched_blobs(void **state)
+{
+    (void)state;
+    build_section(0.01);
+    expect_patched(p_nm_big, AEF_ERR_DIM);
+    expect_patched(p_nj_big, AEF_ERR_DIM);
+    expect_patched(p_nl_big, AEF_ERR_DIM);
+    expect_patched(p_lco_one, AEF_ERR_DIM);
+    expect_patched(p_nm_huge, AEF_ERR_DIM);
+    expect_patched(p_flags, AEF_ERR_LAYOUT);
+    expect_patched(p_misalign, AEF_ERR_LAYOUT);
+    expect_patched(p_overlap, AEF_ERR_LAYOUT);
+    expect_patched(p_past_end, AEF_ERR_LAYOUT);
+    expect_patched(p_count, AEF_ERR_LAYOUT);
+    expect_patched(p_nan, AEF_ERR_NONFINITE);
+    expect_patched(p_asym, AEF_ERR_ASYMMETRIC);
+    expect_patched(p_not_pd, AEF_ERR_NOT_PD);
+    expect_patched(p_pos_root, AEF_ERR_RANGE);
+    expect_patched(p_zero_k, AEF_ERR_RANGE);
+    expect_patched(p_bref, AEF_ERR_RANGE);
+    expect_patched(p_mach, AEF_ERR_RANGE);
+    expect_patched(p_tool, AEF_ERR_RANGE);
+}
+
+static void test_alignment_and_args(void **state)
+{
+    unsigned char *blob, *shifted;
+    size_t len;
+    aef_model_t view;
+    (void)state;
+    build_section(-1.0);
+    assert_int_equal(aef_table_blob(&sec.model, (void **)&blob, &len), AEF_OK);
+    shifted = malloc(len + 8);
+    assert_non_null(shifted);
+    memcpy(shifted + 4, blob, len);
+    assert_int_equal(aef_model_from_blob(shifted + 4, len, &view), AEF_ERR_ALIGN);
+    memcpy(shifted + 8, blob, len);
+    assert_int_equal(aef_model_from_blob(shifted + 8, len, &view), AEF_OK);
+    assert_int_equal(view.nj, 0);
+    assert_null(view.joint_c); /* empty sections are NULL */
+    assert_int_equal(aef_model_from_blob(NULL, len, &view), AEF_ERR_NULL);
+    assert_int_equal(aef_model_from_blob(blob, len, NULL), AEF_ERR_NULL);
+    assert_int_equal(aef_model_check(NULL), AEF_ERR_NULL);
+    free(shifted);
+    free(blob);
+}
+
+static void test_writers_validate(void **state)
+{
+    void *blob = NULL;
+    size_t len = 0;
+    (void)state;
+    build_section(0.01);
+    sec.K[1] = 7.0; /* asymmetric */
+    assert_int_equal(aef_table_blob(&sec.model, &blob, &len), AEF_ERR_ASYMMETRIC);
+    assert_null(blob);
+    assert_int_equal(aef_table_write_c(&sec.model, "ok_name", "/tmp/aef_never.c",
+                                       "/tmp/aef_never.h"),
+                     AEF_ERR_ASYMMETRIC);
+    sec.K[1] = 0.0;
+    assert_int_equal(aef_table_write_c(&sec.model, "1bad", "/tmp/aef_never.c",
+                                       "/tmp/aef_never.h"),
+                     AEF_ERR_RANGE);
+}
+
+int main(int argc, char **argv)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_crc32_vectors),
+        cmocka_unit_test(test_blob_round_trip),
+        cmocka_unit_test(test_c_source_round_trip),
+        cmocka_unit_test(test_every_bit_flip),
+        cmocka_unit_test(test_every_truncation),
+        cmocka_unit_test(test_patched_blobs),
+        cmocka_unit_test(test_alignment_and_args),
+        cmocka_unit_test(test_writers_validate),
+    };
+    if (argc != 2) {
+        fprintf(stderr, "usage: %s SECTION_FP.blob\n", argv[0]);
+        return 2;
+    }
+    blob_path = argv[1];
+    return cmocka_run_group_tests_name("model", tests, NULL, NULL);
+}
