@@ -15,7 +15,7 @@ static double sign_of(double mag, double s)
 }
 
 /* Scale rows and columns by powers of 2 so that their norms are close. */
-static void balance(double *a, unsigned n)
+void aef_eig_balance(double *a, unsigned n)
 {
     const double radix = 2.0, sqrdx = 4.0;
     int done = 0;
@@ -269,7 +269,7 @@ aef_status_t aef_eig_real(double *a, unsigned n, double *wr, double *wi)
             return AEF_ERR_NONFINITE;
         }
     }
-    balance(a, n);
+    aef_eig_balance(a, n);
     hessenberg(a, n);
     return hqr(a, n, wr, wi);
 }

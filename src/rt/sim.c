@@ -72,7 +72,8 @@ aef_status_t aef_sim_set_condition(aef_sim_t *sim, double U, double rho,
     sim->h = h;
     sim->nconf = 1u << sim->ssm.nj;
     for (c = 0; c < sim->nconf; ++c) {
-        sim->norm[c] = aef_ssm_norm_inf(&sim->ssm, c);
+        /* the configuration's own [Phi | Gamma] storage is the scratch */
+        sim->norm[c] = aef_ssm_norm(&sim->ssm, c, sim->pg[c]);
         if (!(sim->norm[c] * h / AEF_TAYLOR_THETA < MAX_SUBSTEPS)) {
             return AEF_ERR_RANGE;
         }

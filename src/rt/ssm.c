@@ -275,31 +275,17 @@ void aef_ssm_rhs(const aef_ssm_t *s, const double *x, const double *u,
     aef_ssm_apply(s, config, x, acc, dx);
 }
 
-double aef_ssm_norm_inf(const aef_ssm_t *s, unsigned config)
+double aef_ssm_norm(const aef_ssm_t *s, unsigned config, double *work)
 {
-    const unsigned n = s->n, nx = s->nx;
-    double norm = 1.0; /* q rows: q' = q' */
-    unsigned i, k, j;
-    for (i = 0; i < n; ++i) {
+    const unsigned nx = s->nx;
+    double norm = 0.0;
+    unsigned i, k;
+    aef_ssm_dense(s, config, work);
+    aef_eig_balance(work, nx);
+    for (i = 0; i < nx; ++i) {
         double r = 0.0;
         for (k = 0; k < nx; ++k) {
-            r += fabs(s->Z[i * nx + k]);
-        }
-        for (j = 0; j < s->nj; ++j) {
-            if (config & (1u << j)) {
-                double c1 = 0.0;
-                for (k = 0; k < n; ++k) {
-                    c1 += fabs(s->model->joint_c[j * n + k]);
-                }
-                r += fabs(s->dk[j] * s->Bv[i * s->nv + s->nu + j]) * c1;
-            }
-        }
-        norm = r > norm ? r : norm;
-    }
-    for (k = 0; k < s->nl; ++k) {
-        double r = fabs(s->u_over_b * s->model->R[k]);
-        for (i = 0; i < s->nm; ++i) {
-            r += fabs(s->model->E[k * s->nm + i]);
+            r += fabs(work[i * nx + k]);
         }
         norm = r > norm ? r : norm;
     }

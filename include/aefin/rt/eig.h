@@ -23,6 +23,14 @@ extern "C" {
  */
 aef_status_t aef_eig_real(double *a, unsigned n, double *wr, double *wi);
 
+/*
+ * aef_eig_balance: replace the n x n row-major a by D^-1 a D with D a
+ * diagonal of powers of 2 (exact) that makes row and column norms close;
+ * the eigenvalues are unchanged and the norm usually drops to near the
+ * spectral radius (e.g. [0 1; -w^2 0] -> [0 w; -w 0]).
+ */
+void aef_eig_balance(double *a, unsigned n);
+
 #ifdef __cplusplus
 }
 #endif

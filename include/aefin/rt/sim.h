@@ -22,7 +22,7 @@
  *
  * Cost. aef_sim_set_condition: for each of the 2^nj configurations,
  * (nx + nv) exact propagations of m_c AEF_TAYLOR_TERMS applies each, with
- * m_c = ceil(h ||A_c||_inf / AEF_TAYLOR_THETA): O(2^nj m_c 16 (nx + nv)
+ * m_c = ceil(h aef_ssm_norm(A_c) / AEF_TAYLOR_THETA): O(2^nj m_c 16 (nx + nv)
  * n nx) flops plus the O(n^3) state-space build. aef_sim_step without a
  * switch: one (nx) x (nx + nv) matrix-vector product plus O(nj n); with
  * switches at most (AEF_MAX_SWITCHES_PER_STEP + 1) segments, each of
@@ -51,7 +51,7 @@ typedef struct aef_sim {
     double h;       /* step, s */
     unsigned nconf; /* 2^nj */
     unsigned sub[AEF_MAX_CONFIGS];  /* Taylor substeps per full step */
-    double norm[AEF_MAX_CONFIGS];   /* ||A_c||_inf, 1/s */
+    double norm[AEF_MAX_CONFIGS];   /* balanced ||A_c||_inf, 1/s */
     double pg[AEF_MAX_CONFIGS][AEF_MAX_STATES * AEF_SIM_ROW]; /* [Phi|Gamma] */
     double x[AEF_MAX_STATES]; /* state */
     double t;                 /* time, s */

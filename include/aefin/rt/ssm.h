@@ -99,14 +99,20 @@ void aef_ssm_forcing(const aef_ssm_t *ssm, const double *v, double *acc);
 void aef_ssm_rhs(const aef_ssm_t *ssm, const double *x, const double *u,
                  double *dx, int *regions_out);
 
-/* aef_ssm_norm_inf: infinity norm of A_c (1/s), for step-size control. */
-double aef_ssm_norm_inf(const aef_ssm_t *ssm, unsigned config);
+/*
+ * aef_ssm_norm: infinity norm (1/s) of A_c after balancing (aef_eig_balance),
+ * the measure that sets the Taylor substeps: the Taylor series is the same
+ * in any diagonally scaled basis, so the truncation bound may use the
+ * smallest norm found, which is near the fastest eigenvalue's magnitude
+ * (the raw norm of a second-order system is ~omega^2). work: nx * nx doubles.
+ */
+double aef_ssm_norm(const aef_ssm_t *ssm, unsigned config, double *work);
 
 /*
  * aef_ssm_taylor: exact propagation of x' = A_c x + [0; acc; 0] over tau
  * seconds from x0, as `substeps` Taylor segments of AEF_TAYLOR_TERMS terms
- * (substeps >= ceil(||A_c|| tau / AEF_TAYLOR_THETA) keeps the truncation
- * below 1e-18 relative per segment). x_end, x0 may be the same array.
+ * (substeps >= ceil(aef_ssm_norm tau / AEF_TAYLOR_THETA) keeps the
+ * truncation below 1e-18 relative, in the balanced norm, per segment). x_end, x0 may be the same array.
  * coef (optional, NULL for none): for a single segment (substeps = 1),
  * receives the polynomial of each joint's eps in normalized time
  * s = t/tau, eps_j(s tau) = sum_k coef[j * (AEF_TAYLOR_TERMS + 1) + k] s^k.

@@ -1,0 +1,377 @@
+/*
+ * Tests of the real-time integrator (src/rt/sim.c): linear trajectories
+ * against the exact solution (LAPACK eigen-decomposition, independent of
+ * the runtime), the typical section's freeplay LCO against its published
+ * reference, switching edge cases, the divergence guard and bad inputs.
+ */
+#include "aef_test.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "aefin/rt/sim.h"
+#include "aefin/typical_section.h"
+#include "ref_linear.h"
+#include "synth_model.h"
+
+#define NX AEF_MAX_STATES
+
+static aef_sim_t sim, sim2;
+static aef_section_t sec;
+static aef_synth_t syn;
+static double Aref[NX * NX], Gref[NX * AEF_MAX_FORCING];
+
+/* The section: b = 0.5 m, omega_alpha = 50 rad/s, so U = U* 25 m/s. */
+#define SEC_RHO 1.225
+#define SEC_DELTA 0.01
+static double sec_speed(double ustar) { return ustar * 0.5 * 50.0; }
+
+static unsigned long seed = 4242UL;
+static double uniform(void)
+{
+    seed = (seed * 48271UL) % 2147483647UL;
+    return (double)seed / 2147483647.0 * 2.0 - 1.0;
+}
+
+static void section(double freeplay)
+{
+    aef_section_params_t p;
+    aef_section_params_default(&p);
+    p.freeplay = freeplay;
+    assert_int_equal(aef_section_build(&p, &sec), AEF_OK);
+}
+
+/* Exact linear trajectory of model m from x0 with constant u. */
+static void check_linear(const aef_model_t *m, double U, double rho, double h,
+                         unsigned steps, const double *u)
+{
+    double x0[NX], ref[NX], g[NX], err = 0.0, scale = 0.0;
+    unsigned i, k;
+    assert_int_equal(aef_sim_init(&sim, m, U, rho, h), AEF_OK);
+    for (i = 0; i < sim.ssm.nx; ++i) {
+        x0[i] = 0.01 * uniform();
+    }
+    assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
+    for (k = 0; k < steps; ++k) {
+        assert_int_equal(aef_sim_step(&sim, u), AEF_OK);
+    }
+    assert_int_equal(aef_ref_state_matrix(m, U, rho, 0, Aref, Gref), 0);
+    for (i = 0; i < sim.ssm.nx; ++i) {
+        g[i] = 0.0;
+        for (k = 0; k < sim.ssm.nu; ++k) {
+            g[i] += Gref[i * sim.ssm.nv + k] * u[k];
+        }
+    }
+    assert_int_equal(aef_ref_solution(Aref, sim.ssm.nx, x0, g, h * steps, ref), 0);
+    for (i = 0; i < sim.ssm.nx; ++i) {
+        err = fmax(err, fabs(sim.x[i] - ref[i]));
+        scale = fmax(scale, fabs(ref[i]));
+    }
+    print_message("linear, nx = %u, %u steps of %g s: max error %.2e of max %.2e "
+                  "(relative %.2e)\n",
+                  sim.ssm.nx, steps, h, err, scale, err / scale);
+    /* issue target: 1e-8 relative */
+    assert_true(err <= 1e-8 * scale);
+}
+
+static void test_linear_exact(void **state)
+{
+    const double u[2] = {0.5, -2.0};
+    double U, rho;
+    (void)state;
+    section(-1.0);
+    check_linear(&sec.model, sec_speed(5.0), SEC_RHO, 1e-3, 2000, u);
+    assert_int_equal(aef_synth_build(&syn, 0), AEF_OK);
+    aef_synth_condition(&U, &rho);
+    check_linear(&syn.model, U, rho, 1e-4, 2000, u);
+}
+
+/* LCO of the freeplay section: amplitude (max |alpha| / delta) and
+ * frequency (omega / omega_alpha) from interpolated peaks after t_skip. */
+static void measure_lco(double ustar, double h, double t_skip, double t_end,
+                        double *amp, double *freq)
+{
+    double x0[6] = {0.0, 0.03, 0.0, 0.0, 0.0, 0.0};
+    double a0 = 0.0, a1 = 0.0, peak = 0.0, t_first = 0.0, t_last = 0.0;
+    unsigned long k, steps = (unsigned long)(t_end / h + 0.5);
+    int npk = 0;
+    section(SEC_DELTA);
+    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(ustar), SEC_RHO, h),
+                     AEF_OK);
+    assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
+    for (k = 0; k < steps; ++k) {
+        double a2;
+        assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
+        a2 = sim.x[1];
+        if (sim.t > t_skip && a1 > a0 && a1 >= a2) {
+            /* parabola through the three samples around the maximum */
+            double den = a0 - 2.0 * a1 + a2;
+            double d = den != 0.0 ? 0.5 * (a0 - a2) / den : 0.0;
+            double pk = a1 - 0.25 * (a0 - a2) * d;
+            double tp = sim.t - h + d * h;
+            peak = fmax(peak, pk);
+            if (npk == 0) {
+                t_first = tp;
+            }
+            t_last = tp;
+            ++npk;
+        }
+        a0 = a1;
+        a1 = a2;
+    }
+    assert_true(npk > 10);
+    *amp = peak / SEC_DELTA;
+    *freq = 2.0 * 3.14159265358979323846 * (npk - 1) / (t_last - t_first) / 50.0;
+}
+
+static void test_section_freeplay_lco(void **state)
+{
+    /* Reference (issue, from an 8th-order integrator with exact events):
+     * U* = 5.099, symmetric LCO of pitch amplitude 4.5530 delta at
+     * omega/omega_alpha = 0.4432; required within 0.2 %. */
+    static const double steps[] = {4e-3, 2e-3, 1e-3, 5e-4};
+    double amp[4], freq[4];
+    size_t i;
+    (void)state;
+    for (i = 0; i < 4; ++i) {
+        measure_lco(5.099, steps[i], 300.0, 400.0, &amp[i], &freq[i]);
+        print_message("h = %.0e s (omega_alpha h = %.3f): A/delta = %.6f "
+                      "(%+.2e), omega/omega_alpha = %.6f (%+.2e), "
+                      "%lu switches in %lu steps\n",
+                      steps[i], 50.0 * steps[i], amp[i], amp[i] / 4.5530 - 1.0,
+                      freq[i], freq[i] / 0.4432 - 1.0, sim.switches, sim.steps);
+        aef_assert_close(amp[i], 4.5530, 2e-3, 0.0);
+        aef_assert_close(freq[i], 0.4432, 2e-3, 0.0);
+    }
+    /* The integration is exact at every h (no truncation error): what
+     * changes with h is only the peak interpolation of the sampled output,
+     * O((omega h)^3); so all step sizes agree far inside the tolerance. */
+    for (i = 1; i < 4; ++i) {
+        aef_assert_close(amp[i], amp[3], 1e-4, 0.0);
+        aef_assert_close(freq[i], freq[3], 1e-5, 0.0);
+    }
+}
+
+/* Trajectories at two step sizes agree at common times: the method has no
+ * truncation error, only rounding (and located switches). */
+static void test_step_size_independence(void **state)
+{
+    double x0[6] = {0.0, 0.02, 0.0, 0.0, 0.0, 0.0}, err = 0.0;
+    unsigned k, i;
+    (void)state;
+    section(SEC_DELTA);
+    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(5.099), SEC_RHO, 4e-3),
+                     AEF_OK);
+    assert_int_equal(aef_sim_init(&sim2, &sec.model, sec_speed(5.099), SEC_RHO, 1e-4),
+                     AEF_OK);
+    assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
+    assert_int_equal(aef_sim_set_state(&sim2, x0, 0.0), AEF_OK);
+    for (k = 0; k < 500; ++k) { /* 2 s, ~7 LCO periods, ~28 switches */
+        assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
+        for (i = 0; i < 40; ++i) {
+            assert_int_equal(aef_sim_step(&sim2, NULL), AEF_OK);
+        }
+        for (i = 0; i < 6; ++i) {
+            err = fmax(err, fabs(sim.x[i] - sim2.x[i]) /
+                                (fabs(sim2.x[i]) + 1e-3 * (i < 2 ? 0.01 : 1.0)));
+        }
+    }
+    print_message("h = 4e-3 vs 1e-4 s over 2 s: max relative difference %.2e "
+                  "(%lu and %lu switches)\n", err, sim.switches, sim2.switches);
+    assert_true(sim.switches > 10);
+    assert_int_equal(sim.switches, sim2.switches);
+    assert_true(err < 1e-9);
+}
+
+/* A gap much narrower than one step's motion is crossed inside a step:
+ * both switches are located, none is missed. */
+static void test_gap_narrower_than_step(void **state)
+{
+    double x0[6] = {0.0, 0.02, 0.0, 0.0, 0.0, 0.0}, err = 0.0;
+    unsigned k, i;
+    (void)state;
+    section(1e-6); /* 1e-6 rad gap, motion ~0.02 rad */
+    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(4.0), SEC_RHO, 5e-3),
+                     AEF_OK);
+    assert_int_equal(aef_sim_init(&sim2, &sec.model, sec_speed(4.0), SEC_RHO, 5e-5),
+                     AEF_OK);
+    assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
+    assert_int_equal(aef_sim_set_state(&sim2, x0, 0.0), AEF_OK);
+    for (k = 0; k < 200; ++k) {
+        assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
+        for (i = 0; i < 100; ++i) {
+            assert_int_equal(aef_sim_step(&sim2, NULL), AEF_OK);
+        }
+        for (i = 0; i < 6; ++i) {
+            err = fmax(err, fabs(sim.x[i] - sim2.x[i]) / (fabs(sim2.x[i]) + 1e-5));
+        }
+    }
+    print_message("gap 1e-6 rad, h = 5e-3 s: %lu switches (fine step: %lu), "
+                  "max relative difference %.2e\n",
+                  sim.switches, sim2.switches, err);
+    /* every crossing of the gap is two switches, at both step sizes */
+    assert_true(sim.switches >= 4 && sim.switches % 2 == 0);
+    assert_int_equal(sim.switches, sim2.switches);
+    assert_true(err < 1e-8);
+}
+
+/* A joint that only grazes its threshold between two samples is caught. */
+static void test_graze_is_located(void **state)
+{
+    double x[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    unsigned k;
+    (void)state;
+    section(SEC_DELTA);
+    /* Start inside the gap moving up: alpha touches +delta, stays in
+     * contact for ~0.06 s (half a pitch period) and is back in the gap at
+     * the end of the one 0.1 s step: both ends of the step are in the gap,
+     * only the graze test can see the contact in between. */
+    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(1.0), SEC_RHO, 0.1),
+                     AEF_OK);
+    x[1] = 0.0095;
+    x[3] = 0.05;
+    assert_int_equal(aef_sim_set_state(&sim, x, 0.0), AEF_OK);
+    assert_int_equal(aef_sim_init(&sim2, &sec.model, sec_speed(1.0), SEC_RHO, 1e-3),
+                     AEF_OK);
+    assert_int_equal(aef_sim_set_state(&sim2, x, 0.0), AEF_OK);
+    assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
+    for (k = 0; k < 100; ++k) {
+        assert_int_equal(aef_sim_step(&sim2, NULL), AEF_OK);
+    }
+    print_message("graze: %lu switches in one 0.1 s step, %lu in 100 fine steps\n",
+                  sim.switches, sim2.switches);
+    assert_int_equal(sim2.switches, 2);
+    assert_true(aef_ssm_region(&sim.ssm, 0, sim.x[1]) == 0);
+    assert_int_equal(sim.switches, sim2.switches);
+    for (k = 0; k < 6; ++k) {
+        aef_assert_close(sim.x[k], sim2.x[k], 1e-9, 1e-14);
+    }
+}
+
+static void test_switch_overflow_bounded(void **state)
+{
+    double x0[6] = {0.0, 0.05, 0.0, 0.0, 0.0, 0.0};
+    unsigned k;
+    (void)state;
+    /* a step of 1 s holds several LCO periods: more crossings than allowed */
+    section(SEC_DELTA);
+    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(5.099), SEC_RHO, 1.0),
+                     AEF_OK);
+    assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
+    for (k = 0; k < 5; ++k) {
+        assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
+    }
+    assert_true(sim.switch_overflows > 0);
+    assert_true(sim.switches <= 5 * AEF_MAX_SWITCHES_PER_STEP);
+    for (k = 0; k < 6; ++k) {
+        assert_true(isfinite(sim.x[k]));
+    }
+}
+
+static void test_divergence_guard(void **state)
+{
+    double x0[6] = {0.0, 0.01, 0.0, 0.0, 0.0, 0.0}, kept[6], eps;
+    unsigned k;
+    aef_status_t st = AEF_OK;
+    (void)state;
+    section(-1.0);
+    /* above the flutter speed (U* 6.2851): grows until the bound */
+    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(7.0), SEC_RHO, 1e-3),
+                     AEF_OK);
+    assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
+    assert_int_equal(aef_sim_set_bounds(&sim, 0.0, 0.5), AEF_OK);
+    for (k = 0; k < 200000 && st == AEF_OK; ++k) {
+        st = aef_sim_step(&sim, NULL);
+    }
+    assert_int_equal(st, AEF_DIVERGED);
+    memcpy(kept, sim.x, sizeof kept);
+    assert_int_equal(aef_sim_step(&sim, NULL), AEF_DIVERGED);
+    assert_memory_equal(kept, sim.x, sizeof kept); /* kept for inspection */
+    assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
+    assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
+    /* joint bound */
+    section(SEC_DELTA);
+    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(5.099), SEC_RHO, 1e-3),
+                     AEF_OK);
+    assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
+    assert_int_equal(aef_sim_set_bounds(&sim, 0.02, 0.0), AEF_OK);
+    st = AEF_OK;
+    for (k = 0; k < 200000 && st == AEF_OK; ++k) {
+        st = aef_sim_step(&sim, NULL);
+    }
+    assert_int_equal(st, AEF_DIVERGED); /* LCO 0.0455 rad > 0.02 */
+    assert_int_equal(aef_sim_joint(&sim, 0, &eps), AEF_OK);
+    assert_true(fabs(eps) > 0.02);
+}
+
+static void test_bad_inputs(void **state)
+{
+    double x0[6] = {0.0, 0.01, 0.0, 0.0, 0.0, 0.0}, kept[6], u[2] = {0.0, 0.0};
+    double bad[6] = {0.0, (double)NAN, 0.0, 0.0, 0.0, 0.0}, theta;
+    (void)state;
+    section(SEC_DELTA);
+    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(5.0), SEC_RHO, 1e-3),
+                     AEF_OK);
+    assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
+    memcpy(kept, sim.x, sizeof kept);
+    u[0] = (double)NAN;
+    assert_int_equal(aef_sim_step(&sim, u), AEF_ERR_NONFINITE);
+    u[0] = (double)INFINITY;
+    assert_int_equal(aef_sim_step(&sim, u), AEF_ERR_NONFINITE);
+    assert_memory_equal(kept, sim.x, sizeof kept);
+    assert_int_equal(aef_sim_set_state(&sim, bad, 0.0), AEF_ERR_NONFINITE);
+    assert_int_equal(aef_sim_set_bounds(&sim, -1.0, 0.0), AEF_ERR_RANGE);
+    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(5.0), SEC_RHO, 0.0),
+                     AEF_ERR_RANGE);
+    assert_int_equal(aef_sim_step(&sim, NULL), AEF_ERR_RANGE); /* not ready */
+    assert_int_equal(aef_sim_init(&sim, &sec.model, -1.0, SEC_RHO, 1e-3),
+                     AEF_ERR_RANGE);
+    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(5.0), SEC_RHO,
+                                  (double)NAN),
+                     AEF_ERR_NONFINITE);
+    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(5.0), SEC_RHO, 1e-3),
+                     AEF_OK);
+    assert_int_equal(aef_sim_joint(&sim, 1, &theta), AEF_ERR_RANGE);
+    assert_int_equal(aef_sim_root_pitch(&sim, NULL), AEF_ERR_NULL);
+}
+
+/* Changing the condition keeps the state and equals a fresh start there. */
+static void test_condition_change(void **state)
+{
+    double x0[6] = {0.001, 0.02, 0.0, 0.1, 0.0, 0.0};
+    unsigned k;
+    (void)state;
+    section(SEC_DELTA);
+    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(4.0), SEC_RHO, 1e-3),
+                     AEF_OK);
+    assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
+    for (k = 0; k < 300; ++k) {
+        assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
+    }
+    assert_int_equal(aef_sim_init(&sim2, &sec.model, sec_speed(5.5), 1.0, 2e-3),
+                     AEF_OK);
+    assert_int_equal(aef_sim_set_state(&sim2, sim.x, sim.t), AEF_OK);
+    assert_int_equal(aef_sim_set_condition(&sim, sec_speed(5.5), 1.0, 2e-3), AEF_OK);
+    for (k = 0; k < 300; ++k) {
+        assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
+        assert_int_equal(aef_sim_step(&sim2, NULL), AEF_OK);
+    }
+    assert_memory_equal(sim.x, sim2.x, 6 * sizeof(double));
+    aef_assert_close(sim.t, sim2.t, 1e-15, 0.0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_linear_exact),
+        cmocka_unit_test(test_section_freeplay_lco),
+        cmocka_unit_test(test_step_size_independence),
+        cmocka_unit_test(test_gap_narrower_than_step),
+        cmocka_unit_test(test_graze_is_located),
+        cmocka_unit_test(test_switch_overflow_bounded),
+        cmocka_unit_test(test_divergence_guard),
+        cmocka_unit_test(test_bad_inputs),
+        cmocka_unit_test(test_condition_change),
+    };
+    return cmocka_run_group_tests_name("sim", tests, NULL, NULL);
+}
