@@ -31,6 +31,7 @@ ARM_SIZE ?= arm-none-eabi-size
 INSTALL ?= install
 
 BUILD   ?= build
+GEN_DIR := $(BUILD)/gen
 VERSION := $(shell sed -n 's/^\#define AEF_VERSION_STRING "\(.*\)"/\1/p' include/aefin/rt/version.h)
 
 # Warning sets of DESIGN.md. The runtime's are the strictest; the offline
@@ -115,7 +116,6 @@ $(BUILD)/tests/%: $(BUILD)/obj/tests/unit/%.o $(SUPP_OBJ) $(LIB) $(RT_LIB)
 # Generated test tables: the typical section with pitch freeplay, written
 # by the offline writers as C source and blob. The C source is compiled
 # with the runtime's flags, as firmware would.
-GEN_DIR := $(BUILD)/gen
 GEN_TOOL := $(BUILD)/bin/gen_tables
 $(GEN_TOOL): $(BUILD)/obj/tests/gen/gen_tables.o $(LIB) $(RT_LIB)
 	@mkdir -p $(@D)
@@ -143,19 +143,46 @@ ARM_M7     := -mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard
 ARM_M4F    := -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard
 ARM_TARGETS := m7 m4f
 
+# Runtime objects also get a call graph with frame sizes (.ci, beside each
+# object) for the worst-case stack report of make test-embedded.
+ARM_IMG_WARN := -std=c99 -Wall -Wextra -Werror
 define arm_target
 ARM_OBJ_$(1) := $$(patsubst %.c,$(BUILD)/arm/$(1)/obj/%.o,$$(RT_SRC))
 ARM_LIB_$(1) := $(BUILD)/arm/$(1)/libaefin_rt.a
-$(BUILD)/arm/$(1)/obj/%.o: %.c
+ARM_IMG_$(1) := $(BUILD)/arm/$(1)/rt_image.elf
+$(BUILD)/arm/$(1)/obj/src/%.o: src/%.c
 	@mkdir -p $$(@D)
-	$$(ARM_CC) $$(RT_WARN) $$(ARM_COMMON) $$(ARM_$(2)) -Iinclude $$(DEPFLAGS) -c $$< -o $$@
+	$$(ARM_CC) $$(RT_WARN) $$(ARM_COMMON) $$(ARM_$(2)) -Iinclude -fcallgraph-info=su $$(DEPFLAGS) -c $$< -o $$@
 $$(ARM_LIB_$(1)): $$(ARM_OBJ_$(1))
 	rm -f $$@
 	$$(ARM_AR) $$(ARFLAGS) $$@ $$^
+$(BUILD)/arm/$(1)/img/section_fp.o: $(GEN_DIR)/section_fp.c
+	@mkdir -p $$(@D)
+	$$(ARM_CC) $$(RT_WARN) $$(ARM_COMMON) $$(ARM_$(2)) -Iinclude -c $$< -o $$@
+$(BUILD)/arm/$(1)/img/%.o: tests/embedded/%.c $(GEN_DIR)/.stamp
+	@mkdir -p $$(@D)
+	$$(ARM_CC) $$(ARM_IMG_WARN) $$(ARM_COMMON) $$(ARM_$(2)) -Iinclude -I$(GEN_DIR) $$(DEPFLAGS) -c $$< -o $$@
+$$(ARM_IMG_$(1)): $(BUILD)/arm/$(1)/img/startup.o $(BUILD)/arm/$(1)/img/rt_image.o $(BUILD)/arm/$(1)/img/section_fp.o $$(ARM_LIB_$(1)) tests/embedded/mps2.ld
+	$$(ARM_CC) $$(ARM_COMMON) $$(ARM_$(2)) --specs=rdimon.specs -nostartfiles -T tests/embedded/mps2.ld -Wl,--gc-sections $$(filter %.o,$$^) $$(ARM_LIB_$(1)) -lm -o $$@
 endef
 $(eval $(call arm_target,m7,M7))
 $(eval $(call arm_target,m4f,M4F))
 ARM_LIBS := $(ARM_LIB_m7) $(ARM_LIB_m4f)
+
+# ---- embedded test: the runtime on Cortex-M7 and M4F under qemu ----
+EMB_HOST := $(BUILD)/tests/embedded/rt_image_host
+EMB_TOOLS := $(BUILD)/tests/embedded/compare $(BUILD)/tests/embedded/stack_report
+$(EMB_HOST): $(BUILD)/obj/tests/embedded/rt_image.o $(BUILD)/obj/gen/section_fp.o $(RT_LIB)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(LDFLAGS) $^ -lm -o $@
+$(BUILD)/obj/tests/embedded/rt_image.o: $(GEN_DIR)/.stamp
+$(BUILD)/tests/embedded/%: $(BUILD)/obj/tests/embedded/%.o
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(LDFLAGS) $< -lm -o $@
+
+.PHONY: test-embedded
+test-embedded: deps-check $(EMB_HOST) $(EMB_TOOLS) $(ARM_IMG_m7) $(ARM_IMG_m4f)
+	@tests/embedded/run.sh $(BUILD)
 
 embedded: deps-check $(ARM_LIBS)
 	@for t in $(ARM_TARGETS); do \

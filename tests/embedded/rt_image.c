@@ -1,0 +1,67 @@
+/*
+ * The runtime's cross-check program: built for the host and for Cortex-M
+ * (run under qemu), it prints describing-function values and a 2000-step
+ * freeplay trajectory of the typical section (the C-source model table
+ * compiled in as const data, as firmware holds it). compare.c checks the
+ * two outputs agree. Lines starting with '#' are information, not compared.
+ */
+#include <stdio.h>
+
+#include "aefin/rt/df.h"
+#include "aefin/rt/sim.h"
+#include "aefin/rt/ssm.h"
+#include "section_fp.h"
+
+static aef_sim_t sim; /* static storage: no heap */
+
+int main(void)
+{
+    static const double a_list[] = {1.0, 1.2, 1.4142135623730951, 1.5, 2.0,
+                                    3.0, 5.0, 10.0, 100.0};
+    static const double r_list[] = {0.1, 0.2, 0.5, 0.8, 0.9};
+    static const double ab[4][2] = {{1.0, 0.5}, {2.0, 0.5}, {2.0, 1.5}, {3.0, 2.0}};
+    const aef_df_spring_t fp = {1.0, 0.0, 1.0, 0.0, 0.0};
+    double x0[6] = {0.0, 0.03, 0.0, 0.0, 0.0, 0.0};
+    unsigned i, k;
+    aef_status_t st;
+
+    printf("# sizeof aef_model_t %u aef_ssm_t %u aef_sim_t %u (AEF_MAX_MODES %d, "
+           "AEF_MAX_EXTRA_DOFS %d, AEF_MAX_LAGS %d, AEF_MAX_JOINTS %d)\n",
+           (unsigned)sizeof(aef_model_t), (unsigned)sizeof(aef_ssm_t),
+           (unsigned)sizeof(aef_sim_t), AEF_MAX_MODES, AEF_MAX_EXTRA_DOFS,
+           AEF_MAX_LAGS, AEF_MAX_JOINTS);
+    for (i = 0; i < sizeof a_list / sizeof a_list[0]; ++i) {
+        double r = -1.0, d = -1.0;
+        aef_df_freeplay(a_list[i], 1.0, &r);
+        aef_df_freeplay_dA(a_list[i], 1.0, &d);
+        printf("df %.17g %.17g %.17g\n", a_list[i], r, d);
+    }
+    for (i = 0; i < sizeof r_list / sizeof r_list[0]; ++i) {
+        double x = -1.0;
+        aef_df_freeplay_inverse(r_list[i], &x);
+        printf("inverse %.17g %.17g\n", r_list[i], x);
+    }
+    for (i = 0; i < 4; ++i) {
+        aef_df_result_t r = {0.0, 0.0, 0.0, 0.0};
+        aef_df_dual(&fp, ab[i][0], ab[i][1], &r);
+        printf("dual %.17g %.17g %.17g %.17g %.17g\n", ab[i][0], ab[i][1],
+               r.dynamic_ratio, r.static_ratio, r.ddynamic_dA);
+    }
+    /* U* = 5.099 (U = 127.475 m/s), rho 1.225, h = 1 ms: the LCO case */
+    st = aef_sim_init(&sim, &aef_table_section_fp, 5.099 * 25.0, 1.225, 1e-3);
+    if (st == AEF_OK) {
+        st = aef_sim_set_state(&sim, x0, 0.0);
+    }
+    if (st != AEF_OK) {
+        printf("error %s\n", aef_status_str(st));
+        return 1;
+    }
+    for (k = 1; k <= 2000 && st == AEF_OK; ++k) {
+        st = aef_sim_step(&sim, NULL);
+        printf("x %u %.17g %.17g %.17g %.17g %.17g %.17g\n", k, sim.x[0],
+               sim.x[1], sim.x[2], sim.x[3], sim.x[4], sim.x[5]);
+    }
+    printf("switches %lu\n", sim.switches);
+    printf("status %d\n", (int)st);
+    return st == AEF_OK ? 0 : 1;
+}
