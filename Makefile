@@ -68,8 +68,8 @@ AEFIN   := $(BUILD)/bin/aefin
 TESTS   := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 BENCHES := $(patsubst tests/bench/%.c,$(BUILD)/bench/%,$(BENCH_SRC))
 
-LIB_LIBS  := -lm
-TEST_LIBS := -lcmocka -llapacke -lm
+LIB_LIBS  := -lsundials_cvode -lsundials_nvecserial -lm
+TEST_LIBS := -lcmocka -llapacke $(LIB_LIBS)
 
 .PHONY: all test check demo bench sanitize embedded install uninstall clean \
         deps-check test-install
@@ -232,8 +232,25 @@ sanitize-run: deps-check $(SAN_TESTS) $(TEST_ARGS)
 demo: deps-check $(AEFIN)
 	$(AEFIN) df -o out/df
 
+# Instructions per step of the integrator under callgrind (counted inside
+# aef_sim_step only), against nx^2, the cost of one dense state-transition
+# product: the floor for a general model.
 bench: $(BENCHES)
 	@for b in $(BENCHES); do $$b || exit 1; done
+	@if command -v valgrind >/dev/null 2>&1; then \
+	  echo "instructions per step (valgrind --tool=callgrind, inside aef_sim_step)"; \
+	  for m in synth:38:20000 section:6:100000; do \
+	    name=$${m%%:*}; rest=$${m#*:}; nx=$${rest%%:*}; n=$${rest#*:}; \
+	    out=$(BUILD)/bench/callgrind.$$name; \
+	    valgrind --tool=callgrind --callgrind-out-file=$$out \
+	      --toggle-collect=aef_sim_step $(BUILD)/bench/bench_sim --steps $$name $$n \
+	      >$$out.log 2>&1 || { cat $$out.log; exit 1; }; \
+	    ir=$$(sed -n 's/^summary: *\([0-9]*\).*/\1/p' $$out | head -n 1); \
+	    awk -v m=$$name -v ir=$$ir -v n=$$n -v nx=$$nx 'BEGIN { \
+	      printf "  %-8s nx %2d: %8.0f instructions/step = %.2f nx^2 (target <= 3 nx^2 without a switch)\n", \
+	        m, nx, ir / n, ir / n / (nx * nx) }'; \
+	  done; \
+	else echo "valgrind not found: no instruction counts"; fi
 
 # ---- install ----
 HEADERS := $(sort $(shell find include/aefin -name '*.h'))

@@ -323,6 +323,59 @@ static void slow_step(aef_sim_t *sim, const double *u)
     }
 }
 
+/*
+ * y = A x for the row-major rows x cols A: four rows at a time with two
+ * partial sums per row (even and odd columns), so that one load of x
+ * serves four rows and compilers can pair the sums into SIMD lanes without
+ * reassociating anything (the summation order is fixed by this code, the
+ * same on every target).
+ */
+static void matvec(const double *a, unsigned rows, unsigned cols,
+                   const double *x, double *y)
+{
+    const unsigned c2 = cols & ~1u;
+    unsigned i = 0, k;
+    for (; i + 4 <= rows; i += 4) {
+        const double *r0 = a + (size_t)i * cols, *r1 = r0 + cols;
+        const double *r2 = r1 + cols, *r3 = r2 + cols;
+        double s0e = 0.0, s0o = 0.0, s1e = 0.0, s1o = 0.0;
+        double s2e = 0.0, s2o = 0.0, s3e = 0.0, s3o = 0.0;
+        for (k = 0; k < c2; k += 2) {
+            const double xe = x[k], xo = x[k + 1];
+            s0e += r0[k] * xe;
+            s0o += r0[k + 1] * xo;
+            s1e += r1[k] * xe;
+            s1o += r1[k + 1] * xo;
+            s2e += r2[k] * xe;
+            s2o += r2[k + 1] * xo;
+            s3e += r3[k] * xe;
+            s3o += r3[k + 1] * xo;
+        }
+        if (c2 < cols) {
+            s0e += r0[c2] * x[c2];
+            s1e += r1[c2] * x[c2];
+            s2e += r2[c2] * x[c2];
+            s3e += r3[c2] * x[c2];
+        }
+        y[i] = s0e + s0o;
+        y[i + 1] = s1e + s1o;
+        y[i + 2] = s2e + s2o;
+        y[i + 3] = s3e + s3o;
+    }
+    for (; i < rows; ++i) {
+        const double *r0 = a + (size_t)i * cols;
+        double se = 0.0, so = 0.0;
+        for (k = 0; k < c2; k += 2) {
+            se += r0[k] * x[k];
+            so += r0[k + 1] * x[k + 1];
+        }
+        if (c2 < cols) {
+            se += r0[c2] * x[c2];
+        }
+        y[i] = se + so;
+    }
+}
+
 aef_status_t aef_sim_step(aef_sim_t *sim, const double *u)
 {
     const aef_ssm_t *s;
@@ -352,29 +405,7 @@ aef_status_t aef_sim_step(aef_sim_t *sim, const double *u)
     c = aef_ssm_config(s, sim->region);
     memcpy(sim->xv, sim->x, nx * sizeof sim->xv[0]);
     forcing(sim, u, sim->region, sim->xv + nx);
-    {
-        const double *pg = sim->pg[c];
-        const double *xv = sim->xv;
-        double *x1 = sim->x1;
-        for (i = 0; i + 1 < nx; i += 2) {
-            const double *r0 = pg + (size_t)i * row, *r1 = r0 + row;
-            double a0 = 0.0, a1 = 0.0;
-            for (k = 0; k < row; ++k) {
-                a0 += r0[k] * xv[k];
-                a1 += r1[k] * xv[k];
-            }
-            x1[i] = a0;
-            x1[i + 1] = a1;
-        }
-        if (i < nx) {
-            const double *r0 = pg + (size_t)i * row;
-            double a0 = 0.0;
-            for (k = 0; k < row; ++k) {
-                a0 += r0[k] * xv[k];
-            }
-            x1[i] = a0;
-        }
-    }
+    matvec(sim->pg[c], nx, row, sim->xv, sim->x1);
     for (j = 0; j < s->nj && !slow; ++j) {
         const double e1 = aef_ssm_joint_eps(s, j, sim->x1);
         if (aef_ssm_region(s, j, e1) != sim->region[j]) {

@@ -9,6 +9,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "aefin/cvode_sim.h"
 #include "aefin/rt/sim.h"
 #include "aefin/typical_section.h"
 #include "ref_linear.h"
@@ -360,6 +361,49 @@ static void test_condition_change(void **state)
     aef_assert_close(sim.t, sim2.t, 1e-15, 0.0);
 }
 
+/* A second integrator: CVODE (Adams, rootfinding on the thresholds,
+ * rtol 1e-12) on the same right-hand side agrees with the runtime. */
+static int keep_last(double t, const double *x, void *ctx)
+{
+    (void)t;
+    memcpy(ctx, x, 6 * sizeof(double));
+    return 0;
+}
+
+static void test_agrees_with_cvode(void **state)
+{
+    double x0[6] = {0.0, 0.03, 0.0, 0.0, 0.0, 0.0}, last[6], scale[6] = {0};
+    aef_cvode_opts_t o;
+    aef_cvode_stats_t st = {0, 0, 0, 0};
+    unsigned k;
+    (void)state;
+    section(SEC_DELTA);
+    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(5.099), SEC_RHO, 1e-3),
+                     AEF_OK);
+    assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
+    for (k = 0; k < 5000; ++k) {
+        unsigned i;
+        assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
+        for (i = 0; i < 6; ++i) {
+            scale[i] = fmax(scale[i], fabs(sim.x[i]));
+        }
+    }
+    aef_cvode_opts_default(&o);
+    o.rtol = 1e-12;
+    o.atol = 1e-14;
+    assert_int_equal(aef_cvode_sim(&sec.model, sec_speed(5.099), SEC_RHO, x0, 5.0,
+                                   &o, keep_last, last, &st),
+                     AEF_OK);
+    print_message("CVODE: %ld steps, %ld roots over 5 s (runtime: %lu switches)\n",
+                  st.steps, st.roots, sim.switches);
+    assert_int_equal((unsigned long)st.roots, sim.switches);
+    for (k = 0; k < 6; ++k) {
+        /* CVODE's own error at rtol 1e-12 over ~70 switches: ~1e-9 of the
+         * signal (bench_sim shows the amplitudes converge to 2.5e-10) */
+        aef_assert_close(sim.x[k], last[k], 0.0, 1e-8 * scale[k]);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -372,6 +416,7 @@ int main(void)
         cmocka_unit_test(test_divergence_guard),
         cmocka_unit_test(test_bad_inputs),
         cmocka_unit_test(test_condition_change),
+        cmocka_unit_test(test_agrees_with_cvode),
     };
     return cmocka_run_group_tests_name("sim", tests, NULL, NULL);
 }
