@@ -19,6 +19,18 @@ void aef_cvode_opts_default(aef_cvode_opts_t *o)
     o->max_steps = 100000;
 }
 
+/* Add CVODE's counters to stats (CVodeReInit zeroes them). */
+static void add_counts(void *mem, aef_cvode_stats_t *stats)
+{
+    long nst = 0, nfe = 0;
+    if (stats != NULL) {
+        CVodeGetNumSteps(mem, &nst);
+        CVodeGetNumRhsEvals(mem, &nfe);
+        stats->steps += nst;
+        stats->rhs_evals += nfe;
+    }
+}
+
 static int rhs(realtype t, N_Vector y, N_Vector ydot, void *user)
 {
     (void)t;
@@ -104,14 +116,9 @@ aef_status_t aef_cvode_sim(const aef_model_t *model, double U, double rho,
         for (;;) {
             int flag = CVode(mem, tout, y, &t, CV_NORMAL);
             if (flag == CV_ROOT_RETURN) {
-                /* a joint switches: restart the multistep history here
-                 * (CVodeReInit zeroes CVODE's counters: add them first) */
+                /* a joint switches: restart the multistep history here */
+                add_counts(mem, stats);
                 if (stats != NULL) {
-                    long nst = 0, nfe = 0;
-                    CVodeGetNumSteps(mem, &nst);
-                    CVodeGetNumRhsEvals(mem, &nfe);
-                    stats->steps += nst;
-                    stats->rhs_evals += nfe;
                     ++stats->roots;
                     ++stats->restarts;
                 }
@@ -129,13 +136,7 @@ aef_status_t aef_cvode_sim(const aef_model_t *model, double U, double rho,
             break;
         }
     }
-    if (stats != NULL) {
-        long nst = 0, nfe = 0;
-        CVodeGetNumSteps(mem, &nst);
-        CVodeGetNumRhsEvals(mem, &nfe);
-        stats->steps += nst;
-        stats->rhs_evals += nfe;
-    }
+    add_counts(mem, stats);
     st = AEF_OK;
 out:
     CVodeFree(&mem);

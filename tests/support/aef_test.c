@@ -56,3 +56,9 @@ double aef_test_quad(aef_test_fn fn, void *ctx, double a, double b,
     }
     return sum;
 }
+
+double aef_test_uniform(unsigned long *seed)
+{
+    *seed = (*seed * 48271UL) % 2147483647UL;
+    return (double)*seed / 2147483647.0 * 2.0 - 1.0;
+}

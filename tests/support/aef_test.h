@@ -31,4 +31,8 @@ typedef double (*aef_test_fn)(double x, void *ctx);
 double aef_test_quad(aef_test_fn fn, void *ctx, double a, double b,
                      double tol);
 
+/* Park-Miller minimal standard generator: uniform in (-1, 1), the same
+ * sequence on every machine for a given seed (never 0). */
+double aef_test_uniform(unsigned long *seed);
+
 #endif /* AEF_TEST_H */

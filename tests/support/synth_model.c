@@ -1,15 +1,11 @@
 /* A synthetic 12-mode, 4-DOF, 6-lag fin model (see synth_model.h). */
 #include "synth_model.h"
 
+#include "aef_test.h"
+
 #include <math.h>
 #include <string.h>
 
-/* Park-Miller minimal standard generator: deterministic everywhere. */
-static double uniform(unsigned long *seed)
-{
-    *seed = (*seed * 48271UL) % 2147483647UL;
-    return (double)*seed / 2147483647.0 * 2.0 - 1.0; /* (-1, 1) */
-}
 
 void aef_synth_condition(double *U, double *rho)
 {
@@ -34,7 +30,7 @@ aef_status_t aef_synth_build(aef_synth_t *s, int with_joint)
         s->M[i * n + i] = 1.0;
         s->K[i * n + i] = w * w;
         s->C[i * n + i] = 2.0 * 0.01 * w;
-        s->root_row[i] = 0.05 * uniform(&seed) / (1.0 + i);
+        s->root_row[i] = 0.05 * aef_test_uniform(&seed) / (1.0 + i);
     }
     s->root_row[0] = 0.2; /* the pitch mode carries the root */
     /* drive train: a chain of 4 inertias, the first grounded to the motor */
@@ -68,13 +64,13 @@ aef_status_t aef_synth_build(aef_synth_t *s, int with_joint)
     for (i = 0; i < nm; ++i) {
         for (k = 0; k < nm; ++k) {
             double diag = (i == k) ? 1.0 : 0.0;
-            s->A0[i * nm + k] = -0.05 * diag + 0.01 * uniform(&seed);
-            s->A1[i * nm + k] = -0.2 * diag + 0.02 * uniform(&seed);
+            s->A0[i * nm + k] = -0.05 * diag + 0.01 * aef_test_uniform(&seed);
+            s->A1[i * nm + k] = -0.2 * diag + 0.02 * aef_test_uniform(&seed);
             s->A2[i * nm + k] = -0.01 * diag;
         }
         for (k = 0; k < nl; ++k) {
-            s->D[i * nl + k] = 0.02 * uniform(&seed);
-            s->E[k * nm + i] = 0.5 * uniform(&seed);
+            s->D[i * nl + k] = 0.02 * aef_test_uniform(&seed);
+            s->E[k * nm + i] = 0.5 * aef_test_uniform(&seed);
         }
     }
     for (k = 0; k < nl; ++k) {

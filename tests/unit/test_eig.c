@@ -13,8 +13,7 @@
 static unsigned long seed = 12345UL;
 static double uniform(void)
 {
-    seed = (seed * 48271UL) % 2147483647UL;
-    return (double)seed / 2147483647.0 * 2.0 - 1.0;
+    return aef_test_uniform(&seed);
 }
 
 /* Every eigenvalue of ours is matched to a distinct LAPACK one within tol. */

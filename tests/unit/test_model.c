@@ -16,6 +16,7 @@
 #include "aefin/rt/model.h"
 #include "aefin/table.h"
 #include "aefin/typical_section.h"
+#include "section_case.h"
 #include "section_fp.h"
 
 static const char *blob_path;
@@ -24,10 +25,7 @@ static aef_section_t sec;
 
 static void build_section(double freeplay)
 {
-    aef_section_params_t p;
-    aef_section_params_default(&p);
-    p.freeplay = freeplay;
-    assert_int_equal(aef_section_build(&p, &sec), AEF_OK);
+    aef_test_section(&sec, freeplay);
 }
 
 static void refresh_crc(unsigned char *b, size_t len)

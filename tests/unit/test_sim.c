@@ -13,6 +13,7 @@
 #include "aefin/rt/sim.h"
 #include "aefin/typical_section.h"
 #include "ref_linear.h"
+#include "section_case.h"
 #include "synth_model.h"
 
 #define NX AEF_MAX_STATES
@@ -30,16 +31,12 @@ static double sec_speed(double ustar) { return ustar * 0.5 * 50.0; }
 static unsigned long seed = 4242UL;
 static double uniform(void)
 {
-    seed = (seed * 48271UL) % 2147483647UL;
-    return (double)seed / 2147483647.0 * 2.0 - 1.0;
+    return aef_test_uniform(&seed);
 }
 
 static void section(double freeplay)
 {
-    aef_section_params_t p;
-    aef_section_params_default(&p);
-    p.freeplay = freeplay;
-    assert_int_equal(aef_section_build(&p, &sec), AEF_OK);
+    aef_test_section(&sec, freeplay);
 }
 
 /* Exact linear trajectory of model m from x0 with constant u. */
