@@ -200,8 +200,8 @@ static void write_source(FILE *fp, const aef_model_t *m, const char *sym)
     }
     fprintf(fp, "\",\n    .input_hash = {");
     for (i = 0; i < AEF_INPUT_HASH_LEN; ++i) {
-        fprintf(fp, "%s0x%02x%s", (i % 8 == 0) ? "\n        " : "",
-                m->input_hash[i], i + 1 < AEF_INPUT_HASH_LEN ? ", " : "");
+        fprintf(fp, "%s0x%02x%s", (i % 8 == 0) ? "\n        " : " ",
+                m->input_hash[i], i + 1 < AEF_INPUT_HASH_LEN ? "," : "");
     }
     fprintf(fp, "\n    },\n};\n");
 }
