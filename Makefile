@@ -53,7 +53,7 @@ LIB_SRC   := $(sort $(wildcard src/fem/*.c src/aero/*.c src/flutter/*.c \
                src/rfa/*.c src/actuator/*.c src/sim/*.c src/io/*.c))
 TOOL_SRC  := $(sort $(wildcard tools/*.c))
 TEST_SRC  := $(sort $(wildcard tests/unit/test_*.c))
-SUPP_SRC  := $(sort $(wildcard tests/support/*.c))
+SUPP_SRC  := $(sort $(wildcard tests/common/*.c))
 BENCH_SRC := $(sort $(wildcard tests/bench/bench_*.c))
 
 obj = $(patsubst %.c,$(BUILD)/obj/%.o,$(1))
@@ -93,7 +93,7 @@ $(BUILD)/obj/tools/%.o: tools/%.c
 
 $(BUILD)/obj/tests/%.o: tests/%.c
 	@mkdir -p $(@D)
-	$(CC) $(TEST_WARN) $(POSIX) $(ALL_CPPFLAGS) -Itests/support -I$(BUILD)/gen $(CFLAGS) $(SAN_FLAGS) $(DEPFLAGS) -c $< -o $@
+	$(CC) $(TEST_WARN) $(POSIX) $(ALL_CPPFLAGS) -Itests/common -I$(BUILD)/gen $(CFLAGS) $(SAN_FLAGS) $(DEPFLAGS) -c $< -o $@
 
 $(RT_LIB): $(RT_OBJ)
 	@mkdir -p $(@D)
@@ -149,7 +149,7 @@ ARM_IMG_WARN := -std=c99 -Wall -Wextra -Werror
 define arm_target
 ARM_OBJ_$(1) := $$(patsubst %.c,$(BUILD)/arm/$(1)/obj/%.o,$$(RT_SRC))
 ARM_LIB_$(1) := $(BUILD)/arm/$(1)/libaefin_rt.a
-ARM_IMG_$(1) := $(BUILD)/arm/$(1)/rt_image.elf
+ARM_IMG_$(1) := $(BUILD)/arm/$(1)/image.elf
 $(BUILD)/arm/$(1)/obj/src/%.o: src/%.c
 	@mkdir -p $$(@D)
 	$$(ARM_CC) $$(RT_WARN) $$(ARM_COMMON) $$(ARM_$(2)) -Iinclude -fcallgraph-info=su $$(DEPFLAGS) -c $$< -o $$@
@@ -162,7 +162,7 @@ $(BUILD)/arm/$(1)/img/section_fp.o: $(GEN_DIR)/section_fp.c
 $(BUILD)/arm/$(1)/img/%.o: tests/embedded/%.c $(GEN_DIR)/.stamp
 	@mkdir -p $$(@D)
 	$$(ARM_CC) $$(ARM_IMG_WARN) $$(ARM_COMMON) $$(ARM_$(2)) -Iinclude -I$(GEN_DIR) $$(DEPFLAGS) -c $$< -o $$@
-$$(ARM_IMG_$(1)): $(BUILD)/arm/$(1)/img/startup.o $(BUILD)/arm/$(1)/img/rt_image.o $(BUILD)/arm/$(1)/img/section_fp.o $$(ARM_LIB_$(1)) tests/embedded/mps2.ld
+$$(ARM_IMG_$(1)): $(BUILD)/arm/$(1)/img/boot.o $(BUILD)/arm/$(1)/img/image_main.o $(BUILD)/arm/$(1)/img/section_fp.o $$(ARM_LIB_$(1)) tests/embedded/mps2.ld
 	$$(ARM_CC) $$(ARM_COMMON) $$(ARM_$(2)) --specs=rdimon.specs -nostartfiles -T tests/embedded/mps2.ld -Wl,--gc-sections $$(filter %.o,$$^) $$(ARM_LIB_$(1)) -lm -o $$@
 endef
 $(eval $(call arm_target,m7,M7))
@@ -170,12 +170,12 @@ $(eval $(call arm_target,m4f,M4F))
 ARM_LIBS := $(ARM_LIB_m7) $(ARM_LIB_m4f)
 
 # ---- embedded test: the runtime on Cortex-M7 and M4F under qemu ----
-EMB_HOST := $(BUILD)/tests/embedded/rt_image_host
-EMB_TOOLS := $(BUILD)/tests/embedded/compare $(BUILD)/tests/embedded/stack_report
-$(EMB_HOST): $(BUILD)/obj/tests/embedded/rt_image.o $(BUILD)/obj/gen/section_fp.o $(RT_LIB)
+EMB_HOST := $(BUILD)/tests/embedded/image_host
+EMB_TOOLS := $(BUILD)/tests/embedded/compare $(BUILD)/tests/embedded/stack_usage
+$(EMB_HOST): $(BUILD)/obj/tests/embedded/image_main.o $(BUILD)/obj/gen/section_fp.o $(RT_LIB)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(LDFLAGS) $^ -lm -o $@
-$(BUILD)/obj/tests/embedded/rt_image.o: $(GEN_DIR)/.stamp
+$(BUILD)/obj/tests/embedded/image_main.o: $(GEN_DIR)/.stamp
 $(BUILD)/tests/embedded/%: $(BUILD)/obj/tests/embedded/%.o
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(LDFLAGS) $< -lm -o $@
@@ -192,9 +192,9 @@ embedded: deps-check $(ARM_LIBS)
 
 # ---- tests ----
 # The runtime-symbol test reads its object list (host and ARM) from a file.
-$(BUILD)/tests/test_rt_symbols.args: $(RT_OBJ) $(ARM_LIBS) $(BUILD)/obj/tests/unit/rt_symbols_bad.o
+$(BUILD)/tests/test_symbols.args: $(RT_OBJ) $(ARM_LIBS) $(BUILD)/obj/tests/unit/symbols_bad.o
 	@mkdir -p $(@D)
-	@{ echo "--expect-bad $(NM) $(BUILD)/obj/tests/unit/rt_symbols_bad.o"; \
+	@{ echo "--expect-bad $(NM) $(BUILD)/obj/tests/unit/symbols_bad.o"; \
 	   for o in $(RT_OBJ); do echo "$(NM) $$o"; done; \
 	   for o in $(ARM_OBJ_m7) $(ARM_OBJ_m4f); do echo "$(ARM_NM) $$o"; done; } > $@
 
@@ -208,7 +208,7 @@ deps-check:
 	  echo "make: run tools/install-deps.sh (as root) to install them" >&2; exit 1; }
 
 TEST_ARGS = $(BUILD)/tests/test_cmd_df.args $(BUILD)/tests/test_model.args
-test: deps-check all $(TESTS) $(BUILD)/tests/test_rt_symbols.args $(TEST_ARGS)
+test: deps-check all $(TESTS) $(BUILD)/tests/test_symbols.args $(TEST_ARGS)
 	@MAKE="$(MAKE)" tests/run-tests.sh $(TESTS) tests/install/run.sh
 
 check: test
@@ -223,7 +223,7 @@ sanitize:
 
 .PHONY: sanitize-run
 # (the symbol test inspects objects, it runs no runtime code: not repeated)
-SAN_TESTS := $(filter-out %/test_rt_symbols,$(TESTS))
+SAN_TESTS := $(filter-out %/test_symbols,$(TESTS))
 sanitize-run: deps-check $(SAN_TESTS) $(TEST_ARGS)
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

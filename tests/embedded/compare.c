@@ -1,5 +1,5 @@
 /*
- * Compare two outputs of rt_image (host and target): same lines, same
+ * Compare two outputs of image_main (host and target): same lines, same
  * words; numbers agree to a relative tolerance, relative to the largest
  * magnitude of their column (so values crossing zero are judged on the
  * scale of their signal). Lines starting with '#' are skipped.

@@ -16,14 +16,14 @@ count() { # NAME-of-summary-line file
     passed=$((passed + ${p:-0}))
     failed=$((failed + ${f:-1}))
 }
-"$out/rt_image_host" > "$out/host.txt" || { echo "embedded: host image failed"; exit 1; }
+"$out/image_host" > "$out/host.txt" || { echo "embedded: host image failed"; exit 1; }
 grep '^#' "$out/host.txt" | sed 's/^# /host: /'
 # target (make dir) : qemu board : tolerance. Doubles are IEEE on both
 # (M7 in hardware, M4F in software) and the runtime's arithmetic is
 # contraction-free C99; only libm's last bits may differ from the host's.
 for spec in m7:mps2-an500:1e-12 m4f:mps2-an386:1e-12; do
     t=${spec%%:*}; rest=${spec#*:}; board=${rest%%:*}; tol=${rest#*:}
-    elf="$b/arm/$t/rt_image.elf"
+    elf="$b/arm/$t/image.elf"
     start=$(date +%s)
     timeout 600 qemu-system-arm -M "$board" -nographic -monitor none -serial none \
         -semihosting-config enable=on,target=native -kernel "$elf" > "$out/$t.txt" 2>&1
@@ -41,7 +41,7 @@ for spec in m7:mps2-an500:1e-12 m4f:mps2-an386:1e-12; do
     count "$out/$t.cmp"
     arm-none-eabi-size "$elf" | tail -n 1 | awk -v t="$t" \
         '{ printf "cortex-%s image: text %d B, data %d B, bss %d B\n", t, $1, $2, $3 }'
-    "$out/stack_report" 2048 $(find "$b/arm/$t/obj" -name '*.ci' | sort) > "$out/$t.stack"
+    "$out/stack_usage" 2048 $(find "$b/arm/$t/obj" -name '*.ci' | sort) > "$out/$t.stack"
     sed "s/^/cortex-$t stack: /" "$out/$t.stack"
     count "$out/$t.stack"
 done

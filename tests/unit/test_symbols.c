@@ -4,7 +4,7 @@
  * (with `nm -u`), and fails on any forbidden one. A deliberately bad object
  * is checked first, so the checker is seen to work.
  *
- * Arguments (the Makefile writes them to test_rt_symbols.args):
+ * Arguments (the Makefile writes them to test_symbols.args):
  *   [--expect-bad] NM OBJECT ...   one NM OBJECT pair per object
  */
 #include "aef_test.h"

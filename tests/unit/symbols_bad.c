@@ -1,5 +1,5 @@
 /*
- * A deliberately bad "runtime" object for test_rt_symbols: it calls what
+ * A deliberately bad "runtime" object for test_symbols: it calls what
  * the runtime must never call, so the checker is seen to catch it.
  * Never linked into anything.
  */

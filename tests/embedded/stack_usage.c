@@ -6,7 +6,7 @@
  * Calls leaving the runtime (libm, compiler helpers) have no frame size in
  * these files; they are listed per entry point.
  *
- *   stack_report LIMIT FILE.ci ...
+ *   stack_usage LIMIT FILE.ci ...
  * prints a table, "stack: N passed, N failed" (entry points over LIMIT
  * bytes fail), and exits non-zero on a failure.
  */
@@ -33,7 +33,7 @@ static int node_index(const char *n)
         }
     }
     if (nnodes == MAXN) {
-        fprintf(stderr, "stack_report: too many functions\n");
+        fprintf(stderr, "stack_usage: too many functions\n");
         exit(2);
     }
     snprintf(name[nnodes], sizeof name[0], "%s", n);
@@ -71,7 +71,7 @@ static void load(const char *path)
     char line[2048], a[256], b[256];
     FILE *fp = fopen(path, "r");
     if (fp == NULL) {
-        fprintf(stderr, "stack_report: cannot read %s\n", path);
+        fprintf(stderr, "stack_usage: cannot read %s\n", path);
         exit(2);
     }
     while (fgets(line, sizeof line, fp) != NULL) {
@@ -89,7 +89,7 @@ static void load(const char *path)
                    quoted(line, "sourcename:", a, sizeof a) &&
                    quoted(line, "targetname:", b, sizeof b)) {
             if (nedges == MAXE) {
-                fprintf(stderr, "stack_report: too many calls\n");
+                fprintf(stderr, "stack_usage: too many calls\n");
                 exit(2);
             }
             esrc[nedges] = node_index(a);
@@ -108,7 +108,7 @@ static long worst(int i)
         return memo[i];
     }
     if (state_[i] == 1) {
-        fprintf(stderr, "stack_report: recursion through %s\n", name[i]);
+        fprintf(stderr, "stack_usage: recursion through %s\n", name[i]);
         exit(2);
     }
     state_[i] = 1;
@@ -143,7 +143,7 @@ int main(int argc, char **argv)
     long limit;
     int i, k, passed = 0, failed = 0;
     if (argc < 3) {
-        fprintf(stderr, "usage: stack_report LIMIT FILE.ci ...\n");
+        fprintf(stderr, "usage: stack_usage LIMIT FILE.ci ...\n");
         return 2;
     }
     limit = strtol(argv[1], NULL, 10);
