@@ -22,6 +22,7 @@ static void discretize(aef_sim_t *sim, unsigned c)
     const unsigned nx = s->nx, nv = s->nv, row = nx + nv;
     double *pg = sim->pg[c];
     unsigned k, i;
+    memset(pg, 0, sizeof sim->pg[c]); /* padding rows stay zero */
     for (k = 0; k < nx + nv; ++k) {
         memset(sim->seg, 0, nx * sizeof sim->seg[0]);
         if (k < nx) { /* column k of Phi: response to the unit state e_k */
@@ -35,8 +36,9 @@ static void discretize(aef_sim_t *sim, unsigned c)
             aef_ssm_taylor(s, c, sim->seg, sim->acc, sim->h, sim->sub[c],
                            sim->x1, NULL, sim->work);
         }
-        for (i = 0; i < nx; ++i) {
-            pg[i * row + k] = sim->x1[i];
+        for (i = 0; i < nx; ++i) { /* blocked layout, see sim.h */
+            pg[(i / AEF_SIM_BLOCK) * row * AEF_SIM_BLOCK + k * AEF_SIM_BLOCK +
+               i % AEF_SIM_BLOCK] = sim->x1[i];
         }
     }
 }
@@ -324,55 +326,35 @@ static void slow_step(aef_sim_t *sim, const double *u)
 }
 
 /*
- * y = A x for the row-major rows x cols A: four rows at a time with two
- * partial sums per row (even and odd columns), so that one load of x
- * serves four rows and compilers can pair the sums into SIMD lanes without
- * reassociating anything (the summation order is fixed by this code, the
- * same on every target).
+ * y = A x for A in the blocked layout of sim.h (rows x cols, rows padded to
+ * blocks of 8): per block, 8 row sums accumulated in column order.
  */
 static void matvec(const double *a, unsigned rows, unsigned cols,
                    const double *x, double *y)
 {
-    const unsigned c2 = cols & ~1u;
-    unsigned i = 0, k;
-    for (; i + 4 <= rows; i += 4) {
-        const double *r0 = a + (size_t)i * cols, *r1 = r0 + cols;
-        const double *r2 = r1 + cols, *r3 = r2 + cols;
-        double s0e = 0.0, s0o = 0.0, s1e = 0.0, s1o = 0.0;
-        double s2e = 0.0, s2o = 0.0, s3e = 0.0, s3o = 0.0;
-        for (k = 0; k < c2; k += 2) {
-            const double xe = x[k], xo = x[k + 1];
-            s0e += r0[k] * xe;
-            s0o += r0[k + 1] * xo;
-            s1e += r1[k] * xe;
-            s1o += r1[k + 1] * xo;
-            s2e += r2[k] * xe;
-            s2o += r2[k + 1] * xo;
-            s3e += r3[k] * xe;
-            s3o += r3[k + 1] * xo;
+    unsigned i, k, r;
+    for (i = 0; i < rows; i += AEF_SIM_BLOCK) {
+        const double *blk = a + (size_t)i * cols;
+        double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+        double s4 = 0.0, s5 = 0.0, s6 = 0.0, s7 = 0.0;
+        for (k = 0; k < cols; ++k) {
+            const double xk = x[k];
+            const double *c = blk + (size_t)k * AEF_SIM_BLOCK;
+            s0 += c[0] * xk;
+            s1 += c[1] * xk;
+            s2 += c[2] * xk;
+            s3 += c[3] * xk;
+            s4 += c[4] * xk;
+            s5 += c[5] * xk;
+            s6 += c[6] * xk;
+            s7 += c[7] * xk;
         }
-        if (c2 < cols) {
-            s0e += r0[c2] * x[c2];
-            s1e += r1[c2] * x[c2];
-            s2e += r2[c2] * x[c2];
-            s3e += r3[c2] * x[c2];
+        {
+            const double s[AEF_SIM_BLOCK] = {s0, s1, s2, s3, s4, s5, s6, s7};
+            for (r = 0; r < AEF_SIM_BLOCK && i + r < rows; ++r) {
+                y[i + r] = s[r];
+            }
         }
-        y[i] = s0e + s0o;
-        y[i + 1] = s1e + s1o;
-        y[i + 2] = s2e + s2o;
-        y[i + 3] = s3e + s3o;
-    }
-    for (; i < rows; ++i) {
-        const double *r0 = a + (size_t)i * cols;
-        double se = 0.0, so = 0.0;
-        for (k = 0; k < c2; k += 2) {
-            se += r0[k] * x[k];
-            so += r0[k + 1] * x[k + 1];
-        }
-        if (c2 < cols) {
-            se += r0[c2] * x[c2];
-        }
-        y[i] = se + so;
     }
 }
 

@@ -45,6 +45,13 @@ extern "C" {
 #endif
 
 #define AEF_SIM_ROW (AEF_MAX_STATES + AEF_MAX_FORCING)
+/* [Phi | Gamma] is stored in blocks of 8 rows, column by column inside a
+ * block (rows padded with zeros to a multiple of 8), so that the step's
+ * product streams through memory and vectorizes without reordering any
+ * sum: each row is still summed in column order. */
+#define AEF_SIM_BLOCK 8
+#define AEF_SIM_ROWS_PAD \
+    ((AEF_MAX_STATES + AEF_SIM_BLOCK - 1) / AEF_SIM_BLOCK * AEF_SIM_BLOCK)
 
 typedef struct aef_sim {
     aef_ssm_t ssm;
@@ -52,7 +59,7 @@ typedef struct aef_sim {
     unsigned nconf; /* 2^nj */
     unsigned sub[AEF_MAX_CONFIGS];  /* Taylor substeps per full step */
     double norm[AEF_MAX_CONFIGS];   /* balanced ||A_c||_inf, 1/s */
-    double pg[AEF_MAX_CONFIGS][AEF_MAX_STATES * AEF_SIM_ROW]; /* [Phi|Gamma] */
+    double pg[AEF_MAX_CONFIGS][AEF_SIM_ROWS_PAD * AEF_SIM_ROW]; /* [Phi|Gamma] */
     double x[AEF_MAX_STATES]; /* state */
     double t;                 /* time, s */
     int region[AEF_MAX_JOINTS];
