@@ -43,12 +43,14 @@ static void discretize(aef_sim_t *sim, unsigned c)
     }
 }
 
+/* Regions, displacements and rates of the joints at the current state. */
 static void update_regions(aef_sim_t *sim)
 {
     unsigned j;
     for (j = 0; j < sim->ssm.nj; ++j) {
-        sim->region[j] =
-            aef_ssm_region(&sim->ssm, j, aef_ssm_joint_eps(&sim->ssm, j, sim->x));
+        sim->jeps[j] = aef_ssm_joint_eps(&sim->ssm, j, sim->x);
+        sim->jrate[j] = aef_ssm_joint_rate(&sim->ssm, j, sim->x);
+        sim->region[j] = aef_ssm_region(&sim->ssm, j, sim->jeps[j]);
     }
 }
 
@@ -216,7 +218,16 @@ static int grazes(double y0, double d0, double y1, double d1, double h,
     double c1 = h * d0, c2 = 3.0 * (y1 - y0) - h * (2.0 * d0 + d1);
     double c3 = 2.0 * (y0 - y1) + h * (d0 + d1);
     double qa = 3.0 * c3, qb = 2.0 * c2, qc = c1, roots[2];
+    /* The Hermite basis bounds the interpolant: |H - convex combination of
+     * y0, y1| <= (4/27) h (|d0| + |d1|). Far from every threshold, no
+     * extremum can cross one: skip the cubic. */
+    const double reach = (4.0 / 27.0) * h * (fabs(d0) + fabs(d1));
+    const double hi = (y0 > y1 ? y0 : y1) + reach, lo = (y0 < y1 ? y0 : y1) - reach;
     int nroot = 0, i;
+    if ((r == 0 && hi <= delta && lo >= -delta) || (r > 0 && lo >= delta) ||
+        (r < 0 && hi <= -delta)) {
+        return 0;
+    }
     if (qa != 0.0) {
         double disc = qb * qb - 4.0 * qa * qc;
         if (disc >= 0.0) {
@@ -325,44 +336,87 @@ static void slow_step(aef_sim_t *sim, const double *u)
     }
 }
 
+/* 8 row sums of one block times one input component. */
+#define ACC8(c, xk)              \
+    do {                         \
+        s0 += (c)[0] * (xk);     \
+        s1 += (c)[1] * (xk);     \
+        s2 += (c)[2] * (xk);     \
+        s3 += (c)[3] * (xk);     \
+        s4 += (c)[4] * (xk);     \
+        s5 += (c)[5] * (xk);     \
+        s6 += (c)[6] * (xk);     \
+        s7 += (c)[7] * (xk);     \
+    } while (0)
+
 /*
- * y = A x for A in the blocked layout of sim.h (rows x cols, rows padded to
- * blocks of 8): per block, 8 row sums accumulated in column order.
+ * y = [Phi | Gamma] [x; v] in the blocked layout of sim.h: per block of 8
+ * rows, the row sums accumulated in column order (x then v; the same order
+ * on every target), four columns per pass. Returns the sum of the outputs,
+ * which is not finite when some output is not (or they overflow).
  */
-static void matvec(const double *a, unsigned rows, unsigned cols,
-                   const double *x, double *y)
+static double matvec(const double *a, unsigned nx, unsigned nv,
+                     const double *x, const double *v, double *y)
 {
+    const unsigned cols = nx + nv;
+    double total = 0.0;
     unsigned i, k, r;
-    for (i = 0; i < rows; i += AEF_SIM_BLOCK) {
-        const double *blk = a + (size_t)i * cols;
+    for (i = 0; i < nx; i += AEF_SIM_BLOCK) {
+        const double *c = a + (size_t)i * cols;
         double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
         double s4 = 0.0, s5 = 0.0, s6 = 0.0, s7 = 0.0;
-        for (k = 0; k < cols; ++k) {
-            const double xk = x[k];
-            const double *c = blk + (size_t)k * AEF_SIM_BLOCK;
-            s0 += c[0] * xk;
-            s1 += c[1] * xk;
-            s2 += c[2] * xk;
-            s3 += c[3] * xk;
-            s4 += c[4] * xk;
-            s5 += c[5] * xk;
-            s6 += c[6] * xk;
-            s7 += c[7] * xk;
+        for (k = 0; k + 4 <= nx; k += 4, c += 4 * AEF_SIM_BLOCK) {
+            const double x0 = x[k], x1 = x[k + 1], x2 = x[k + 2], x3 = x[k + 3];
+            ACC8(c, x0);
+            ACC8(c + AEF_SIM_BLOCK, x1);
+            ACC8(c + 2 * AEF_SIM_BLOCK, x2);
+            ACC8(c + 3 * AEF_SIM_BLOCK, x3);
         }
-        {
-            const double s[AEF_SIM_BLOCK] = {s0, s1, s2, s3, s4, s5, s6, s7};
-            for (r = 0; r < AEF_SIM_BLOCK && i + r < rows; ++r) {
-                y[i + r] = s[r];
+        for (; k < nx; ++k, c += AEF_SIM_BLOCK) {
+            ACC8(c, x[k]);
+        }
+        for (k = 0; k < nv; ++k, c += AEF_SIM_BLOCK) {
+            ACC8(c, v[k]);
+        }
+        if (i + AEF_SIM_BLOCK <= nx) {
+            y[i] = s0;
+            y[i + 1] = s1;
+            y[i + 2] = s2;
+            y[i + 3] = s3;
+            y[i + 4] = s4;
+            y[i + 5] = s5;
+            y[i + 6] = s6;
+            y[i + 7] = s7;
+            total += ((s0 + s1) + (s2 + s3)) + ((s4 + s5) + (s6 + s7));
+        } else { /* the last, partial block */
+            const double sum[AEF_SIM_BLOCK] = {s0, s1, s2, s3, s4, s5, s6, s7};
+            for (r = 0; i + r < nx; ++r) {
+                y[i + r] = sum[r];
+                total += sum[r];
             }
         }
     }
+    return total;
+}
+#undef ACC8
+
+static double dot(const double *a, const double *b, unsigned n)
+{
+    double acc = 0.0;
+    unsigned i;
+    for (i = 0; i < n; ++i) {
+        acc += a[i] * b[i];
+    }
+    return acc;
 }
 
 aef_status_t aef_sim_step(aef_sim_t *sim, const double *u)
 {
     const aef_ssm_t *s;
-    unsigned nx, nv, row, i, k, j, c;
-    int slow = 0;
+    const aef_model_t *m;
+    unsigned nx, n, i, k, j;
+    int slow = 0, finite;
+    double jeps1[AEF_MAX_JOINTS + 1], jrate1[AEF_MAX_JOINTS + 1];
     if (sim == NULL) {
         return AEF_ERR_NULL;
     }
@@ -370,9 +424,9 @@ aef_status_t aef_sim_step(aef_sim_t *sim, const double *u)
         return AEF_ERR_RANGE;
     }
     s = &sim->ssm;
+    m = s->model;
     nx = s->nx;
-    nv = s->nv;
-    row = nx + nv;
+    n = s->n;
     if (u != NULL) {
         for (k = 0; k < s->nu; ++k) {
             if (!isfinite(u[k])) {
@@ -384,43 +438,56 @@ aef_status_t aef_sim_step(aef_sim_t *sim, const double *u)
         return AEF_DIVERGED;
     }
     /* fast path: one product with [Phi | Gamma] of the current configuration */
-    c = aef_ssm_config(s, sim->region);
-    memcpy(sim->xv, sim->x, nx * sizeof sim->xv[0]);
-    forcing(sim, u, sim->region, sim->xv + nx);
-    matvec(sim->pg[c], nx, row, sim->xv, sim->x1);
+    forcing(sim, u, sim->region, sim->v);
+    finite = isfinite(matvec(sim->pg[aef_ssm_config(s, sim->region)], nx,
+                             s->nv, sim->x, sim->v, sim->x1));
     for (j = 0; j < s->nj && !slow; ++j) {
-        const double e1 = aef_ssm_joint_eps(s, j, sim->x1);
-        if (aef_ssm_region(s, j, e1) != sim->region[j]) {
+        const double *cj = m->joint_c + (size_t)j * n;
+        jeps1[j] = dot(cj, sim->x1, n);
+        jrate1[j] = dot(cj, sim->x1 + n, n);
+        if (aef_ssm_region(s, j, jeps1[j]) != sim->region[j]) {
             slow = 1;
         } else {
-            const double off = s->model->joint_offset[j];
-            slow = grazes(aef_ssm_joint_eps(s, j, sim->x) - off,
-                          aef_ssm_joint_rate(s, j, sim->x), e1 - off,
-                          aef_ssm_joint_rate(s, j, sim->x1), sim->h,
-                          s->model->joint_delta[j], sim->region[j]);
+            const double off = m->joint_offset[j];
+            slow = grazes(sim->jeps[j] - off, sim->jrate[j], jeps1[j] - off,
+                          jrate1[j], sim->h, m->joint_delta[j], sim->region[j]);
         }
     }
     if (slow) {
         slow_step(sim, u);
         ++sim->slow_steps;
+        finite = 1;
+        for (i = 0; i < nx; ++i) {
+            finite &= isfinite(sim->x1[i]) ? 1 : 0;
+        }
     }
     memcpy(sim->x, sim->x1, nx * sizeof sim->x[0]);
     if (slow) {
         update_regions(sim);
+    } else {
+        for (j = 0; j < s->nj; ++j) {
+            sim->jeps[j] = jeps1[j];
+            sim->jrate[j] = jrate1[j];
+        }
     }
     sim->t += sim->h;
     ++sim->steps;
     /* divergence guard */
-    for (i = 0; i < nx; ++i) {
-        if (!isfinite(sim->x[i]) ||
-            (sim->bound_state > 0.0 && fabs(sim->x[i]) > sim->bound_state)) {
-            sim->ready = 2;
-            return AEF_DIVERGED;
+    if (!finite) {
+        sim->ready = 2;
+        return AEF_DIVERGED;
+    }
+    if (sim->bound_state > 0.0) {
+        for (i = 0; i < nx; ++i) {
+            if (fabs(sim->x[i]) > sim->bound_state) {
+                sim->ready = 2;
+                return AEF_DIVERGED;
+            }
         }
     }
     if (sim->bound_joint > 0.0) {
         for (j = 0; j < s->nj; ++j) {
-            if (fabs(aef_ssm_joint_eps(s, j, sim->x)) > sim->bound_joint) {
+            if (fabs(sim->jeps[j]) > sim->bound_joint) {
                 sim->ready = 2;
                 return AEF_DIVERGED;
             }
@@ -442,7 +509,7 @@ aef_status_t aef_sim_joint(const aef_sim_t *sim, unsigned j, double *eps)
     if (j >= sim->ssm.nj) {
         return AEF_ERR_RANGE;
     }
-    *eps = aef_ssm_joint_eps(&sim->ssm, j, sim->x);
+    *eps = sim->jeps[j];
     return AEF_OK;
 }
 

@@ -5,6 +5,7 @@
  * compiled in as const data, as firmware holds it). compare.c checks the
  * two outputs agree. Lines starting with '#' are information, not compared.
  */
+#include <stdint.h>
 #include <stdio.h>
 
 #include "aefin/rt/df.h"
@@ -13,6 +14,43 @@
 #include "section_fp.h"
 
 static aef_sim_t sim; /* static storage: no heap */
+
+#ifdef __arm__
+/*
+ * Measured stack use, libm and compiler helpers included: paint the
+ * PAINT_BYTES below the caller's stack pointer (leaving the top SKIP bytes,
+ * where this probe's own frame lives), run the entry point, and find the
+ * deepest word that changed. Complements the static call-graph bound of
+ * stack_usage.c, which cannot see into newlib.
+ */
+#define PAINT_BYTES 8192u
+#define SKIP 128u
+#define PAINT 0xA5A5A5A5u
+static uintptr_t probe_sp;
+static void probe_begin(void)
+{
+    uintptr_t sp;
+    volatile uint32_t *p;
+    __asm__ volatile("mov %0, sp" : "=r"(sp));
+    probe_sp = sp;
+    for (p = (volatile uint32_t *)(sp - PAINT_BYTES); p < (volatile uint32_t *)(sp - SKIP); ++p) {
+        *p = PAINT;
+    }
+}
+static void probe_end(const char *what)
+{
+    volatile uint32_t *p = (volatile uint32_t *)(probe_sp - PAINT_BYTES);
+    while (p < (volatile uint32_t *)(probe_sp - SKIP) && *p == PAINT) {
+        ++p;
+    }
+    printf("# stack %s %u B measured (with libm; probe frame included)\n", what,
+           (unsigned)(probe_sp - (uintptr_t)p));
+}
+#else
+static void probe_begin(void) {}
+static void probe_end(const char *what) { (void)what; }
+#endif
+static double eig_work[AEF_MAX_STATES * AEF_MAX_STATES];
 
 int main(void)
 {
@@ -30,6 +68,18 @@ int main(void)
            (unsigned)sizeof(aef_model_t), (unsigned)sizeof(aef_ssm_t),
            (unsigned)sizeof(aef_sim_t), AEF_MAX_MODES, AEF_MAX_EXTRA_DOFS,
            AEF_MAX_LAGS, AEF_MAX_JOINTS);
+    probe_begin();
+    aef_model_check(&aef_table_section_fp);
+    probe_end("aef_model_check");
+    {
+        double r = 0.0, x = 0.0;
+        aef_df_result_t dr;
+        probe_begin();
+        aef_df_freeplay(1.3, 1.0, &r);
+        aef_df_freeplay_inverse(0.37, &x);
+        aef_df_dual(&fp, 2.0, 0.5, &dr);
+        probe_end("aef_df_freeplay+inverse+dual");
+    }
     for (i = 0; i < sizeof a_list / sizeof a_list[0]; ++i) {
         double r = -1.0, d = -1.0;
         aef_df_freeplay(a_list[i], 1.0, &r);
@@ -48,7 +98,9 @@ int main(void)
                r.dynamic_ratio, r.static_ratio, r.ddynamic_dA);
     }
     /* U* = 5.099 (U = 127.475 m/s), rho 1.225, h = 1 ms: the LCO case */
+    probe_begin();
     st = aef_sim_init(&sim, &aef_table_section_fp, 5.099 * 25.0, 1.225, 1e-3);
+    probe_end("aef_sim_init");
     if (st == AEF_OK) {
         st = aef_sim_set_state(&sim, x0, 0.0);
     }
@@ -57,11 +109,24 @@ int main(void)
         return 1;
     }
     for (k = 1; k <= 2000 && st == AEF_OK; ++k) {
+        const unsigned long slow_before = sim.slow_steps;
+        probe_begin();
         st = aef_sim_step(&sim, NULL);
+        if (k == 1) {
+            probe_end("aef_sim_step");
+        } else if (slow_before == 0 && sim.slow_steps == 1) {
+            probe_end("aef_sim_step_with_switch");
+        }
         printf("x %u %.17g %.17g %.17g %.17g %.17g %.17g\n", k, sim.x[0],
                sim.x[1], sim.x[2], sim.x[3], sim.x[4], sim.x[5]);
     }
     printf("switches %lu\n", sim.switches);
+    {
+        double wr[AEF_MAX_STATES], wi[AEF_MAX_STATES];
+        probe_begin();
+        aef_ssm_eigenvalues(&sim.ssm, 1, wr, wi, eig_work);
+        probe_end("aef_ssm_eigenvalues");
+    }
     printf("status %d\n", (int)st);
     return st == AEF_OK ? 0 : 1;
 }

@@ -41,6 +41,12 @@ for spec in m7:mps2-an500:1e-12 m4f:mps2-an386:1e-12; do
     count "$out/$t.cmp"
     arm-none-eabi-size "$elf" | tail -n 1 | awk -v t="$t" \
         '{ printf "cortex-%s image: text %d B, data %d B, bss %d B\n", t, $1, $2, $3 }'
+    # measured stack (paint and scan, libm included) must stay under 2 KiB
+    awk -v t="$t" '/^# stack / { n++; if ($(NF-4) + 0 > 2048) { bad++; print "cortex-" t ": over 2048 B: " $0 } }
+        END { printf "cortex-%s measured stack: %d passed, %d failed\n", t, n - bad, bad + (n == 0) }' \
+        "$out/$t.txt" > "$out/$t.mstack"
+    cat "$out/$t.mstack"
+    count "$out/$t.mstack"
     "$out/stack_usage" 2048 $(find "$b/arm/$t/obj" -name '*.ci' | sort) > "$out/$t.stack"
     sed "s/^/cortex-$t stack: /" "$out/$t.stack"
     count "$out/$t.stack"

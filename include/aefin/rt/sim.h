@@ -63,11 +63,13 @@ typedef struct aef_sim {
     double x[AEF_MAX_STATES]; /* state */
     double t;                 /* time, s */
     int region[AEF_MAX_JOINTS];
+    double jeps[AEF_MAX_JOINTS];  /* joint displacements at x (m or rad) */
+    double jrate[AEF_MAX_JOINTS]; /* and their rates */
     double bound_joint; /* |eps_j| limit (m or rad), 0: none */
     double bound_state; /* max |x_i| limit, 0: none */
     unsigned long steps, switches, slow_steps, switch_overflows;
     /* scratch of the step (kept here so the stack stays small) */
-    double xv[AEF_SIM_ROW];
+    double v[AEF_MAX_FORCING];
     double x1[AEF_MAX_STATES];
     double seg[AEF_MAX_STATES];
     double work[2 * AEF_MAX_STATES];
