@@ -150,30 +150,45 @@ static void test_section_freeplay_lco(void **state)
     }
 }
 
+/*
+ * The same section motion from x0 at U*, with step h in `sim` and h/ratio
+ * in `sim2`, over `steps` coarse steps; returns the largest difference at
+ * the common times, relative to |x_i| + floor_i.
+ */
+static double run_pair(double ustar, double h, unsigned ratio, unsigned steps,
+                       const double *x0, const double *floor)
+{
+    double err = 0.0;
+    unsigned k, i;
+    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(ustar), SEC_RHO, h),
+                     AEF_OK);
+    assert_int_equal(aef_sim_init(&sim2, &sec.model, sec_speed(ustar), SEC_RHO,
+                                  h / ratio),
+                     AEF_OK);
+    assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
+    assert_int_equal(aef_sim_set_state(&sim2, x0, 0.0), AEF_OK);
+    for (k = 0; k < steps; ++k) {
+        assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
+        for (i = 0; i < ratio; ++i) {
+            assert_int_equal(aef_sim_step(&sim2, NULL), AEF_OK);
+        }
+        for (i = 0; i < 6; ++i) {
+            err = fmax(err, fabs(sim.x[i] - sim2.x[i]) / (fabs(sim2.x[i]) + floor[i]));
+        }
+    }
+    return err;
+}
+
 /* Trajectories at two step sizes agree at common times: the method has no
  * truncation error, only rounding (and located switches). */
 static void test_step_size_independence(void **state)
 {
-    double x0[6] = {0.0, 0.02, 0.0, 0.0, 0.0, 0.0}, err = 0.0;
-    unsigned k, i;
+    const double x0[6] = {0.0, 0.02, 0.0, 0.0, 0.0, 0.0};
+    const double floor[6] = {1e-5, 1e-5, 1e-3, 1e-3, 1e-3, 1e-3};
+    double err;
     (void)state;
     section(SEC_DELTA);
-    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(5.099), SEC_RHO, 4e-3),
-                     AEF_OK);
-    assert_int_equal(aef_sim_init(&sim2, &sec.model, sec_speed(5.099), SEC_RHO, 1e-4),
-                     AEF_OK);
-    assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
-    assert_int_equal(aef_sim_set_state(&sim2, x0, 0.0), AEF_OK);
-    for (k = 0; k < 500; ++k) { /* 2 s, ~7 LCO periods, ~28 switches */
-        assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
-        for (i = 0; i < 40; ++i) {
-            assert_int_equal(aef_sim_step(&sim2, NULL), AEF_OK);
-        }
-        for (i = 0; i < 6; ++i) {
-            err = fmax(err, fabs(sim.x[i] - sim2.x[i]) /
-                                (fabs(sim2.x[i]) + 1e-3 * (i < 2 ? 0.01 : 1.0)));
-        }
-    }
+    err = run_pair(5.099, 4e-3, 40, 500, x0, floor); /* 2 s, ~7 LCO periods */
     print_message("h = 4e-3 vs 1e-4 s over 2 s: max relative difference %.2e "
                   "(%lu and %lu switches)\n", err, sim.switches, sim2.switches);
     assert_true(sim.switches > 10);
@@ -185,25 +200,12 @@ static void test_step_size_independence(void **state)
  * both switches are located, none is missed. */
 static void test_gap_narrower_than_step(void **state)
 {
-    double x0[6] = {0.0, 0.02, 0.0, 0.0, 0.0, 0.0}, err = 0.0;
-    unsigned k, i;
+    const double x0[6] = {0.0, 0.02, 0.0, 0.0, 0.0, 0.0};
+    const double floor[6] = {1e-5, 1e-5, 1e-5, 1e-5, 1e-5, 1e-5};
+    double err;
     (void)state;
     section(1e-6); /* 1e-6 rad gap, motion ~0.02 rad */
-    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(4.0), SEC_RHO, 5e-3),
-                     AEF_OK);
-    assert_int_equal(aef_sim_init(&sim2, &sec.model, sec_speed(4.0), SEC_RHO, 5e-5),
-                     AEF_OK);
-    assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
-    assert_int_equal(aef_sim_set_state(&sim2, x0, 0.0), AEF_OK);
-    for (k = 0; k < 200; ++k) {
-        assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
-        for (i = 0; i < 100; ++i) {
-            assert_int_equal(aef_sim_step(&sim2, NULL), AEF_OK);
-        }
-        for (i = 0; i < 6; ++i) {
-            err = fmax(err, fabs(sim.x[i] - sim2.x[i]) / (fabs(sim2.x[i]) + 1e-5));
-        }
-    }
+    err = run_pair(4.0, 5e-3, 100, 200, x0, floor);
     print_message("gap 1e-6 rad, h = 5e-3 s: %lu switches (fine step: %lu), "
                   "max relative difference %.2e\n",
                   sim.switches, sim2.switches, err);
@@ -216,34 +218,22 @@ static void test_gap_narrower_than_step(void **state)
 /* A joint that only grazes its threshold between two samples is caught. */
 static void test_graze_is_located(void **state)
 {
-    double x[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    unsigned k;
-    (void)state;
-    section(SEC_DELTA);
     /* Start inside the gap moving up: alpha touches +delta, stays in
      * contact for ~0.06 s (half a pitch period) and is back in the gap at
      * the end of the one 0.1 s step: both ends of the step are in the gap,
      * only the graze test can see the contact in between. */
-    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(1.0), SEC_RHO, 0.1),
-                     AEF_OK);
-    x[1] = 0.0095;
-    x[3] = 0.05;
-    assert_int_equal(aef_sim_set_state(&sim, x, 0.0), AEF_OK);
-    assert_int_equal(aef_sim_init(&sim2, &sec.model, sec_speed(1.0), SEC_RHO, 1e-3),
-                     AEF_OK);
-    assert_int_equal(aef_sim_set_state(&sim2, x, 0.0), AEF_OK);
-    assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
-    for (k = 0; k < 100; ++k) {
-        assert_int_equal(aef_sim_step(&sim2, NULL), AEF_OK);
-    }
-    print_message("graze: %lu switches in one 0.1 s step, %lu in 100 fine steps\n",
-                  sim.switches, sim2.switches);
+    const double x0[6] = {0.0, 0.0095, 0.0, 0.05, 0.0, 0.0};
+    const double floor[6] = {1e-14, 1e-14, 1e-14, 1e-14, 1e-14, 1e-14};
+    double err;
+    (void)state;
+    section(SEC_DELTA);
+    err = run_pair(1.0, 0.1, 100, 1, x0, floor);
+    print_message("graze: %lu switches in one 0.1 s step, %lu in 100 fine steps "
+                  "(relative difference %.2e)\n", sim.switches, sim2.switches, err);
     assert_int_equal(sim2.switches, 2);
     assert_true(aef_ssm_region(&sim.ssm, 0, sim.x[1]) == 0);
     assert_int_equal(sim.switches, sim2.switches);
-    for (k = 0; k < 6; ++k) {
-        aef_assert_close(sim.x[k], sim2.x[k], 1e-9, 1e-14);
-    }
+    assert_true(err < 1e-9);
 }
 
 static void test_switch_overflow_bounded(void **state)
