@@ -1,0 +1,74 @@
+/*
+ * aefin offline: a structural finite-element model, its assembly and its
+ * normal modes.
+ *
+ * Nodes carry 6 DOFs [u_x, u_y, u_z, theta_x, theta_y, theta_z] (m, rad);
+ * DOF d of node i is global index 6 i + d. The stiffness and mass are
+ * assembled dense (symmetric, row-major, (6 nnode)^2 each): meant for the
+ * fin models of this project (up to a few thousand DOFs).
+ *
+ * Memory: aef_fem_create allocates, aef_fem_free releases; the mode set of
+ * aef_fem_modes is released by aef_fem_modes_free.
+ */
+#ifndef AEFIN_FEM_H
+#define AEFIN_FEM_H
+
+#include <stddef.h>
+
+#include "aefin/fem_element.h"
+
+typedef struct aef_fem {
+    unsigned nnode, ndof;
+    double *xyz;          /* nnode x 3, m */
+    double *K, *M;        /* ndof x ndof */
+    unsigned char *fixed; /* ndof: 1 = constrained to zero */
+} aef_fem_t;
+
+typedef struct aef_fem_modes {
+    unsigned n;        /* modes found */
+    unsigned ndof;     /* length of each shape */
+    unsigned nrigid;   /* modes with |omega| below the rigid-body floor */
+    double *omega;     /* n, rad/s (negative eigenvalues give -sqrt(-l)) */
+    double *freq;      /* n, Hz */
+    double *shape;     /* n x ndof, mass-normalized (phi^T M phi = 1) */
+} aef_fem_modes_t;
+
+aef_status_t aef_fem_create(aef_fem_t *fem, unsigned nnode);
+void aef_fem_free(aef_fem_t *fem);
+
+/* Node i at (x, y, z) m. AEF_ERR_RANGE for i >= nnode. */
+aef_status_t aef_fem_node(aef_fem_t *fem, unsigned i, double x, double y,
+                          double z);
+
+/* Add a shell quadrilateral on nodes n[4] (see aef_fem_quad4). */
+aef_status_t aef_fem_add_quad4(aef_fem_t *fem, const unsigned n[4], double h,
+                               const aef_fem_material_t *mat);
+
+/* Add a beam from node a to node b (see aef_fem_beam2). */
+aef_status_t aef_fem_add_beam2(aef_fem_t *fem, unsigned a, unsigned b,
+                               const double up[3],
+                               const aef_fem_beam_section_t *sec);
+
+/* Spring k (N/m or N m/rad, >= 0) between DOFs a and b; b < 0: to ground. */
+aef_status_t aef_fem_add_spring(aef_fem_t *fem, unsigned a, long b, double k);
+
+/* Concentrated mass m (kg) and inertias (kg m^2) at a node. */
+aef_status_t aef_fem_add_mass(aef_fem_t *fem, unsigned node, double m,
+                              double ixx, double iyy, double izz);
+
+/* Constrain the DOFs of a node whose bits are set in mask (bit d: DOF d). */
+aef_status_t aef_fem_fix(aef_fem_t *fem, unsigned node, unsigned mask);
+
+/*
+ * aef_fem_modes: the lowest `count` modes of K phi = omega^2 M phi over the
+ * free DOFs (not fixed, and with stiffness or mass: DOFs with neither, such
+ * as a flat shell's drilling rotation, are dropped), by LAPACK dsygvx.
+ * AEF_ERR_RANGE when count exceeds the free DOFs; AEF_ERR_NOT_PD when the
+ * free DOFs' mass matrix is not positive definite (a DOF with stiffness but
+ * no mass); AEF_ERR_NOMEM.
+ */
+aef_status_t aef_fem_modes(const aef_fem_t *fem, unsigned count,
+                           aef_fem_modes_t *modes);
+void aef_fem_modes_free(aef_fem_modes_t *modes);
+
+#endif /* AEFIN_FEM_H */

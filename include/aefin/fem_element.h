@@ -1,0 +1,72 @@
+/*
+ * aefin offline: finite-element matrices of the structural stage.
+ *
+ * Every element works in SI units and returns its stiffness and mass in
+ * GLOBAL coordinates, for 6 DOFs per node in the order
+ *   [u_x, u_y, u_z, theta_x, theta_y, theta_z]   (m, m, m, rad, rad, rad),
+ * node by node, as dense row-major matrices of (6 nnode)^2 doubles owned by
+ * the caller. Rotations are right-handed rotation vectors.
+ *
+ * Plate/shell quadrilateral (aef_fem_quad4): flat four-node shell, the
+ * MITC4 Reissner-Mindlin bending element of Bathe & Dvorkin (1985) (its
+ * transverse shear interpolated from the edge midpoints, so it does not
+ * lock as the plate gets thin) plus a bilinear plane-stress membrane; 2 x 2
+ * Gauss integration; consistent mass with rotary inertia rho h^3/12. The
+ * drilling rotation (about the normal) gets no stiffness and no mass: the
+ * assembly removes DOFs with neither (as NASTRAN's AUTOSPC does).
+ * Nodes must be coplanar to 1e-6 of the element size (AEF_ERR_RANGE) and
+ * ordered around the element (either sense).
+ *
+ * Beam (aef_fem_beam2): two-node Euler-Bernoulli beam with axial and
+ * St-Venant torsion terms; consistent mass including polar inertia.
+ */
+#ifndef AEFIN_FEM_ELEMENT_H
+#define AEFIN_FEM_ELEMENT_H
+
+#include "aefin/rt/status.h"
+
+/* Isotropic or orthotropic plane-stress material of a plate. */
+typedef struct aef_fem_material {
+    double E1, E2;   /* Young's moduli along the element's local 1, 2 axes,
+                        Pa (> 0; isotropic: equal) */
+    double nu12;     /* major Poisson ratio, nu12^2 E2/E1 < 1 */
+    double G12;      /* in-plane shear modulus, Pa (> 0) */
+    double G13, G23; /* transverse shear moduli, Pa (> 0) */
+    double rho;      /* density, kg/m^3 (>= 0) */
+} aef_fem_material_t;
+
+/* An isotropic material from E (Pa), nu and rho (kg/m^3). */
+aef_fem_material_t aef_fem_isotropic(double E, double nu, double rho);
+
+/*
+ * aef_fem_quad4: stiffness k and mass m (24 x 24, global) of a flat shell
+ * quadrilateral with node coordinates xyz[4][3] (m), thickness h (m, > 0).
+ * The material's axis 1 is the element's local x axis: from node 1 towards
+ * node 2, projected into the plane. AEF_ERR_RANGE for a degenerate or
+ * warped element, an invalid material or h <= 0.
+ */
+aef_status_t aef_fem_quad4(const double xyz[4][3], double h,
+                           const aef_fem_material_t *mat, double *k,
+                           double *m);
+
+/* Section of a beam. */
+typedef struct aef_fem_beam_section {
+    double E, G;   /* Pa, > 0 */
+    double rho;    /* kg/m^3, >= 0 */
+    double A;      /* area, m^2, > 0 */
+    double Iy, Iz; /* second moments about the local y and z axes, m^4, > 0 */
+    double J;      /* torsion constant, m^4, > 0 */
+} aef_fem_beam_section_t;
+
+/*
+ * aef_fem_beam2: stiffness and mass (12 x 12, global) of a beam from
+ * xyz[0] to xyz[1] (m). Local x runs along the beam; local y is the
+ * component of `up` (any vector not parallel to the beam) normal to it.
+ * AEF_ERR_RANGE for a zero length, `up` parallel to the beam, or an invalid
+ * section.
+ */
+aef_status_t aef_fem_beam2(const double xyz[2][3], const double up[3],
+                           const aef_fem_beam_section_t *sec, double *k,
+                           double *m);
+
+#endif /* AEFIN_FEM_ELEMENT_H */

@@ -1,0 +1,172 @@
+/* aefin offline: FE model and assembly (aefin/fem.h). */
+#include <stdlib.h>
+#include <string.h>
+
+#include "aefin/fem.h"
+
+aef_status_t aef_fem_create(aef_fem_t *f, unsigned nnode)
+{
+    size_t n;
+    if (f == NULL) {
+        return AEF_ERR_NULL;
+    }
+    memset(f, 0, sizeof *f);
+    if (nnode == 0 || nnode > 100000) {
+        return AEF_ERR_RANGE;
+    }
+    f->nnode = nnode;
+    f->ndof = 6 * nnode;
+    n = (size_t)f->ndof;
+    f->xyz = calloc(3 * (size_t)nnode, sizeof *f->xyz);
+    f->K = calloc(n * n, sizeof *f->K);
+    f->M = calloc(n * n, sizeof *f->M);
+    f->fixed = calloc(n, 1);
+    if (f->xyz == NULL || f->K == NULL || f->M == NULL || f->fixed == NULL) {
+        aef_fem_free(f);
+        return AEF_ERR_NOMEM;
+    }
+    return AEF_OK;
+}
+
+void aef_fem_free(aef_fem_t *f)
+{
+    if (f != NULL) {
+        free(f->xyz);
+        free(f->K);
+        free(f->M);
+        free(f->fixed);
+        memset(f, 0, sizeof *f);
+    }
+}
+
+aef_status_t aef_fem_node(aef_fem_t *f, unsigned i, double x, double y,
+                          double z)
+{
+    if (f == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (i >= f->nnode) {
+        return AEF_ERR_RANGE;
+    }
+    f->xyz[3 * i] = x;
+    f->xyz[3 * i + 1] = y;
+    f->xyz[3 * i + 2] = z;
+    return AEF_OK;
+}
+
+/* Scatter an element's (6 nn)^2 matrices into K and M. */
+static void scatter(aef_fem_t *f, const unsigned *nodes, unsigned nn,
+                    const double *ke, const double *me)
+{
+    const unsigned ne = 6 * nn;
+    const size_t n = f->ndof;
+    unsigned a, b;
+    for (a = 0; a < ne; ++a) {
+        size_t ga = 6 * (size_t)nodes[a / 6] + a % 6;
+        for (b = 0; b < ne; ++b) {
+            size_t gb = 6 * (size_t)nodes[b / 6] + b % 6;
+            f->K[ga * n + gb] += ke[a * ne + b];
+            f->M[ga * n + gb] += me[a * ne + b];
+        }
+    }
+}
+
+aef_status_t aef_fem_add_quad4(aef_fem_t *f, const unsigned n[4], double h,
+                               const aef_fem_material_t *mat)
+{
+    double xyz[4][3], ke[576], me[576];
+    aef_status_t st;
+    unsigned i;
+    if (f == NULL || n == NULL || mat == NULL) {
+        return AEF_ERR_NULL;
+    }
+    for (i = 0; i < 4; ++i) {
+        if (n[i] >= f->nnode) {
+            return AEF_ERR_RANGE;
+        }
+        memcpy(xyz[i], f->xyz + 3 * (size_t)n[i], sizeof xyz[i]);
+    }
+    st = aef_fem_quad4((const double(*)[3])xyz, h, mat, ke, me);
+    if (st == AEF_OK) {
+        scatter(f, n, 4, ke, me);
+    }
+    return st;
+}
+
+aef_status_t aef_fem_add_beam2(aef_fem_t *f, unsigned a, unsigned b,
+                               const double up[3],
+                               const aef_fem_beam_section_t *sec)
+{
+    double xyz[2][3], ke[144], me[144];
+    unsigned nodes[2];
+    aef_status_t st;
+    if (f == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (a >= f->nnode || b >= f->nnode || a == b) {
+        return AEF_ERR_RANGE;
+    }
+    memcpy(xyz[0], f->xyz + 3 * (size_t)a, sizeof xyz[0]);
+    memcpy(xyz[1], f->xyz + 3 * (size_t)b, sizeof xyz[1]);
+    st = aef_fem_beam2((const double(*)[3])xyz, up, sec, ke, me);
+    if (st == AEF_OK) {
+        nodes[0] = a;
+        nodes[1] = b;
+        scatter(f, nodes, 2, ke, me);
+    }
+    return st;
+}
+
+aef_status_t aef_fem_add_spring(aef_fem_t *f, unsigned a, long b, double k)
+{
+    const size_t n = f != NULL ? f->ndof : 0;
+    if (f == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (a >= f->ndof || b >= (long)f->ndof || !(k >= 0.0) || b == (long)a) {
+        return AEF_ERR_RANGE;
+    }
+    f->K[a * n + a] += k;
+    if (b >= 0) {
+        f->K[(size_t)b * n + (size_t)b] += k;
+        f->K[a * n + (size_t)b] -= k;
+        f->K[(size_t)b * n + a] -= k;
+    }
+    return AEF_OK;
+}
+
+aef_status_t aef_fem_add_mass(aef_fem_t *f, unsigned node, double m,
+                              double ixx, double iyy, double izz)
+{
+    const double v[6] = {m, m, m, ixx, iyy, izz};
+    unsigned d;
+    if (f == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (node >= f->nnode || !(m >= 0.0) || !(ixx >= 0.0) || !(iyy >= 0.0) ||
+        !(izz >= 0.0)) {
+        return AEF_ERR_RANGE;
+    }
+    for (d = 0; d < 6; ++d) {
+        size_t g = 6 * (size_t)node + d;
+        f->M[g * f->ndof + g] += v[d];
+    }
+    return AEF_OK;
+}
+
+aef_status_t aef_fem_fix(aef_fem_t *f, unsigned node, unsigned mask)
+{
+    unsigned d;
+    if (f == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (node >= f->nnode || mask > 63u) {
+        return AEF_ERR_RANGE;
+    }
+    for (d = 0; d < 6; ++d) {
+        if (mask & (1u << d)) {
+            f->fixed[6 * (size_t)node + d] = 1;
+        }
+    }
+    return AEF_OK;
+}

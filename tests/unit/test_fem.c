@@ -1,0 +1,308 @@
+/*
+ * Tests of the structural elements, assembly and modes (src/fem/) against
+ * exact and published answers: Euler-Bernoulli cantilever frequencies,
+ * Gorman's cantilever-plate eigenvalues with mesh convergence, the six
+ * rigid-body modes of a free plate, and the patch tests of the shell.
+ */
+#include "aef_test.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "aefin/fem.h"
+
+static const double pi = 3.14159265358979323846;
+
+/* ---- beam ---- */
+
+static void test_cantilever_beam(void **state)
+{
+    /* aluminium rod, L = 1 m, r = 1 cm, 20 elements; bending pairs (Iy =
+     * Iz) come before torsion and axial modes */
+    static const double lambda[3] = {1.87510407, 4.69409113, 7.85475744};
+    const unsigned ne = 20;
+    const double E = 70e9, rho = 2700.0, r = 0.01, L = 1.0;
+    aef_fem_beam_section_t s;
+    aef_fem_t f;
+    aef_fem_modes_t md;
+    const double up[3] = {0.0, 1.0, 0.0};
+    unsigned i;
+    (void)state;
+    s.E = E;
+    s.G = E / 2.6;
+    s.rho = rho;
+    s.A = pi * r * r;
+    s.Iy = s.Iz = pi * r * r * r * r / 4.0;
+    s.J = 2.0 * s.Iy;
+    assert_int_equal(aef_fem_create(&f, ne + 1), AEF_OK);
+    for (i = 0; i <= ne; ++i) {
+        assert_int_equal(aef_fem_node(&f, i, L * i / ne, 0.0, 0.0), AEF_OK);
+    }
+    for (i = 0; i < ne; ++i) {
+        assert_int_equal(aef_fem_add_beam2(&f, i, i + 1, up, &s), AEF_OK);
+    }
+    assert_int_equal(aef_fem_fix(&f, 0, 63), AEF_OK);
+    assert_int_equal(aef_fem_modes(&f, 6, &md), AEF_OK);
+    for (i = 0; i < 6; ++i) {
+        double exact = lambda[i / 2] * lambda[i / 2] *
+                       sqrt(E * s.Iy / (rho * s.A * L * L * L * L));
+        print_message("beam mode %u: %.4f Hz, exact %.4f Hz (%+.4f%%)\n", i + 1,
+                      md.freq[i], exact / (2 * pi),
+                      100.0 * (md.omega[i] / exact - 1.0));
+        /* issue target 0.3 %; cubic beam elements on 20 elements are far
+         * better than that, but the target is what is asserted */
+        aef_assert_close(md.omega[i], exact, 3e-3, 0.0);
+    }
+    assert_int_equal(md.nrigid, 0);
+    aef_fem_modes_free(&md);
+    aef_fem_free(&f);
+}
+
+/* ---- plates ---- */
+
+typedef struct plate_mesh {
+    aef_fem_t f;
+    unsigned n; /* elements per side */
+} plate_mesh_t;
+
+/* a x a plate in the xy-plane, n x n elements */
+static void square_plate(plate_mesh_t *p, unsigned n, double a, double h,
+                         const aef_fem_material_t *mat)
+{
+    const unsigned nn = n + 1;
+    unsigned i, j;
+    p->n = n;
+    assert_int_equal(aef_fem_create(&p->f, nn * nn), AEF_OK);
+    for (j = 0; j < nn; ++j) {
+        for (i = 0; i < nn; ++i) {
+            assert_int_equal(aef_fem_node(&p->f, j * nn + i, a * i / n, a * j / n, 0.0),
+                             AEF_OK);
+        }
+    }
+    for (j = 0; j < n; ++j) {
+        for (i = 0; i < n; ++i) {
+            const unsigned q[4] = {j * nn + i, j * nn + i + 1, (j + 1) * nn + i + 1,
+                                   (j + 1) * nn + i};
+            assert_int_equal(aef_fem_add_quad4(&p->f, q, h, mat), AEF_OK);
+        }
+    }
+}
+
+static void test_cantilever_plate_gorman(void **state)
+{
+    /* lambda = omega a^2 sqrt(rho h / D), nu = 0.3, clamped along x = 0
+     * (Gorman, superposition method) */
+    static const double gorman[5] = {3.471, 8.507, 21.29, 27.20, 30.96};
+    static const unsigned meshes[] = {4, 8, 12, 16};
+    const double E = 70e9, nu = 0.3, rho = 2700.0, h = 0.01, a = 1.0;
+    const double D = E * h * h * h / (12.0 * (1.0 - nu * nu));
+    const aef_fem_material_t mat = aef_fem_isotropic(E, nu, rho);
+    double prev_err = HUGE_VAL;
+    size_t t;
+    (void)state;
+    for (t = 0; t < sizeof meshes / sizeof meshes[0]; ++t) {
+        plate_mesh_t p;
+        aef_fem_modes_t md;
+        double worst = 0.0;
+        unsigned i;
+        char line[256];
+        int len;
+        square_plate(&p, meshes[t], a, h, &mat);
+        for (i = 0; i <= meshes[t]; ++i) {
+            assert_int_equal(aef_fem_fix(&p.f, i * (meshes[t] + 1), 63), AEF_OK);
+        }
+        assert_int_equal(aef_fem_modes(&p.f, 5, &md), AEF_OK);
+        len = snprintf(line, sizeof line, "plate %2ux%-2u:", meshes[t], meshes[t]);
+        for (i = 0; i < 5; ++i) {
+            double lam = md.omega[i] * a * a * sqrt(rho * h / D);
+            double err = fabs(lam / gorman[i] - 1.0);
+            worst = fmax(worst, err);
+            len += snprintf(line + len, sizeof line - (size_t)len, " %.3f (%+.2f%%)",
+                            lam, 100.0 * (lam / gorman[i] - 1.0));
+        }
+        print_message("%s, worst %.2f%%\n", line, 100.0 * worst);
+        /* the error shrinks with every refinement */
+        assert_true(worst < prev_err);
+        prev_err = worst;
+        if (meshes[t] == 16) {
+            /* issue target: 1.5 % on a fine mesh (Gorman's values are given
+             * to 4 digits; a 16 x 16 mesh is 1445 free DOFs) */
+            assert_true(worst < 0.015);
+        }
+        aef_fem_modes_free(&md);
+        aef_fem_free(&p.f);
+    }
+}
+
+static void test_free_plate_six_rigid_modes(void **state)
+{
+    const aef_fem_material_t mat = aef_fem_isotropic(70e9, 0.3, 2700.0);
+    plate_mesh_t p;
+    aef_fem_modes_t md;
+    unsigned i;
+    (void)state;
+    square_plate(&p, 6, 1.0, 0.01, &mat);
+    assert_int_equal(aef_fem_modes(&p.f, 8, &md), AEF_OK);
+    for (i = 0; i < 8; ++i) {
+        print_message("free plate mode %u: %.3e Hz\n", i + 1, md.freq[i]);
+    }
+    assert_int_equal(md.nrigid, 6);
+    /* the first elastic mode is far above the rigid ones */
+    assert_true(md.freq[6] > 1.0);
+    assert_true(fabs(md.freq[5]) < 1e-3 * md.freq[6]);
+    aef_fem_modes_free(&md);
+    aef_fem_free(&p.f);
+}
+
+/* Patch tests on a distorted 2 x 2 patch: a constant-strain membrane field
+ * and a constant-curvature bending field (Kirchhoff rotations, zero shear)
+ * leave no force at the interior node. */
+static void test_patch(void **state)
+{
+    static const double xy[9][2] = {{0, 0},   {0.5, 0},     {1, 0},
+                                    {0, 0.5}, {0.57, 0.44}, {1, 0.5},
+                                    {0, 1},   {0.5, 1},     {1, 1}};
+    const aef_fem_material_t mat = aef_fem_isotropic(200e9, 0.3, 7800.0);
+    aef_fem_t f;
+    double u[54], force[54], scale = 0.0;
+    unsigned i, j, e, field;
+    (void)state;
+    assert_int_equal(aef_fem_create(&f, 9), AEF_OK);
+    for (i = 0; i < 9; ++i) {
+        assert_int_equal(aef_fem_node(&f, i, xy[i][0], xy[i][1], 0.0), AEF_OK);
+    }
+    for (e = 0; e < 4; ++e) {
+        const unsigned i0 = (e / 2) * 3 + e % 2;
+        const unsigned q[4] = {i0, i0 + 1, i0 + 4, i0 + 3};
+        assert_int_equal(aef_fem_add_quad4(&f, q, 0.02, &mat), AEF_OK);
+    }
+    for (field = 0; field < 2; ++field) {
+        memset(u, 0, sizeof u);
+        for (i = 0; i < 9; ++i) {
+            const double x = xy[i][0], y = xy[i][1];
+            if (field == 0) { /* membrane: constant strain */
+                u[6 * i] = 1e-3 * (x + 2.0 * y);
+                u[6 * i + 1] = 1e-3 * (-x + 0.5 * y);
+            } else { /* bending: w = (x^2 + 0.5 y^2 + 0.3 x y)/2 * k */
+                const double k = 1e-3, wx = k * (x + 0.15 * y), wy = k * (0.5 * y + 0.15 * x);
+                u[6 * i + 2] = 0.5 * k * (x * x + 0.5 * y * y + 0.3 * x * y);
+                u[6 * i + 4] = -wx; /* theta_y = phi_x = -dw/dx */
+                u[6 * i + 3] = wy;  /* theta_x = -phi_y = dw/dy */
+            }
+        }
+        scale = 0.0;
+        for (i = 0; i < 54; ++i) {
+            force[i] = 0.0;
+            for (j = 0; j < 54; ++j) {
+                force[i] += f.K[i * 54 + j] * u[j];
+            }
+            scale = fmax(scale, fabs(force[i]));
+        }
+        /* interior node 4: every DOF in equilibrium */
+        for (i = 24; i < 30; ++i) {
+            aef_assert_close(force[i], 0.0, 0.0, 1e-10 * scale);
+        }
+        assert_true(scale > 0.0);
+    }
+    aef_fem_free(&f);
+}
+
+static void test_element_properties(void **state)
+{
+    const double xyz[4][3] = {{0, 0, 0}, {0.3, 0.02, 0.1}, {0.33, 0.25, 0.12},
+                              {-0.02, 0.2, 0.01}};
+    const aef_fem_material_t mat = aef_fem_isotropic(70e9, 0.33, 2800.0);
+    double k[576], m[576], r[24], f[24], kmax = 0.0, mmax = 0.0;
+    unsigned i, j;
+    (void)state;
+    /* these four points are not coplanar: the element is refused */
+    assert_int_equal(aef_fem_quad4(xyz, 0.005, &mat, k, m), AEF_ERR_RANGE);
+    {
+        /* planar: z = 0.3 x + 0.1 y */
+        double p[4][3];
+        for (i = 0; i < 4; ++i) {
+            p[i][0] = xyz[i][0];
+            p[i][1] = xyz[i][1];
+            p[i][2] = 0.3 * xyz[i][0] + 0.1 * xyz[i][1];
+        }
+        assert_int_equal(aef_fem_quad4((const double(*)[3])p, 0.005, &mat, k, m), AEF_OK);
+        /* a skewed element in a tilted plane: symmetric to rounding */
+        for (i = 0; i < 576; ++i) {
+            kmax = fmax(kmax, fabs(k[i]));
+            mmax = fmax(mmax, fabs(m[i]));
+        }
+        for (i = 0; i < 24; ++i) {
+            for (j = 0; j < 24; ++j) {
+                aef_assert_close(k[i * 24 + j], k[j * 24 + i], 0.0, 1e-13 * kmax);
+                aef_assert_close(m[i * 24 + j], m[j * 24 + i], 0.0, 1e-13 * mmax);
+            }
+        }
+        /* rigid translation and rigid rotation about the z axis through the
+         * origin produce no force */
+        for (i = 0; i < 4; ++i) {
+            r[6 * i] = -p[i][1];
+            r[6 * i + 1] = p[i][0];
+            r[6 * i + 2] = 0.0;
+            r[6 * i + 3] = r[6 * i + 4] = 0.0;
+            r[6 * i + 5] = 1.0;
+        }
+        for (i = 0; i < 24; ++i) {
+            f[i] = 0.0;
+            for (j = 0; j < 24; ++j) {
+                f[i] += k[i * 24 + j] * r[j];
+            }
+            aef_assert_close(f[i], 0.0, 0.0, 1e-9 * kmax);
+        }
+        /* total translational mass = rho h area (area by the shoelace
+         * formula in the plane, scaled by the tilt) */
+        {
+            double mass = 0.0, area2 = 0.0;
+            for (i = 0; i < 4; ++i) {
+                for (j = 0; j < 4; ++j) {
+                    mass += m[(6 * i) * 24 + 6 * j];
+                }
+                area2 += xyz[i][0] * xyz[(i + 1) % 4][1] - xyz[(i + 1) % 4][0] * xyz[i][1];
+            }
+            aef_assert_close(mass, 2800.0 * 0.005 * 0.5 * fabs(area2) *
+                                       sqrt(1.0 + 0.3 * 0.3 + 0.1 * 0.1),
+                             1e-12, 0.0);
+        }
+    }
+}
+
+static void test_errors(void **state)
+{
+    aef_fem_t f;
+    aef_fem_modes_t md;
+    const aef_fem_material_t mat = aef_fem_isotropic(70e9, 0.3, 2700.0);
+    const unsigned q[4] = {0, 1, 2, 3};
+    (void)state;
+    assert_int_equal(aef_fem_create(&f, 4), AEF_OK);
+    aef_fem_node(&f, 0, 0, 0, 0);
+    aef_fem_node(&f, 1, 1, 0, 0);
+    aef_fem_node(&f, 2, 1, 1, 0);
+    aef_fem_node(&f, 3, 0, 1, 0);
+    assert_int_equal(aef_fem_add_quad4(&f, q, 0.0, &mat), AEF_ERR_RANGE);
+    assert_int_equal(aef_fem_add_quad4(&f, q, 0.01, &mat), AEF_OK);
+    assert_int_equal(aef_fem_modes(&f, 100, &md), AEF_ERR_RANGE);
+    /* a stiffness on a DOF with no mass: M not positive definite */
+    assert_int_equal(aef_fem_add_spring(&f, 5, -1, 1e3), AEF_OK);
+    assert_int_equal(aef_fem_modes(&f, 3, &md), AEF_ERR_NOT_PD);
+    assert_int_equal(aef_fem_fix(&f, 9, 1), AEF_ERR_RANGE);
+    assert_int_equal(aef_fem_node(&f, 4, 0, 0, 0), AEF_ERR_RANGE);
+    aef_fem_free(&f);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_cantilever_beam),
+        cmocka_unit_test(test_cantilever_plate_gorman),
+        cmocka_unit_test(test_free_plate_six_rigid_modes),
+        cmocka_unit_test(test_patch),
+        cmocka_unit_test(test_element_properties),
+        cmocka_unit_test(test_errors),
+    };
+    return cmocka_run_group_tests_name("fem", tests, NULL, NULL);
+}
