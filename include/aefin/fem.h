@@ -22,6 +22,7 @@ typedef struct aef_fem {
     double *xyz;          /* nnode x 3, m */
     double *K, *M;        /* ndof x ndof */
     unsigned char *fixed; /* ndof: 1 = constrained to zero */
+    unsigned *tie_to;     /* ndof: u_d = u_{tie_to[d]} when tie_to[d] != d */
 } aef_fem_t;
 
 typedef struct aef_fem_modes {
@@ -58,6 +59,14 @@ aef_status_t aef_fem_add_mass(aef_fem_t *fem, unsigned node, double m,
 
 /* Constrain the DOFs of a node whose bits are set in mask (bit d: DOF d). */
 aef_status_t aef_fem_fix(aef_fem_t *fem, unsigned node, unsigned mask);
+
+/*
+ * aef_fem_tie: multipoint constraint u_dep = u_ind (e.g. the translations
+ * across a hinge). The dependent DOF is eliminated when modes are
+ * computed. AEF_ERR_RANGE when dep is already tied, ind is itself a
+ * dependent DOF, or dep = ind.
+ */
+aef_status_t aef_fem_tie(aef_fem_t *fem, unsigned dep, unsigned ind);
 
 /*
  * aef_fem_modes: the lowest `count` modes of K phi = omega^2 M phi over the

@@ -21,9 +21,14 @@ aef_status_t aef_fem_create(aef_fem_t *f, unsigned nnode)
     f->K = calloc(n * n, sizeof *f->K);
     f->M = calloc(n * n, sizeof *f->M);
     f->fixed = calloc(n, 1);
-    if (f->xyz == NULL || f->K == NULL || f->M == NULL || f->fixed == NULL) {
+    f->tie_to = malloc(n * sizeof *f->tie_to);
+    if (f->xyz == NULL || f->K == NULL || f->M == NULL || f->fixed == NULL ||
+        f->tie_to == NULL) {
         aef_fem_free(f);
         return AEF_ERR_NOMEM;
+    }
+    for (n = 0; n < f->ndof; ++n) {
+        f->tie_to[n] = (unsigned)n;
     }
     return AEF_OK;
 }
@@ -35,6 +40,7 @@ void aef_fem_free(aef_fem_t *f)
         free(f->K);
         free(f->M);
         free(f->fixed);
+        free(f->tie_to);
         memset(f, 0, sizeof *f);
     }
 }
@@ -168,5 +174,24 @@ aef_status_t aef_fem_fix(aef_fem_t *f, unsigned node, unsigned mask)
             f->fixed[6 * (size_t)node + d] = 1;
         }
     }
+    return AEF_OK;
+}
+
+aef_status_t aef_fem_tie(aef_fem_t *f, unsigned dep, unsigned ind)
+{
+    unsigned d;
+    if (f == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (dep >= f->ndof || ind >= f->ndof || dep == ind ||
+        f->tie_to[dep] != dep || f->tie_to[ind] != ind) {
+        return AEF_ERR_RANGE;
+    }
+    for (d = 0; d < f->ndof; ++d) {
+        if (f->tie_to[d] == dep && d != dep) {
+            return AEF_ERR_RANGE; /* dep is some other DOF's independent */
+        }
+    }
+    f->tie_to[dep] = ind;
     return AEF_OK;
 }

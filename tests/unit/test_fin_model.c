@@ -1,0 +1,203 @@
+/*
+ * Tests of the folding-fin model (src/fem/fin_model.c) and of ties
+ * (src/fem/assembly.c): the bundled fin's lowest modes against the
+ * reference paper's (its Table 2 and text: 48.1, 159.0, 304.6, 392.7 Hz at
+ * K_theta = 4.9 kN m/rad; pitch 173 and 185 Hz at 8.2 and 14), their
+ * character, mesh convergence, and a tie joining two beams into one.
+ */
+#include "aef_test.h"
+
+#include <math.h>
+#include <stdio.h>
+
+#include "aefin/fin_model.h"
+
+static aef_fem_modes_t md;
+static aef_fem_t f;
+static aef_fin_info_t info;
+
+/* Largest |w| over the lower-fin nodes and over the upper-fin nodes. */
+static void plate_motion(const aef_fin_params_t *p, unsigned mode, double *lower,
+                         double *upper)
+{
+    const unsigned nx = p->n_front + p->n_rear + 1;
+    const unsigned n_low = nx * (p->n_lower + 1);
+    unsigned n;
+    *lower = *upper = 0.0;
+    for (n = 0; n < info.n_plate_nodes; ++n) {
+        double w = fabs(md.shape[(size_t)mode * f.ndof + 6 * n + 2]);
+        if (n < n_low) {
+            *lower = fmax(*lower, w);
+        } else {
+            *upper = fmax(*upper, w);
+        }
+    }
+}
+
+static void test_bundled_fin_modes(void **state)
+{
+    /* the paper's frequencies, Hz; the bundled fin is a design of ours
+     * meant to land within 10 % of them (issue requirement) */
+    static const double paper[4] = {48.1, 159.0, 304.6, 392.7};
+    aef_fin_params_t p;
+    double pitch[4], lo, up;
+    unsigned k;
+    (void)state;
+    aef_fin_params_default(&p);
+    assert_int_equal(aef_fin_build(&p, &f, &info), AEF_OK);
+    assert_int_equal(aef_fem_modes(&f, 4, &md), AEF_OK);
+    for (k = 0; k < 4; ++k) {
+        pitch[k] = fabs(md.shape[(size_t)k * f.ndof + info.root_pitch_dof]);
+        plate_motion(&p, k, &lo, &up);
+        print_message("fin mode %u: %.1f Hz (paper %.1f, %+.1f%%), root pitch %.2f, "
+                      "|w| lower %.2f upper %.2f\n",
+                      k + 1, md.freq[k], paper[k], 100.0 * (md.freq[k] / paper[k] - 1.0),
+                      pitch[k], lo, up);
+        aef_assert_close(md.freq[k], paper[k], 0.10, 0.0);
+    }
+    /* character: 1 fold (upper fin moves, lower barely), 2 pitch (the
+     * largest root rotation), 3-4 upper fin */
+    plate_motion(&p, 0, &lo, &up);
+    assert_true(up > 10.0 * lo);
+    assert_true(pitch[1] > 2.0 * pitch[0] && pitch[1] > 2.0 * pitch[2] &&
+                pitch[1] > 2.0 * pitch[3]);
+    plate_motion(&p, 2, &lo, &up);
+    assert_true(up > 2.0 * lo);
+    plate_motion(&p, 3, &lo, &up);
+    assert_true(up > 2.0 * lo);
+    aef_fem_modes_free(&md);
+    aef_fem_free(&f);
+}
+
+static void test_pitch_mode_follows_k_theta(void **state)
+{
+    /* Table 2: K_theta 4.9, 8.2, 14 kN m/rad -> pitch ~159, 173, 185 Hz,
+     * the other modes barely moving */
+    static const double kt[3] = {4.9e3, 8.2e3, 14e3};
+    static const double paper_pitch[3] = {159.0, 173.0, 185.0};
+    double f1[3], f3[3];
+    aef_fin_params_t p;
+    unsigned c;
+    (void)state;
+    aef_fin_params_default(&p);
+    for (c = 0; c < 3; ++c) {
+        p.k_theta = kt[c];
+        assert_int_equal(aef_fin_build(&p, &f, &info), AEF_OK);
+        assert_int_equal(aef_fem_modes(&f, 4, &md), AEF_OK);
+        print_message("K_theta %4.1f kN m/rad: %.1f %.1f %.1f %.1f Hz\n", kt[c] / 1e3,
+                      md.freq[0], md.freq[1], md.freq[2], md.freq[3]);
+        aef_assert_close(md.freq[1], paper_pitch[c], 0.10, 0.0);
+        f1[c] = md.freq[0];
+        f3[c] = md.freq[2];
+        aef_fem_modes_free(&md);
+        aef_fem_free(&f);
+    }
+    assert_true(fabs(f1[2] / f1[0] - 1.0) < 0.01);
+    assert_true(fabs(f3[2] / f3[0] - 1.0) < 0.01);
+}
+
+static void test_mesh_convergence(void **state)
+{
+    /* refining the mesh twice over moves the four modes by under 3 % */
+    aef_fin_params_t p;
+    double coarse[4];
+    unsigned k;
+    (void)state;
+    aef_fin_params_default(&p);
+    assert_int_equal(aef_fin_build(&p, &f, &info), AEF_OK);
+    assert_int_equal(aef_fem_modes(&f, 4, &md), AEF_OK);
+    for (k = 0; k < 4; ++k) {
+        coarse[k] = md.freq[k];
+    }
+    aef_fem_modes_free(&md);
+    aef_fem_free(&f);
+    p.n_front *= 2;
+    p.n_rear *= 2;
+    p.n_lower *= 2;
+    p.n_upper *= 2;
+    assert_int_equal(aef_fin_build(&p, &f, &info), AEF_OK);
+    assert_int_equal(aef_fem_modes(&f, 4, &md), AEF_OK);
+    for (k = 0; k < 4; ++k) {
+        print_message("mesh x2: mode %u %.1f -> %.1f Hz (%+.2f%%)\n", k + 1, coarse[k],
+                      md.freq[k], 100.0 * (md.freq[k] / coarse[k] - 1.0));
+        aef_assert_close(md.freq[k], coarse[k], 0.03, 0.0);
+    }
+    aef_fem_modes_free(&md);
+    aef_fem_free(&f);
+}
+
+static void test_tie_joins_two_beams(void **state)
+{
+    /* a cantilever of 2 x 5 elements whose middle node is duplicated and
+     * tied in all six DOFs has the frequencies of the continuous beam */
+    aef_fem_beam_section_t s = {70e9, 27e9, 2700.0, 1e-4, 1e-9, 2e-9, 1.5e-9};
+    const double up[3] = {0.0, 1.0, 0.0};
+    aef_fem_t a, b;
+    aef_fem_modes_t ma, mb;
+    unsigned i, d;
+    (void)state;
+    assert_int_equal(aef_fem_create(&a, 11), AEF_OK);
+    assert_int_equal(aef_fem_create(&b, 12), AEF_OK);
+    for (i = 0; i <= 10; ++i) {
+        aef_fem_node(&a, i, 0.1 * i, 0.0, 0.0);
+    }
+    for (i = 0; i <= 5; ++i) {
+        aef_fem_node(&b, i, 0.1 * i, 0.0, 0.0);
+    }
+    for (i = 5; i <= 10; ++i) {
+        aef_fem_node(&b, i + 1, 0.1 * i, 0.0, 0.0); /* node 6 duplicates 5 */
+    }
+    for (i = 0; i < 10; ++i) {
+        assert_int_equal(aef_fem_add_beam2(&a, i, i + 1, up, &s), AEF_OK);
+    }
+    for (i = 0; i < 5; ++i) {
+        assert_int_equal(aef_fem_add_beam2(&b, i, i + 1, up, &s), AEF_OK);
+        assert_int_equal(aef_fem_add_beam2(&b, i + 6, i + 7, up, &s), AEF_OK);
+    }
+    for (d = 0; d < 6; ++d) {
+        assert_int_equal(aef_fem_tie(&b, 6 * 6 + d, 6 * 5 + d), AEF_OK);
+    }
+    assert_int_equal(aef_fem_tie(&b, 6 * 6, 6 * 4), AEF_ERR_RANGE); /* twice */
+    aef_fem_fix(&a, 0, 63);
+    aef_fem_fix(&b, 0, 63);
+    assert_int_equal(aef_fem_modes(&a, 6, &ma), AEF_OK);
+    assert_int_equal(aef_fem_modes(&b, 6, &mb), AEF_OK);
+    for (i = 0; i < 6; ++i) {
+        aef_assert_close(mb.freq[i], ma.freq[i], 1e-10, 0.0);
+    }
+    /* the dependent node moves with its independent */
+    for (d = 0; d < 6; ++d) {
+        assert_true(mb.shape[36 + d] == mb.shape[30 + d]);
+    }
+    aef_fem_modes_free(&ma);
+    aef_fem_modes_free(&mb);
+    aef_fem_free(&a);
+    aef_fem_free(&b);
+}
+
+static void test_bad_geometry(void **state)
+{
+    aef_fin_params_t p;
+    (void)state;
+    aef_fin_params_default(&p);
+    p.x_pitch = 0.5; /* outside the chord */
+    assert_int_equal(aef_fin_build(&p, &f, &info), AEF_ERR_RANGE);
+    aef_fin_params_default(&p);
+    p.y_fold = p.span;
+    assert_int_equal(aef_fin_build(&p, &f, &info), AEF_ERR_RANGE);
+    aef_fin_params_default(&p);
+    p.t_upper = 0.0;
+    assert_int_equal(aef_fin_build(&p, &f, &info), AEF_ERR_RANGE);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_bundled_fin_modes),
+        cmocka_unit_test(test_pitch_mode_follows_k_theta),
+        cmocka_unit_test(test_mesh_convergence),
+        cmocka_unit_test(test_tie_joins_two_beams),
+        cmocka_unit_test(test_bad_geometry),
+    };
+    return cmocka_run_group_tests_name("fin_model", tests, NULL, NULL);
+}
