@@ -68,7 +68,7 @@ AEFIN   := $(BUILD)/bin/aefin
 TESTS   := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 BENCHES := $(patsubst tests/bench/%.c,$(BUILD)/bench/%,$(BENCH_SRC))
 
-LIB_LIBS  := -llapacke -lsundials_cvode -lsundials_nvecserial -lm
+LIB_LIBS  := -linih -llapacke -lsundials_cvode -lsundials_nvecserial -lm
 TEST_LIBS := -lcmocka $(LIB_LIBS)
 
 .PHONY: all test check demo bench sanitize embedded install uninstall clean \

@@ -1,0 +1,41 @@
+/*
+ * aefin offline: numbers with units in case files.
+ *
+ * A value is a number optionally followed by a unit, e.g. "5.4 mm",
+ * "4.9e6 N*mm/rad", "200 GPa". Without a unit the value is SI. The units
+ * each kind accepts (case-sensitive; '*' or '.' may join factors):
+ *   LENGTH     m, cm, mm
+ *   PRESSURE   Pa, kPa, MPa, GPa            (moduli)
+ *   DENSITY    kg/m^3, g/cm^3
+ *   ROT_STIFF  N*m/rad, N*mm/rad, kN*m/rad  (rotational springs)
+ *   INERTIA    kg*m^2, kg*mm^2, g*cm^2
+ *   NONE       no unit allowed
+ */
+#ifndef AEFIN_UNITS_H
+#define AEFIN_UNITS_H
+
+#include <stddef.h>
+
+#include "aefin/rt/status.h"
+
+typedef enum aef_unit_kind {
+    AEF_UNIT_NONE,
+    AEF_UNIT_LENGTH,
+    AEF_UNIT_PRESSURE,
+    AEF_UNIT_DENSITY,
+    AEF_UNIT_ROT_STIFF,
+    AEF_UNIT_INERTIA
+} aef_unit_kind_t;
+
+/* The SI unit of a kind, for messages ("m", "Pa", ...; "" for NONE). */
+const char *aef_unit_si(aef_unit_kind_t kind);
+
+/*
+ * aef_unit_parse: text -> SI value. AEF_ERR_PARSE (with a message in msg,
+ * msg_len bytes) for a malformed number, an unknown unit for the kind, or a
+ * non-finite value.
+ */
+aef_status_t aef_unit_parse(const char *text, aef_unit_kind_t kind,
+                            double *value, char *msg, size_t msg_len);
+
+#endif /* AEFIN_UNITS_H */

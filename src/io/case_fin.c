@@ -1,0 +1,303 @@
+/* aefin offline: the fin case file (aefin/case_fin.h), read with inih. */
+#include "aefin/case_fin.h"
+
+#include <ini.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "aefin/units.h"
+
+/* Raw values as read, SI. */
+typedef struct raw {
+    double root_le_x, root_chord, fold_le_x, fold_chord, tip_le_x, tip_chord;
+    double y_fold, span;
+    double lt, lE, lnu, lrho, ut, uE, unu, urho;
+    double hinge, sx, slen, sr, sE, sG, srho, kt, fm;
+    double n_front, n_rear, n_lower, n_upper, n_shaft, count, fm_count;
+} raw_t;
+
+typedef enum { POSITIVE, NONNEG, ANY, POISSON, COUNT } rule_t;
+
+typedef struct key {
+    const char *section, *name;
+    aef_unit_kind_t kind;
+    size_t offset;
+    int required;
+    rule_t rule;
+} case_key_t;
+
+#define K(s, n, kind, field, req, rule) {s, n, kind, offsetof(raw_t, field), req, rule}
+static const case_key_t keys[] = {
+    K("planform", "root_le_x", AEF_UNIT_LENGTH, root_le_x, 1, ANY),
+    K("planform", "root_chord", AEF_UNIT_LENGTH, root_chord, 1, POSITIVE),
+    K("planform", "fold_le_x", AEF_UNIT_LENGTH, fold_le_x, 1, ANY),
+    K("planform", "fold_chord", AEF_UNIT_LENGTH, fold_chord, 1, POSITIVE),
+    K("planform", "tip_le_x", AEF_UNIT_LENGTH, tip_le_x, 1, ANY),
+    K("planform", "tip_chord", AEF_UNIT_LENGTH, tip_chord, 1, POSITIVE),
+    K("planform", "y_fold", AEF_UNIT_LENGTH, y_fold, 1, POSITIVE),
+    K("planform", "span", AEF_UNIT_LENGTH, span, 1, POSITIVE),
+    K("lower", "thickness", AEF_UNIT_LENGTH, lt, 1, POSITIVE),
+    K("lower", "E", AEF_UNIT_PRESSURE, lE, 1, POSITIVE),
+    K("lower", "nu", AEF_UNIT_NONE, lnu, 1, POISSON),
+    K("lower", "rho", AEF_UNIT_DENSITY, lrho, 1, NONNEG),
+    K("upper", "thickness", AEF_UNIT_LENGTH, ut, 1, POSITIVE),
+    K("upper", "E", AEF_UNIT_PRESSURE, uE, 1, POSITIVE),
+    K("upper", "nu", AEF_UNIT_NONE, unu, 1, POISSON),
+    K("upper", "rho", AEF_UNIT_DENSITY, urho, 1, NONNEG),
+    K("hinge", "stiffness", AEF_UNIT_ROT_STIFF, hinge, 1, POSITIVE),
+    K("shaft", "x", AEF_UNIT_LENGTH, sx, 1, ANY),
+    K("shaft", "length", AEF_UNIT_LENGTH, slen, 1, POSITIVE),
+    K("shaft", "radius", AEF_UNIT_LENGTH, sr, 1, POSITIVE),
+    K("shaft", "E", AEF_UNIT_PRESSURE, sE, 1, POSITIVE),
+    K("shaft", "G", AEF_UNIT_PRESSURE, sG, 1, POSITIVE),
+    K("shaft", "rho", AEF_UNIT_DENSITY, srho, 1, NONNEG),
+    K("root", "k_theta", AEF_UNIT_ROT_STIFF, kt, 1, NONNEG),
+    K("root", "fm_inertia", AEF_UNIT_INERTIA, fm, 0, POSITIVE),
+    K("mesh", "n_front", AEF_UNIT_NONE, n_front, 0, COUNT),
+    K("mesh", "n_rear", AEF_UNIT_NONE, n_rear, 0, COUNT),
+    K("mesh", "n_lower", AEF_UNIT_NONE, n_lower, 0, COUNT),
+    K("mesh", "n_upper", AEF_UNIT_NONE, n_upper, 0, COUNT),
+    K("mesh", "n_shaft", AEF_UNIT_NONE, n_shaft, 0, COUNT),
+    K("modes", "count", AEF_UNIT_NONE, count, 0, COUNT),
+    K("modes", "fm_count", AEF_UNIT_NONE, fm_count, 0, COUNT),
+};
+#undef K
+#define NKEYS (sizeof keys / sizeof keys[0])
+
+typedef struct ctx {
+    raw_t raw;
+    unsigned char given[NKEYS];
+    char name[64];
+    char msg[256];
+} ctx_t;
+
+static int handler(void *user, const char *section, const char *name,
+                   const char *value)
+{
+    ctx_t *c = user;
+    size_t i;
+    char why[160];
+    double v;
+    if (strcmp(section, "case") == 0) {
+        if (strcmp(name, "name") != 0) {
+            snprintf(c->msg, sizeof c->msg, "[case] %s: unknown key", name);
+            return 0;
+        }
+        snprintf(c->name, sizeof c->name, "%s", value);
+        return 1;
+    }
+    for (i = 0; i < NKEYS; ++i) {
+        if (strcmp(keys[i].section, section) == 0 && strcmp(keys[i].name, name) == 0) {
+            break;
+        }
+    }
+    if (i == NKEYS) {
+        size_t s;
+        for (s = 0; s < NKEYS && strcmp(keys[s].section, section) != 0; ++s) {
+        }
+        snprintf(c->msg, sizeof c->msg, "[%s] %s: unknown %s", section, name,
+                 s == NKEYS ? "section" : "key");
+        return 0;
+    }
+    if (c->given[i]) {
+        snprintf(c->msg, sizeof c->msg, "[%s] %s: given twice", section, name);
+        return 0;
+    }
+    if (aef_unit_parse(value, keys[i].kind, &v, why, sizeof why) != AEF_OK) {
+        snprintf(c->msg, sizeof c->msg, "[%s] %s: %s", section, name, why);
+        return 0;
+    }
+    switch (keys[i].rule) {
+    case POSITIVE:
+        if (!(v > 0.0)) {
+            snprintf(c->msg, sizeof c->msg, "[%s] %s: must be > 0", section, name);
+            return 0;
+        }
+        break;
+    case NONNEG:
+        if (!(v >= 0.0)) {
+            snprintf(c->msg, sizeof c->msg, "[%s] %s: must be >= 0", section, name);
+            return 0;
+        }
+        break;
+    case POISSON:
+        if (!(v > -1.0 && v < 0.5)) {
+            snprintf(c->msg, sizeof c->msg, "[%s] %s: must be in (-1, 0.5)", section,
+                     name);
+            return 0;
+        }
+        break;
+    case COUNT:
+        if (!(v >= 1.0 && v <= 1000.0 && v == floor(v))) {
+            snprintf(c->msg, sizeof c->msg, "[%s] %s: must be a whole number 1..1000",
+                     section, name);
+            return 0;
+        }
+        break;
+    case ANY:
+        break;
+    }
+    memcpy((char *)&c->raw + keys[i].offset, &v, sizeof v);
+    c->given[i] = 1;
+    return 1;
+}
+
+/* Line of `key` in `[section]` of the file (0 if not found): for messages
+ * about combinations of keys, found after the parse. */
+static int line_of(const char *path, const char *section, const char *key)
+{
+    char line[512], cur[64] = "";
+    int n = 0;
+    FILE *fp = fopen(path, "r");
+    if (fp == NULL) {
+        return 0;
+    }
+    while (fgets(line, sizeof line, fp) != NULL) {
+        char *p = line, *e;
+        ++n;
+        while (*p == ' ' || *p == '\t') {
+            ++p;
+        }
+        if (*p == '[' && (e = strchr(p, ']')) != NULL) {
+            size_t len = (size_t)(e - p - 1);
+            if (len < sizeof cur) {
+                memcpy(cur, p + 1, len);
+                cur[len] = '\0';
+            }
+        } else if (strcmp(cur, section) == 0 && strncmp(p, key, strlen(key)) == 0) {
+            const char *q = p + strlen(key);
+            while (*q == ' ' || *q == '\t') {
+                ++q;
+            }
+            if (*q == '=' || *q == ':') {
+                fclose(fp);
+                return n;
+            }
+        }
+    }
+    fclose(fp);
+    return 0;
+}
+
+static double get(const ctx_t *c, size_t i, double dflt)
+{
+    double v;
+    if (!c->given[i]) {
+        return dflt;
+    }
+    memcpy(&v, (const char *)&c->raw + keys[i].offset, sizeof v);
+    return v;
+}
+
+static size_t key_index(const char *section, const char *name)
+{
+    size_t i;
+    for (i = 0; i < NKEYS; ++i) {
+        if (strcmp(keys[i].section, section) == 0 && strcmp(keys[i].name, name) == 0) {
+            return i;
+        }
+    }
+    return 0;
+}
+
+static aef_status_t combo_error(const char *path, const char *section,
+                                const char *key, const char *why, char *err,
+                                size_t err_len)
+{
+    snprintf(err, err_len, "%s:%d: [%s] %s: %s", path, line_of(path, section, key),
+             section, key, why);
+    return AEF_ERR_PARSE;
+}
+
+aef_status_t aef_case_fin_load(const char *path, aef_case_fin_t *out, char *err,
+                               size_t err_len)
+{
+    ctx_t *c;
+    aef_fin_params_t *p;
+    const double pi = 3.14159265358979323846;
+    size_t i;
+    int rc;
+    aef_status_t st = AEF_OK;
+    if (path == NULL || out == NULL || err == NULL) {
+        return AEF_ERR_NULL;
+    }
+    c = calloc(1, sizeof *c);
+    if (c == NULL) {
+        return AEF_ERR_NOMEM;
+    }
+    rc = ini_parse(path, handler, c);
+    if (rc < 0) {
+        snprintf(err, err_len, "%s: cannot read the file", path);
+        free(c);
+        return AEF_ERR_IO;
+    }
+    if (rc > 0) {
+        snprintf(err, err_len, "%s:%d: %s", path, rc,
+                 c->msg[0] != '\0' ? c->msg : "malformed line");
+        free(c);
+        return AEF_ERR_PARSE;
+    }
+    for (i = 0; i < NKEYS; ++i) {
+        if (keys[i].required && !c->given[i]) {
+            const char *u = aef_unit_si(keys[i].kind);
+            snprintf(err, err_len, "%s: [%s] %s: missing%s%s%s", path, keys[i].section,
+                     keys[i].name, u[0] ? " (" : "", u, u[0] ? ")" : "");
+            free(c);
+            return AEF_ERR_PARSE;
+        }
+    }
+    memset(out, 0, sizeof *out);
+    snprintf(out->name, sizeof out->name, "%s", c->name[0] ? c->name : path);
+    p = &out->fin;
+    aef_fin_params_default(p); /* mesh defaults */
+    p->root_le_x = c->raw.root_le_x;
+    p->root_chord = c->raw.root_chord;
+    p->fold_le_x = c->raw.fold_le_x;
+    p->fold_chord = c->raw.fold_chord;
+    p->tip_le_x = c->raw.tip_le_x;
+    p->tip_chord = c->raw.tip_chord;
+    p->y_fold = c->raw.y_fold;
+    p->span = c->raw.span;
+    p->t_lower = c->raw.lt;
+    p->lower = aef_fem_isotropic(c->raw.lE, c->raw.lnu, c->raw.lrho);
+    p->t_upper = c->raw.ut;
+    p->upper = aef_fem_isotropic(c->raw.uE, c->raw.unu, c->raw.urho);
+    p->k_hinge = c->raw.hinge;
+    p->x_pitch = c->raw.sx;
+    p->shaft_length = c->raw.slen;
+    p->shaft.E = c->raw.sE;
+    p->shaft.G = c->raw.sG;
+    p->shaft.rho = c->raw.srho;
+    p->shaft.A = pi * c->raw.sr * c->raw.sr;
+    p->shaft.Iy = p->shaft.Iz = pi * pow(c->raw.sr, 4.0) / 4.0;
+    p->shaft.J = 2.0 * p->shaft.Iy;
+    p->k_theta = c->raw.kt;
+    p->fm_inertia = 0.0;
+    p->n_front = (unsigned)get(c, key_index("mesh", "n_front"), p->n_front);
+    p->n_rear = (unsigned)get(c, key_index("mesh", "n_rear"), p->n_rear);
+    p->n_lower = (unsigned)get(c, key_index("mesh", "n_lower"), p->n_lower);
+    p->n_upper = (unsigned)get(c, key_index("mesh", "n_upper"), p->n_upper);
+    p->n_shaft = (unsigned)get(c, key_index("mesh", "n_shaft"), p->n_shaft);
+    out->n_modes = (unsigned)get(c, key_index("modes", "count"), 6.0);
+    out->n_fm_modes = (unsigned)get(c, key_index("modes", "fm_count"), out->n_modes + 2.0);
+    /* the FM inertia is kept aside: the FM basis is built by the modes
+     * stage, the direct model carries none */
+    out->fin.fm_inertia = get(c, key_index("root", "fm_inertia"), 1.0);
+    /* combinations of keys */
+    if (!(p->y_fold < p->span)) {
+        st = combo_error(path, "planform", "y_fold", "must be below span", err, err_len);
+    } else if (!(p->x_pitch > p->root_le_x && p->x_pitch < p->root_le_x + p->root_chord)) {
+        st = combo_error(path, "shaft", "x", "pitch axis outside the root chord", err,
+                         err_len);
+    } else if (!(p->x_pitch > p->fold_le_x && p->x_pitch < p->fold_le_x + p->fold_chord)) {
+        st = combo_error(path, "shaft", "x", "pitch axis outside the fold chord", err,
+                         err_len);
+    } else if (p->n_front + p->n_rear > 63) {
+        st = combo_error(path, "mesh", "n_rear", "n_front + n_rear must be <= 63", err,
+                         err_len);
+    }
+    free(c);
+    return st;
+}

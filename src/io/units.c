@@ -1,0 +1,102 @@
+/* aefin offline: numbers with units (aefin/units.h). */
+#include "aefin/units.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct unit_entry {
+    aef_unit_kind_t kind;
+    const char *name;
+    double factor; /* to SI */
+} unit_entry_t;
+
+static const unit_entry_t units[] = {
+    {AEF_UNIT_LENGTH, "m", 1.0},
+    {AEF_UNIT_LENGTH, "cm", 1e-2},
+    {AEF_UNIT_LENGTH, "mm", 1e-3},
+    {AEF_UNIT_PRESSURE, "Pa", 1.0},
+    {AEF_UNIT_PRESSURE, "kPa", 1e3},
+    {AEF_UNIT_PRESSURE, "MPa", 1e6},
+    {AEF_UNIT_PRESSURE, "GPa", 1e9},
+    {AEF_UNIT_DENSITY, "kg/m^3", 1.0},
+    {AEF_UNIT_DENSITY, "g/cm^3", 1e3},
+    {AEF_UNIT_ROT_STIFF, "N*m/rad", 1.0},
+    {AEF_UNIT_ROT_STIFF, "N*mm/rad", 1e-3},
+    {AEF_UNIT_ROT_STIFF, "kN*m/rad", 1e3},
+    {AEF_UNIT_INERTIA, "kg*m^2", 1.0},
+    {AEF_UNIT_INERTIA, "kg*mm^2", 1e-6},
+    {AEF_UNIT_INERTIA, "g*cm^2", 1e-7},
+};
+
+const char *aef_unit_si(aef_unit_kind_t kind)
+{
+    size_t i;
+    for (i = 0; i < sizeof units / sizeof units[0]; ++i) {
+        if (units[i].kind == kind && units[i].factor == 1.0) {
+            return units[i].name;
+        }
+    }
+    return "";
+}
+
+aef_status_t aef_unit_parse(const char *text, aef_unit_kind_t kind,
+                            double *value, char *msg, size_t msg_len)
+{
+    char unit[32];
+    const char *p;
+    char *end;
+    double v;
+    size_t i, n;
+    if (text == NULL || value == NULL || msg == NULL) {
+        return AEF_ERR_NULL;
+    }
+    errno = 0;
+    v = strtod(text, &end);
+    if (end == text || errno == ERANGE || !isfinite(v)) {
+        snprintf(msg, msg_len, "'%s' is not a finite number", text);
+        return AEF_ERR_PARSE;
+    }
+    p = end;
+    while (isspace((unsigned char)*p)) {
+        ++p;
+    }
+    n = strlen(p);
+    while (n > 0 && isspace((unsigned char)p[n - 1])) {
+        --n;
+    }
+    if (n == 0) {
+        *value = v;
+        return AEF_OK;
+    }
+    if (n >= sizeof unit || kind == AEF_UNIT_NONE) {
+        snprintf(msg, msg_len, "'%s': %s", text,
+                 kind == AEF_UNIT_NONE ? "takes no unit" : "unknown unit");
+        return AEF_ERR_PARSE;
+    }
+    for (i = 0; i < n; ++i) { /* '.' joins factors like '*' */
+        unit[i] = p[i] == '.' ? '*' : p[i];
+    }
+    unit[n] = '\0';
+    for (i = 0; i < sizeof units / sizeof units[0]; ++i) {
+        if (units[i].kind == kind && strcmp(units[i].name, unit) == 0) {
+            *value = v * units[i].factor;
+            return AEF_OK;
+        }
+    }
+    {
+        size_t len = (size_t)snprintf(msg, msg_len, "unknown unit '%s' (use", unit);
+        for (i = 0; i < sizeof units / sizeof units[0] && len < msg_len; ++i) {
+            if (units[i].kind == kind) {
+                len += (size_t)snprintf(msg + len, msg_len - len, " %s", units[i].name);
+            }
+        }
+        if (len < msg_len) {
+            snprintf(msg + len, msg_len - len, ")");
+        }
+    }
+    return AEF_ERR_PARSE;
+}

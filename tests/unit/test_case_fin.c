@@ -1,0 +1,135 @@
+/* Tests of the fin case file reader (src/io/case_fin.c, src/io/units.c). */
+#include "aef_test.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "aefin/case_fin.h"
+#include "aefin/units.h"
+
+static char path[64];
+
+/* Write data/fin/fin.ini with one line replaced (or appended if `from` is
+ * NULL) to a temporary file; returns its path. */
+static const char *variant(const char *from, const char *to)
+{
+    FILE *in = fopen("data/fin/fin.ini", "r"), *out;
+    char line[512];
+    int fd;
+    assert_non_null(in);
+    strcpy(path, "/tmp/aef_case_XXXXXX");
+    fd = mkstemp(path);
+    assert_true(fd >= 0);
+    out = fdopen(fd, "w");
+    assert_non_null(out);
+    while (fgets(line, sizeof line, in) != NULL) {
+        if (from != NULL && strncmp(line, from, strlen(from)) == 0) {
+            if (to != NULL) {
+                fprintf(out, "%s\n", to);
+            }
+        } else {
+            fputs(line, out);
+        }
+    }
+    if (from == NULL && to != NULL) {
+        fprintf(out, "%s\n", to);
+    }
+    fclose(in);
+    fclose(out);
+    return path;
+}
+
+static void test_bundled_case_is_the_default_fin(void **state)
+{
+    aef_case_fin_t c;
+    aef_fin_params_t d;
+    char err[512];
+    (void)state;
+    assert_int_equal(aef_case_fin_load("data/fin/fin.ini", &c, err, sizeof err), AEF_OK);
+    aef_fin_params_default(&d);
+    /* unit conversions (mm -> m, N*mm/rad -> N*m/rad) round to the last bit */
+    aef_assert_close(c.fin.root_chord, d.root_chord, 1e-15, 0.0);
+    aef_assert_close(c.fin.tip_le_x, d.tip_le_x, 1e-15, 0.0);
+    aef_assert_close(c.fin.span, d.span, 1e-15, 0.0);
+    aef_assert_close(c.fin.t_upper, d.t_upper, 1e-15, 0.0);
+    aef_assert_close(c.fin.lower.E1, d.lower.E1, 1e-15, 0.0);
+    aef_assert_close(c.fin.upper.rho, d.upper.rho, 1e-15, 0.0);
+    aef_assert_close(c.fin.k_hinge, d.k_hinge, 1e-15, 0.0);
+    aef_assert_close(c.fin.shaft.J, d.shaft.J, 1e-14, 0.0);
+    aef_assert_close(c.fin.k_theta, 4900.0, 1e-15, 0.0);
+    aef_assert_close(c.fin.fm_inertia, 1.0, 1e-15, 0.0);
+    assert_int_equal(c.fin.n_upper, d.n_upper);
+    assert_int_equal(c.n_modes, 6);
+    assert_int_equal(c.n_fm_modes, 8);
+    assert_string_equal(c.name, "bundled folding fin");
+}
+
+/* An error names the file, the line and the key. */
+static void expect_error(const char *from, const char *to, const char *want)
+{
+    aef_case_fin_t c;
+    char err[512];
+    const char *p = variant(from, to);
+    assert_int_equal(aef_case_fin_load(p, &c, err, sizeof err), AEF_ERR_PARSE);
+    if (strstr(err, want) == NULL) {
+        print_error("got '%s', wanted '%s'\n", err, want);
+        fail();
+    }
+    assert_true(strncmp(err, p, strlen(p)) == 0);
+    unlink(p);
+}
+
+static void test_errors_name_file_line_key(void **state)
+{
+    (void)state;
+    expect_error("thickness = 5.4 mm", "thickness = -5.4 mm",
+                 ":19: [lower] thickness: must be > 0");
+    expect_error("thickness = 5.4 mm", "thickness = 5.4 inch",
+                 ":19: [lower] thickness: unknown unit 'inch' (use m cm mm)");
+    expect_error("thickness = 5.4 mm", "thickness = lots",
+                 ":19: [lower] thickness: 'lots' is not a finite number");
+    expect_error("nu  = 0.29", "nu  = 0.29 mm", ":21: [lower] nu: '0.29 mm': takes no unit");
+    expect_error("nu  = 0.29", "nu  = 0.7", ":21: [lower] nu: must be in (-1, 0.5)");
+    expect_error("stiffness = 56 N*m/rad", "stiffnes = 56 N*m/rad",
+                 ":31: [hinge] stiffnes: unknown key");
+    expect_error("x      = 90 mm", "x      = 300 mm",
+                 ":34: [shaft] x: pitch axis outside the root chord");
+    expect_error("n_lower = 4", "n_lower = 2.5", "[mesh] n_lower: must be a whole number");
+    expect_error("radius = 7.3 mm", NULL, ": [shaft] radius: missing (m)");
+    expect_error(NULL, "[wing]\nspan = 1", "[wing] span: unknown section");
+    expect_error(NULL, "[lower]\nE = 1 GPa", "[lower] E: given twice");
+}
+
+static void test_units(void **state)
+{
+    double v;
+    char msg[128];
+    (void)state;
+    assert_int_equal(aef_unit_parse("4.9e6 N*mm/rad", AEF_UNIT_ROT_STIFF, &v, msg, sizeof msg),
+                     AEF_OK);
+    aef_assert_close(v, 4.9e3, 1e-15, 0.0);
+    assert_int_equal(aef_unit_parse("4.9 kN.m/rad", AEF_UNIT_ROT_STIFF, &v, msg, sizeof msg),
+                     AEF_OK);
+    aef_assert_close(v, 4.9e3, 1e-15, 0.0);
+    assert_int_equal(aef_unit_parse("7.85 g/cm^3", AEF_UNIT_DENSITY, &v, msg, sizeof msg),
+                     AEF_OK);
+    aef_assert_close(v, 7850.0, 1e-15, 0.0);
+    assert_int_equal(aef_unit_parse("12", AEF_UNIT_LENGTH, &v, msg, sizeof msg), AEF_OK);
+    assert_true(v == 12.0);
+    assert_int_equal(aef_unit_parse("1e999 m", AEF_UNIT_LENGTH, &v, msg, sizeof msg),
+                     AEF_ERR_PARSE);
+    assert_int_equal(aef_unit_parse("nan", AEF_UNIT_LENGTH, &v, msg, sizeof msg),
+                     AEF_ERR_PARSE);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_bundled_case_is_the_default_fin),
+        cmocka_unit_test(test_errors_name_file_line_key),
+        cmocka_unit_test(test_units),
+    };
+    return cmocka_run_group_tests_name("case_fin", tests, NULL, NULL);
+}
