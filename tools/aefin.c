@@ -15,6 +15,8 @@ typedef struct subcommand {
 static const subcommand_t subcommands[] = {
     {"df", aef_cmd_df,
      "freeplay describing-function curves (CSV, and PNG with gnuplot)"},
+    {"modes", aef_cmd_modes,
+     "structural modes of a fin case, direct and fictitious-mass basis"},
 };
 
 static void usage(FILE *fp)

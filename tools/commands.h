@@ -7,5 +7,6 @@
 #define AEFIN_TOOLS_COMMANDS_H
 
 int aef_cmd_df(int argc, char **argv);
+int aef_cmd_modes(int argc, char **argv);
 
 #endif /* AEFIN_TOOLS_COMMANDS_H */

@@ -76,6 +76,7 @@ static void test_generalized_matrices(void **state)
                              1e-9 * fm.omega_fm[NM - 1] * fm.omega_fm[NM - 1]);
         }
     }
+    aef_fm_free(&fm);
     assert_int_equal(aef_fm_build(&f, f.ndof, 1.0, NM, &fm), AEF_ERR_RANGE);
     assert_int_equal(aef_fm_build(&f, info.root_pitch_dof, 0.0, NM, &fm), AEF_ERR_RANGE);
     aef_fem_free(&f);

@@ -1,0 +1,107 @@
+/*
+ * Tests of the `aefin modes` command (tools/cmd_modes.c) run as a user
+ * would: the bundled case's files and their content, and the error for a
+ * broken case file. Argument (test_cmd_modes.args): the built aefin.
+ */
+#include "aef_test.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+static const char *aefin;
+static char dir[64];
+
+static int run(const char *args, char *out, size_t cap)
+{
+    char cmd[1024];
+    FILE *p;
+    size_t n;
+    int st;
+    snprintf(cmd, sizeof cmd, "%s %s 2>&1", aefin, args);
+    p = popen(cmd, "r");
+    assert_non_null(p);
+    n = fread(out, 1, cap - 1, p);
+    out[n] = '\0';
+    st = pclose(p);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+static void test_bundled_case(void **state)
+{
+    static const char *const files[] = {
+        "frequencies.csv", "table2.csv", "fm_basis.csv", "fm_generalized_mass.csv",
+        "fm_generalized_stiffness.csv", "mode_shapes.csv", "fm_shapes.csv",
+        "mode_grid.dat"};
+    char args[256], out[16384], path[128], line[512];
+    FILE *fp;
+    size_t i;
+    int rows = 0;
+    (void)state;
+    strcpy(dir, "/tmp/aef_cmd_modes_XXXXXX");
+    assert_non_null(mkdtemp(dir));
+    snprintf(args, sizeof args, "modes data/fin/fin.ini -o %s --k-theta 4.9e3,14e3", dir);
+    assert_int_equal(run(args, out, sizeof out), 0);
+    assert_non_null(strstr(out, "step 1/4"));
+    for (i = 0; i < sizeof files / sizeof files[0]; ++i) {
+        snprintf(path, sizeof path, "%s/%s", dir, files[i]);
+        assert_int_equal(access(path, R_OK), 0);
+    }
+    /* frequencies.csv: the bundled fin's first mode, and FM = direct */
+    snprintf(path, sizeof path, "%s/frequencies.csv", dir);
+    fp = fopen(path, "r");
+    assert_non_null(fp);
+    while (fgets(line, sizeof line, fp) != NULL) {
+        double m, fd, ff, r;
+        if (sscanf(line, "%lf,%lf,%lf,%lf", &m, &fd, &ff, &r) == 4) {
+            if (m == 1.0) {
+                aef_assert_close(fd, 48.17, 0.0, 0.01); /* data/fin/README.md */
+            }
+            if (m <= 5.0) {
+                aef_assert_close(ff, fd, 1e-3, 0.0);
+            }
+            ++rows;
+        }
+    }
+    fclose(fp);
+    assert_int_equal(rows, 6);
+    snprintf(args, sizeof args, "rm -rf '%s'", dir);
+    assert_int_equal(system(args), 0);
+}
+
+static void test_broken_case(void **state)
+{
+    char out[4096], bad[] = "/tmp/aef_bad_case_XXXXXX", args[256];
+    FILE *fp;
+    int fd;
+    (void)state;
+    fd = mkstemp(bad);
+    assert_true(fd >= 0);
+    fp = fdopen(fd, "w");
+    fputs("[planform]\nroot_chord = -1 mm\n", fp);
+    fclose(fp);
+    snprintf(args, sizeof args, "modes %s -o /tmp/aef_never_written", bad);
+    assert_int_equal(run(args, out, sizeof out), 1);
+    assert_non_null(strstr(out, ":2: [planform] root_chord: must be > 0"));
+    assert_int_equal(access("/tmp/aef_never_written", F_OK), -1);
+    unlink(bad);
+    assert_int_equal(run("modes", out, sizeof out), 2);
+    assert_int_equal(run("modes /nonexistent.ini", out, sizeof out), 1);
+    assert_non_null(strstr(out, "cannot read"));
+}
+
+int main(int argc, char **argv)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_bundled_case),
+        cmocka_unit_test(test_broken_case),
+    };
+    if (argc != 2) {
+        fprintf(stderr, "usage: %s PATH-TO-AEFIN\n", argv[0]);
+        return 2;
+    }
+    aefin = argv[1];
+    return cmocka_run_group_tests_name("cmd_modes", tests, NULL, NULL);
+}

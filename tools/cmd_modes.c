@@ -1,0 +1,429 @@
+/*
+ * `aefin modes`: structural modes of a fin case, directly and in the
+ * fictitious-mass basis, with the root-stiffness comparison of the
+ * reference paper's Table 2.
+ *
+ *   aefin modes CASE.ini [-o DIR] [--k-theta K1,K2,...]
+ *
+ * Writes into DIR (default out/modes): frequencies.csv, table2.csv,
+ * fm_basis.csv, fm_generalized_mass.csv, fm_generalized_stiffness.csv,
+ * mode_shapes.csv, fm_shapes.csv, mode_grid.dat and (with gnuplot)
+ * modes.png. Formats: README.md.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "aefin/afile.h"
+#include "aefin/case_fin.h"
+#include "aefin/csv.h"
+#include "aefin/fm_basis.h"
+#include "aefin/plot.h"
+#include "cli.h"
+#include "commands.h"
+
+static const char cmd[] = "modes";
+
+#define MAX_KT 16
+
+static void modes_usage(FILE *fp)
+{
+    fprintf(fp,
+            "usage: aefin modes CASE.ini [-o DIR] [--k-theta K1,K2,...]\n"
+            "  -o DIR       output directory (default out/modes; created)\n"
+            "  --k-theta L  root stiffnesses for the FM-vs-direct table, N*m/rad\n"
+            "               (default: the case's k_theta)\n");
+}
+
+static char *join(const char *dir, const char *name)
+{
+    size_t n = strlen(dir) + strlen(name) + 2;
+    char *p = malloc(n);
+    if (p != NULL) {
+        snprintf(p, n, "%s/%s", dir, name);
+    }
+    return p;
+}
+
+/* A CSV of one header and rows built by the caller; NULL path -> error. */
+static aef_status_t write_matrix(const char *dir, const char *file,
+                                 const char *title, const double *a, unsigned n,
+                                 const char *unit)
+{
+    char *path = join(dir, file);
+    const char **names = malloc(n * sizeof *names), **units = malloc(n * sizeof *units);
+    char(*buf)[16] = malloc(n * sizeof *buf);
+    aef_csv_t csv;
+    aef_status_t st = AEF_ERR_NOMEM;
+    unsigned i;
+    if (path != NULL && names != NULL && units != NULL && buf != NULL) {
+        for (i = 0; i < n; ++i) {
+            snprintf(buf[i], sizeof buf[i], "mode%u", i + 1);
+            names[i] = buf[i];
+            units[i] = unit;
+        }
+        st = aef_csv_open(&csv, path, title, n, names, units);
+        for (i = 0; i < n && st == AEF_OK; ++i) {
+            st = aef_csv_row(&csv, a + (size_t)i * n);
+        }
+        if (st == AEF_OK) {
+            st = aef_csv_close(&csv);
+        } else {
+            aef_csv_abort(&csv);
+        }
+    }
+    free(path);
+    free(names);
+    free(units);
+    free(buf);
+    return st;
+}
+
+static aef_status_t write_shapes(const char *dir, const char *file,
+                                 const char *title, const aef_fem_t *f,
+                                 const double *shape, unsigned nm)
+{
+    static const char *const names[] = {"mode", "node", "x", "y", "z", "ux",
+                                        "uy", "uz", "rx", "ry", "rz"};
+    static const char *const units[] = {"-", "-", "m", "m", "m", "mode", "mode",
+                                        "mode", "mode", "mode", "mode"};
+    char *path = join(dir, file);
+    aef_csv_t csv;
+    aef_status_t st;
+    unsigned m, n, d;
+    if (path == NULL) {
+        return AEF_ERR_NOMEM;
+    }
+    st = aef_csv_open(&csv, path, title, 11, names, units);
+    if (st == AEF_OK) {
+        aef_csv_comment(&csv, "shapes mass-normalized: u in m and r in rad per unit "
+                              "modal coordinate (kg^0.5 m)");
+    }
+    for (m = 0; m < nm && st == AEF_OK; ++m) {
+        for (n = 0; n < f->nnode && st == AEF_OK; ++n) {
+            double row[11];
+            row[0] = m + 1;
+            row[1] = n;
+            for (d = 0; d < 3; ++d) {
+                row[2 + d] = f->xyz[3 * n + d];
+            }
+            for (d = 0; d < 6; ++d) {
+                row[5 + d] = shape[(size_t)m * f->ndof + 6 * n + d];
+            }
+            st = aef_csv_row(&csv, row);
+        }
+    }
+    if (st == AEF_OK) {
+        st = aef_csv_close(&csv);
+    } else {
+        aef_csv_abort(&csv);
+    }
+    free(path);
+    return st;
+}
+
+/* gnuplot grid of w for the first nplot modes: per mode, the lower and the
+ * upper fin as two blocks (rows separated by blank lines). */
+static aef_status_t write_grid(const char *path, const aef_fin_params_t *p,
+                               const aef_fem_t *f, const double *shape,
+                               unsigned nplot)
+{
+    const unsigned nx = p->n_front + p->n_rear + 1;
+    const unsigned base_up = nx * (p->n_lower + 1);
+    aef_afile_t out;
+    unsigned m, part, j, i;
+    aef_status_t st = aef_afile_open(&out, path);
+    if (st != AEF_OK) {
+        return st;
+    }
+    fprintf(out.fp, "# aefin modes: w of mode k (blocks 2k-2: lower fin, 2k-1: "
+                    "upper fin); columns x (m), y (m), w (per unit modal coordinate)\n");
+    for (m = 0; m < nplot; ++m) {
+        for (part = 0; part < 2; ++part) {
+            const unsigned rows = part == 0 ? p->n_lower + 1 : p->n_upper + 1;
+            const unsigned base = part == 0 ? 0 : base_up;
+            for (j = 0; j < rows; ++j) {
+                for (i = 0; i < nx; ++i) {
+                    const unsigned n = base + j * nx + i;
+                    fprintf(out.fp, "%.9g %.9g %.9g\n", f->xyz[3 * n], f->xyz[3 * n + 1],
+                            shape[(size_t)m * f->ndof + 6 * n + 2]);
+                }
+                fputc('\n', out.fp);
+            }
+            fputs("\n", out.fp);
+        }
+    }
+    return aef_afile_commit(&out);
+}
+
+static aef_status_t write_plot(const char *png, const char *grid,
+                               const double *freq, unsigned nplot)
+{
+    char script[4096];
+    size_t len;
+    unsigned m;
+    len = (size_t)snprintf(script, sizeof script,
+                           "set view map\nset size ratio -1\nunset key\n"
+                           "set palette defined (-1 'blue', 0 'white', 1 'red')\n"
+                           "set xlabel 'x (m)'\nset ylabel 'y (m)'\nset pm3d at b\n"
+                           "set multiplot layout 2,2\n");
+    for (m = 0; m < nplot && len < sizeof script; ++m) {
+        len += (size_t)snprintf(script + len, sizeof script - len,
+                                "set title 'mode %u: %.1f Hz'\n"
+                                "stats '%s' index %u:%u using 3 nooutput\n"
+                                "a = (abs(STATS_min) > abs(STATS_max) ? abs(STATS_min) : "
+                                "abs(STATS_max))\nset cbrange [-a:a]\n"
+                                "splot '%s' index %u using 1:2:3 with pm3d, "
+                                "'' index %u using 1:2:3 with pm3d\n",
+                                m + 1, freq[m], grid, 2 * m, 2 * m + 1, grid, 2 * m,
+                                2 * m + 1);
+    }
+    if (len >= sizeof script) {
+        return AEF_ERR_RANGE;
+    }
+    snprintf(script + len, sizeof script - len, "unset multiplot\n");
+    return aef_plot_png(png, 1000, 900, script);
+}
+
+static int parse_list(const char *text, double *out, unsigned *n)
+{
+    char buf[512], *tok, *save = NULL;
+    snprintf(buf, sizeof buf, "%s", text);
+    *n = 0;
+    for (tok = strtok_r(buf, ",", &save); tok != NULL; tok = strtok_r(NULL, ",", &save)) {
+        if (*n == MAX_KT || aef_cli_double(cmd, "--k-theta", tok, 0.0, 1e12, &out[*n])) {
+            return 1;
+        }
+        ++*n;
+    }
+    return *n == 0;
+}
+
+int aef_cmd_modes(int argc, char **argv)
+{
+    const char *dir = "out/modes", *case_path = NULL, *klist = NULL;
+    static aef_case_fin_t cs;
+    aef_fem_t direct, base;
+    aef_fin_info_t info;
+    aef_fem_modes_t md;
+    aef_fm_basis_t fm;
+    double kt[MAX_KT];
+    unsigned nkt = 0, i, k, nm;
+    char err[1024];
+    aef_status_t st;
+    int rc = 1;
+    for (i = 1; i < (unsigned)argc; ++i) {
+        const char *opt = argv[i];
+        const char *val = (i + 1 < (unsigned)argc) ? argv[i + 1] : NULL;
+        if (strcmp(opt, "--help") == 0 || strcmp(opt, "-h") == 0) {
+            modes_usage(stdout);
+            return 0;
+        } else if (strcmp(opt, "--quiet") == 0 || strcmp(opt, "-q") == 0) {
+            aef_cli_quiet = 1;
+        } else if (strcmp(opt, "-o") == 0 && val != NULL) {
+            dir = val;
+            ++i;
+        } else if (strcmp(opt, "--k-theta") == 0 && val != NULL) {
+            klist = val;
+            ++i;
+        } else if (opt[0] != '-' && case_path == NULL) {
+            case_path = opt;
+        } else {
+            aef_cli_error(cmd, "unexpected argument '%s'", opt);
+            modes_usage(stderr);
+            return 2;
+        }
+    }
+    if (case_path == NULL) {
+        aef_cli_error(cmd, "no case file");
+        modes_usage(stderr);
+        return 2;
+    }
+    st = aef_case_fin_load(case_path, &cs, err, sizeof err);
+    if (st != AEF_OK) {
+        fprintf(stderr, "%s\n", err);
+        return 1;
+    }
+    if (klist != NULL) {
+        if (parse_list(klist, kt, &nkt)) {
+            return 2;
+        }
+    } else {
+        kt[0] = cs.fin.k_theta;
+        nkt = 1;
+    }
+    if (aef_mkdirs(dir) != AEF_OK) {
+        aef_cli_error(cmd, "%s: cannot create directory", dir);
+        return 1;
+    }
+    nm = cs.n_fm_modes;
+    /* 1. the fictitious-mass basis: no root spring, I_F on the root pitch */
+    aef_cli_progress(cmd, "step 1/4: fictitious-mass basis, %u modes", nm);
+    {
+        aef_fin_params_t p = cs.fin;
+        p.k_theta = 0.0;
+        p.fm_inertia = 0.0;
+        st = aef_fin_build(&p, &base, &info);
+    }
+    if (st == AEF_OK) {
+        st = aef_fm_build(&base, info.root_pitch_dof, cs.fin.fm_inertia, nm, &fm);
+    }
+    if (st != AEF_OK) {
+        aef_cli_error(cmd, "%s: fictitious-mass basis: %s", case_path, aef_status_str(st));
+        return 1;
+    }
+    /* 2. the direct model at the case's K_theta */
+    aef_cli_progress(cmd, "step 2/4: direct model, %u modes", cs.n_modes);
+    {
+        aef_fin_params_t p = cs.fin;
+        p.fm_inertia = 0.0;
+        st = aef_fin_build(&p, &direct, &info);
+    }
+    if (st == AEF_OK) {
+        st = aef_fem_modes(&direct, cs.n_modes, &md);
+    }
+    if (st != AEF_OK) {
+        aef_cli_error(cmd, "%s: direct model: %s", case_path, aef_status_str(st));
+        goto out_fm;
+    }
+    /* 3. files */
+    aef_cli_progress(cmd, "step 3/4: writing %s", dir);
+    {
+        static const char *const n1[] = {"mode", "freq_direct", "freq_fm", "root_pitch"};
+        static const char *const u1[] = {"-", "Hz", "Hz", "rad/mode"};
+        static const char *const n2[] = {"k_theta", "mode", "freq_direct", "freq_fm", "diff"};
+        static const char *const u2[] = {"N*m/rad", "-", "Hz", "Hz", "%"};
+        static const char *const n3[] = {"mode", "freq_fm_basis", "root_row"};
+        static const char *const u3[] = {"-", "Hz", "rad/mode"};
+        double *fq = malloc(nm * sizeof *fq);
+        char *path;
+        aef_csv_t csv;
+        if (fq == NULL) {
+            st = AEF_ERR_NOMEM;
+            goto out_md;
+        }
+        st = aef_fm_frequencies(&fm, cs.fin.k_theta, fq);
+        path = join(dir, "frequencies.csv");
+        if (st == AEF_OK && path != NULL) {
+            st = aef_csv_open(&csv, path, "natural frequencies, direct model and FM basis "
+                                          "at the case's k_theta", 4, n1, u1);
+            for (k = 0; k < cs.n_modes && st == AEF_OK; ++k) {
+                double row[4];
+                row[0] = k + 1;
+                row[1] = md.freq[k];
+                row[2] = k < nm ? fq[k] : 0.0;
+                row[3] = md.shape[(size_t)k * direct.ndof + info.root_pitch_dof];
+                st = aef_csv_row(&csv, row);
+            }
+            st = st == AEF_OK ? aef_csv_close(&csv) : (aef_csv_abort(&csv), st);
+        }
+        free(path);
+        path = join(dir, "table2.csv");
+        printf("%-10s %5s %12s %12s %9s\n", "k_theta", "mode", "direct (Hz)", "FM (Hz)",
+               "diff (%)");
+        if (st == AEF_OK && path != NULL) {
+            st = aef_csv_open(&csv, path, "root stiffness sweep: direct model (modes "
+                                          "recomputed) against the FM basis", 5, n2, u2);
+            for (i = 0; i < nkt && st == AEF_OK; ++i) {
+                aef_fem_t d;
+                aef_fem_modes_t dm;
+                aef_fin_info_t di;
+                aef_fin_params_t p = cs.fin;
+                unsigned nc = nm < cs.n_modes ? nm : cs.n_modes;
+                p.k_theta = kt[i];
+                p.fm_inertia = 0.0;
+                aef_cli_progress(cmd, "  k_theta %u/%u: %g N*m/rad", i + 1, nkt, kt[i]);
+                st = aef_fin_build(&p, &d, &di);
+                if (st == AEF_OK) {
+                    st = aef_fem_modes(&d, nc, &dm);
+                    aef_fem_free(&d);
+                }
+                if (st == AEF_OK) {
+                    st = aef_fm_frequencies(&fm, kt[i], fq);
+                }
+                for (k = 0; k < nc && st == AEF_OK; ++k) {
+                    double row[5];
+                    row[0] = kt[i];
+                    row[1] = k + 1;
+                    row[2] = dm.freq[k];
+                    row[3] = fq[k];
+                    row[4] = 100.0 * (fq[k] / dm.freq[k] - 1.0);
+                    printf("%-10.4g %5u %12.2f %12.2f %+9.3f\n", kt[i], k + 1, row[2],
+                           row[3], row[4]);
+                    st = aef_csv_row(&csv, row);
+                }
+                if (st == AEF_OK) {
+                    aef_fem_modes_free(&dm);
+                }
+            }
+            st = st == AEF_OK ? aef_csv_close(&csv) : (aef_csv_abort(&csv), st);
+        }
+        free(path);
+        path = join(dir, "fm_basis.csv");
+        if (st == AEF_OK && path != NULL) {
+            st = aef_csv_open(&csv, path, "fictitious-mass basis: frequencies with I_F "
+                                          "and the root-pitch row", 3, n3, u3);
+            for (k = 0; k < nm && st == AEF_OK; ++k) {
+                double row[3];
+                row[0] = k + 1;
+                row[1] = fm.omega_fm[k] / (2.0 * 3.14159265358979323846);
+                row[2] = fm.phi_r[k];
+                st = aef_csv_row(&csv, row);
+            }
+            st = st == AEF_OK ? aef_csv_close(&csv) : (aef_csv_abort(&csv), st);
+        }
+        free(path);
+        free(fq);
+    }
+    if (st == AEF_OK) {
+        st = write_matrix(dir, "fm_generalized_mass.csv",
+                          "FM basis generalized mass Phi^T M Phi (no fictitious part)",
+                          fm.Mg, nm, "-");
+    }
+    if (st == AEF_OK) {
+        st = write_matrix(dir, "fm_generalized_stiffness.csv",
+                          "FM basis generalized stiffness Phi^T K Phi (no root spring; "
+                          "add k_theta phi_r^T phi_r)",
+                          fm.Kg, nm, "1/s^2");
+    }
+    if (st == AEF_OK) {
+        st = write_shapes(dir, "mode_shapes.csv", "mode shapes of the direct model",
+                          &direct, md.shape, md.n);
+    }
+    if (st == AEF_OK) {
+        st = write_shapes(dir, "fm_shapes.csv", "mode shapes of the FM basis", &base,
+                          fm.shape, nm);
+    }
+    if (st != AEF_OK) {
+        aef_cli_error(cmd, "%s: %s", dir, aef_status_str(st));
+        goto out_md;
+    }
+    /* 4. picture */
+    {
+        char *grid = join(dir, "mode_grid.dat"), *png = join(dir, "modes.png");
+        unsigned nplot = md.n < 4 ? md.n : 4;
+        st = (grid != NULL && png != NULL) ? write_grid(grid, &cs.fin, &direct, md.shape, nplot)
+                                           : AEF_ERR_NOMEM;
+        if (st == AEF_OK && aef_plot_available()) {
+            aef_cli_progress(cmd, "step 4/4: %s", png);
+            st = write_plot(png, grid, md.freq, nplot);
+        } else if (st == AEF_OK) {
+            aef_cli_progress(cmd, "step 4/4: gnuplot not found, no PNG "
+                                  "(tools/install-deps.sh installs it)");
+        }
+        free(grid);
+        free(png);
+        if (st != AEF_OK) {
+            aef_cli_error(cmd, "%s: picture: %s", dir, aef_status_str(st));
+            goto out_md;
+        }
+    }
+    rc = 0;
+out_md:
+    aef_fem_modes_free(&md);
+    aef_fem_free(&direct);
+out_fm:
+    aef_fm_free(&fm);
+    aef_fem_free(&base);
+    return rc;
+}
