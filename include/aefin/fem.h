@@ -78,6 +78,20 @@ aef_status_t aef_fem_tie(aef_fem_t *fem, unsigned dep, unsigned ind);
  */
 aef_status_t aef_fem_modes(const aef_fem_t *fem, unsigned count,
                            aef_fem_modes_t *modes);
+
+/* Eigensolver choice: AUTO takes subspace iteration for models over 1500
+ * free DOFs whose reverse-Cuthill-McKee band is narrow, dense LAPACK
+ * (dsygvx) otherwise. */
+typedef enum aef_fem_method {
+    AEF_FEM_AUTO,
+    AEF_FEM_DENSE,
+    AEF_FEM_SUBSPACE
+} aef_fem_method_t;
+
+/* aef_fem_modes with a given eigensolver; same statuses (and AEF_ERR_NOCONV
+ * if subspace iteration does not converge in 500 iterations). */
+aef_status_t aef_fem_modes_with(const aef_fem_t *fem, unsigned count,
+                                aef_fem_method_t method, aef_fem_modes_t *modes);
 void aef_fem_modes_free(aef_fem_modes_t *modes);
 
 #endif /* AEFIN_FEM_H */

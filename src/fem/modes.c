@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "aefin/fem.h"
+#include "subspace.h"
 
 void aef_fem_modes_free(aef_fem_modes_t *md)
 {
@@ -44,13 +45,129 @@ static void eliminate_ties(const aef_fem_t *f, double *a)
     }
 }
 
+/*
+ * Reverse Cuthill-McKee ordering of the free DOFs map[0..nf) by the
+ * nonzero pattern of K + M: perm[new] = old index into map. Returns the
+ * half-bandwidth of the reordered matrices (0 on allocation failure, with
+ * perm the identity). Breadth-first from a minimum-degree DOF of each
+ * component, neighbours by increasing degree, then reversed.
+ */
+static unsigned rcm_order(const double *kt, const double *mt, size_t n,
+                          const unsigned *map, unsigned nf, unsigned *perm)
+{
+    unsigned *deg = calloc(nf, sizeof *deg), *start = malloc((nf + 1) * sizeof *start);
+    unsigned *adj = NULL, *pos = malloc(nf * sizeof *pos), *queue = perm;
+    unsigned char *seen = calloc(nf, 1);
+    unsigned i, j, head = 0, tail = 0, band = 0;
+    size_t nnz = 0;
+    for (i = 0; i < nf; ++i) {
+        perm[i] = i;
+    }
+    if (deg == NULL || start == NULL || pos == NULL || seen == NULL) {
+        goto out;
+    }
+    for (i = 0; i < nf; ++i) {
+        const size_t r = (size_t)map[i] * n;
+        for (j = 0; j < nf; ++j) {
+            if (j != i && (kt[r + map[j]] != 0.0 || mt[r + map[j]] != 0.0)) {
+                ++deg[i];
+            }
+        }
+        nnz += deg[i];
+    }
+    adj = malloc((nnz > 0 ? nnz : 1) * sizeof *adj);
+    if (adj == NULL) {
+        goto out;
+    }
+    start[0] = 0;
+    for (i = 0; i < nf; ++i) {
+        const size_t r = (size_t)map[i] * n;
+        unsigned c = start[i];
+        for (j = 0; j < nf; ++j) {
+            if (j != i && (kt[r + map[j]] != 0.0 || mt[r + map[j]] != 0.0)) {
+                adj[c++] = j;
+            }
+        }
+        start[i + 1] = c;
+    }
+    while (tail < nf) {
+        unsigned best = nf;
+        for (i = 0; i < nf; ++i) { /* a minimum-degree start for this component */
+            if (!seen[i] && (best == nf || deg[i] < deg[best])) {
+                best = i;
+            }
+        }
+        seen[best] = 1;
+        queue[tail++] = best;
+        while (head < tail) {
+            const unsigned v = queue[head++], first = tail;
+            for (j = start[v]; j < start[v + 1]; ++j) {
+                if (!seen[adj[j]]) {
+                    seen[adj[j]] = 1;
+                    queue[tail++] = adj[j];
+                }
+            }
+            for (i = first + 1; i < tail; ++i) { /* insertion sort by degree */
+                unsigned x = queue[i], k = i;
+                while (k > first && deg[queue[k - 1]] > deg[x]) {
+                    queue[k] = queue[k - 1];
+                    --k;
+                }
+                queue[k] = x;
+            }
+        }
+    }
+    for (i = 0; i < nf / 2; ++i) { /* reverse */
+        unsigned t = perm[i];
+        perm[i] = perm[nf - 1 - i];
+        perm[nf - 1 - i] = t;
+    }
+    for (i = 0; i < nf; ++i) {
+        pos[perm[i]] = i;
+    }
+    for (i = 0; i < nf; ++i) {
+        for (j = start[i]; j < start[i + 1]; ++j) {
+            unsigned d = pos[i] > pos[adj[j]] ? pos[i] - pos[adj[j]] : pos[adj[j]] - pos[i];
+            band = d > band ? d : band;
+        }
+    }
+out:
+    free(deg);
+    free(start);
+    free(adj);
+    free(pos);
+    free(seen);
+    return band;
+}
+
+/* Subspace iteration for large banded models, dense LAPACK otherwise (it
+ * is exact and, below ~1500 DOFs, fast). */
+static int use_subspace(aef_fem_method_t method, unsigned nf, unsigned band)
+{
+    if (method == AEF_FEM_DENSE) {
+        return 0;
+    }
+    if (method == AEF_FEM_SUBSPACE) {
+        return band > 0 || nf > 0;
+    }
+    return nf > 1500 && 4 * ((size_t)band + 1) < nf;
+}
+
 aef_status_t aef_fem_modes(const aef_fem_t *f, unsigned count,
                            aef_fem_modes_t *md)
+{
+    return aef_fem_modes_with(f, count, AEF_FEM_AUTO, md);
+}
+
+aef_status_t aef_fem_modes_with(const aef_fem_t *f, unsigned count,
+                                aef_fem_method_t method, aef_fem_modes_t *md)
 {
     const double pi = 3.14159265358979323846;
     unsigned *map = NULL, nf = 0, i, j;
     double *k = NULL, *m = NULL, *w = NULL, *z = NULL, kmax = 0.0, mmax = 0.0;
     double *kt = NULL, *mt = NULL;
+    unsigned *perm = NULL, band;
+    int col_major = 0;
     lapack_int *ifail = NULL, found = 0, info;
     aef_status_t st = AEF_ERR_NOMEM;
     if (f == NULL || md == NULL) {
@@ -82,27 +199,65 @@ aef_status_t aef_fem_modes(const aef_fem_t *f, unsigned count,
         free(mt);
         return AEF_ERR_RANGE;
     }
-    k = malloc((size_t)nf * nf * sizeof *k);
-    m = malloc((size_t)nf * nf * sizeof *m);
+    perm = malloc(nf * sizeof *perm);
     w = malloc(nf * sizeof *w);
     z = malloc((size_t)nf * count * sizeof *z);
     ifail = malloc(nf * sizeof *ifail);
-    if (k == NULL || m == NULL || w == NULL || z == NULL || ifail == NULL) {
+    if (perm == NULL || w == NULL || z == NULL || ifail == NULL) {
         goto out;
     }
-    for (i = 0; i < nf; ++i) {
-        for (j = 0; j < nf; ++j) {
-            size_t g = (size_t)map[i] * f->ndof + map[j];
-            k[(size_t)i * nf + j] = kt[g];
-            m[(size_t)i * nf + j] = mt[g];
-        }
-        kmax = fmax(kmax, fabs(k[(size_t)i * nf + i]));
-        mmax = fmax(mmax, fabs(m[(size_t)i * nf + i]));
+    band = rcm_order(kt, mt, f->ndof, map, nf, perm);
+    for (i = 0; i < nf; ++i) { /* order[i]: global DOF of reduced row i */
+        perm[i] = map[perm[i]];
     }
-    info = LAPACKE_dsygvx(LAPACK_ROW_MAJOR, 1, 'V', 'I', 'U', (lapack_int)nf, k,
-                          (lapack_int)nf, m, (lapack_int)nf, 0.0, 0.0, 1,
-                          (lapack_int)count, 0.0, &found, w, z,
-                          (lapack_int)count, ifail);
+    for (i = 0; i < nf; ++i) {
+        size_t d = (size_t)perm[i] * f->ndof + perm[i];
+        kmax = fmax(kmax, fabs(kt[d]));
+        mmax = fmax(mmax, fabs(mt[d]));
+    }
+    if (use_subspace(method, nf, band)) {
+        /* large and banded: subspace iteration on the band storage */
+        const size_t ld = (size_t)band + 1;
+        unsigned its = 0;
+        k = calloc(ld * nf, sizeof *k);
+        m = calloc(ld * nf, sizeof *m);
+        if (k == NULL || m == NULL) {
+            goto out;
+        }
+        for (j = 0; j < nf; ++j) {
+            unsigned i0 = j > band ? j - band : 0;
+            for (i = i0; i <= j; ++i) {
+                size_t g = (size_t)perm[i] * f->ndof + perm[j];
+                k[(band + i - j) + j * ld] = kt[g];
+                m[(band + i - j) + j * ld] = mt[g];
+            }
+        }
+        st = aef_fem_subspace(nf, band, k, m, count, w, z, &its);
+        if (st != AEF_OK) {
+            goto out;
+        }
+        info = 0;
+        found = (lapack_int)count;
+        col_major = 1;
+    } else {
+        k = malloc((size_t)nf * nf * sizeof *k);
+        m = malloc((size_t)nf * nf * sizeof *m);
+        if (k == NULL || m == NULL) {
+            goto out;
+        }
+        for (i = 0; i < nf; ++i) {
+            for (j = 0; j < nf; ++j) {
+                size_t g = (size_t)perm[i] * f->ndof + perm[j];
+                k[(size_t)i * nf + j] = kt[g];
+                m[(size_t)i * nf + j] = mt[g];
+            }
+        }
+        info = LAPACKE_dsygvx(LAPACK_ROW_MAJOR, 1, 'V', 'I', 'U', (lapack_int)nf, k,
+                              (lapack_int)nf, m, (lapack_int)nf, 0.0, 0.0, 1,
+                              (lapack_int)count, 0.0, &found, w, z,
+                              (lapack_int)count, ifail);
+        col_major = 0;
+    }
     if (info > (lapack_int)nf) {
         st = AEF_ERR_NOT_PD; /* mass not positive definite */
         goto out;
@@ -129,7 +284,8 @@ aef_status_t aef_fem_modes(const aef_fem_t *f, unsigned count,
             ++md->nrigid;
         }
         for (i = 0; i < nf; ++i) {
-            md->shape[(size_t)j * f->ndof + map[i]] = z[(size_t)i * count + j];
+            md->shape[(size_t)j * f->ndof + perm[i]] =
+                col_major ? z[i + (size_t)j * nf] : z[(size_t)i * count + j];
         }
         for (i = 0; i < f->ndof; ++i) { /* dependent DOFs follow their ties */
             if (f->tie_to[i] != i) {
@@ -142,6 +298,7 @@ aef_status_t aef_fem_modes(const aef_fem_t *f, unsigned count,
 out:
     free(kt);
     free(mt);
+    free(perm);
     free(map);
     free(k);
     free(m);

@@ -294,6 +294,61 @@ static void test_errors(void **state)
     aef_fem_free(&f);
 }
 
+/* Subspace iteration and dense LAPACK give the same modes: a cantilever
+ * plate, a free plate (singular K: the shifted factorization) and the
+ * beam with its double eigenvalues (the block finds both of a pair). */
+static void compare_solvers(aef_fem_t *f, unsigned count, double rtol)
+{
+    aef_fem_modes_t d, s;
+    unsigned i;
+    assert_int_equal(aef_fem_modes_with(f, count, AEF_FEM_DENSE, &d), AEF_OK);
+    assert_int_equal(aef_fem_modes_with(f, count, AEF_FEM_SUBSPACE, &s), AEF_OK);
+    for (i = 0; i < count; ++i) {
+        /* compare eigenvalues omega^2; rigid modes are rounding noise of
+         * ~1e-9 of the largest wanted eigenvalue in either solver */
+        const double ls = s.omega[i] * fabs(s.omega[i]), ld = d.omega[i] * fabs(d.omega[i]);
+        const double lmax = d.omega[count - 1] * d.omega[count - 1];
+        aef_assert_close(ls, ld, 2.0 * rtol, 1e-8 * lmax);
+    }
+    assert_int_equal(s.nrigid, d.nrigid);
+    aef_fem_modes_free(&d);
+    aef_fem_modes_free(&s);
+}
+
+static void test_subspace_matches_dense(void **state)
+{
+    const aef_fem_material_t mat = aef_fem_isotropic(70e9, 0.3, 2700.0);
+    plate_mesh_t p;
+    unsigned i;
+    (void)state;
+    square_plate(&p, 12, 1.0, 0.01, &mat);
+    for (i = 0; i <= 12; ++i) {
+        aef_fem_fix(&p.f, i * 13, 63);
+    }
+    /* the iteration stops when eigenvalues move by < 1e-12: frequencies
+     * agree to ~1e-10 */
+    compare_solvers(&p.f, 10, 1e-9);
+    aef_fem_free(&p.f);
+    square_plate(&p, 6, 1.0, 0.01, &mat);
+    compare_solvers(&p.f, 10, 1e-9);
+    aef_fem_free(&p.f);
+    {
+        aef_fem_beam_section_t s = {70e9, 27e9, 2700.0, 3e-4, 7e-9, 7e-9, 1.4e-8};
+        const double up[3] = {0.0, 1.0, 0.0};
+        aef_fem_t b;
+        assert_int_equal(aef_fem_create(&b, 31), AEF_OK);
+        for (i = 0; i <= 30; ++i) {
+            aef_fem_node(&b, i, 0.05 * i, 0.0, 0.0);
+        }
+        for (i = 0; i < 30; ++i) {
+            assert_int_equal(aef_fem_add_beam2(&b, i, i + 1, up, &s), AEF_OK);
+        }
+        aef_fem_fix(&b, 0, 63);
+        compare_solvers(&b, 8, 1e-9);
+        aef_fem_free(&b);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -303,6 +358,7 @@ int main(void)
         cmocka_unit_test(test_patch),
         cmocka_unit_test(test_element_properties),
         cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_subspace_matches_dense),
     };
     return cmocka_run_group_tests_name("fem", tests, NULL, NULL);
 }

@@ -1,0 +1,177 @@
+/* aefin offline, FE modes: subspace iteration (subspace.h). */
+#include "subspace.h"
+
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* y = A x for p columns (n x p, column-major), A in upper band storage. */
+static void band_mult(const double *ab, unsigned n, unsigned band,
+                      const double *x, double *y, unsigned p)
+{
+    const size_t ld = (size_t)band + 1;
+    unsigned c, i, j;
+    memset(y, 0, (size_t)n * p * sizeof *y);
+    for (c = 0; c < p; ++c) {
+        const double *xc = x + (size_t)c * n;
+        double *yc = y + (size_t)c * n;
+        for (j = 0; j < n; ++j) {
+            const unsigned i0 = j > band ? j - band : 0;
+            const double *col = ab + (size_t)j * ld + band - j;
+            double acc = 0.0;
+            for (i = i0; i < j; ++i) {
+                yc[i] += col[i] * xc[j];
+                acc += col[i] * xc[i];
+            }
+            yc[j] += acc + col[j] * xc[j];
+        }
+    }
+}
+
+/* out = A^T B for n x p column-major A and B (p x p, column-major). */
+static void gram(const double *a, const double *b, unsigned n, unsigned p,
+                 double *out)
+{
+    unsigned r, c, i;
+    for (c = 0; c < p; ++c) {
+        for (r = 0; r <= c; ++r) {
+            const double *ar = a + (size_t)r * n, *bc = b + (size_t)c * n;
+            double s = 0.0;
+            for (i = 0; i < n; ++i) {
+                s += ar[i] * bc[i];
+            }
+            out[r + (size_t)c * p] = out[c + (size_t)r * p] = s;
+        }
+    }
+}
+
+aef_status_t aef_fem_subspace(unsigned n, unsigned band, const double *kb,
+                              const double *mb, unsigned count, double *lambda,
+                              double *x, unsigned *iterations)
+{
+    const size_t ld = (size_t)band + 1;
+    unsigned p = 2 * count > count + 8 ? 2 * count : count + 8;
+    double *a = NULL, *X = NULL, *Y = NULL, *KY = NULL, *MY = NULL, *kr = NULL;
+    double *mr = NULL, *w = NULL, *wold = NULL, sigma = 0.0, kmax = 0.0, mmax = 0.0;
+    unsigned long seed = 12345UL;
+    unsigned i, c, it, r;
+    aef_status_t st = AEF_ERR_NOMEM;
+    if (p > n) {
+        p = n;
+    }
+    a = malloc(ld * n * sizeof *a);
+    X = calloc((size_t)n * p, sizeof *X);
+    Y = malloc((size_t)n * p * sizeof *Y);
+    KY = malloc((size_t)n * p * sizeof *KY);
+    MY = malloc((size_t)n * p * sizeof *MY);
+    kr = malloc((size_t)p * p * sizeof *kr);
+    mr = malloc((size_t)p * p * sizeof *mr);
+    w = malloc(p * sizeof *w);
+    wold = malloc(p * sizeof *wold);
+    if (!a || !X || !Y || !KY || !MY || !kr || !mr || !w || !wold) {
+        goto out;
+    }
+    for (i = 0; i < n; ++i) {
+        kmax = fmax(kmax, fabs(kb[band + (size_t)i * ld]));
+        mmax = fmax(mmax, fabs(mb[band + (size_t)i * ld]));
+    }
+    /* factor K - sigma M: sigma = 0 if K is definite, else shift down */
+    for (r = 0; r < 6; ++r) {
+        for (i = 0; i < ld * n; ++i) {
+            a[i] = kb[i] - sigma * mb[i];
+        }
+        if (LAPACKE_dpbtrf(LAPACK_COL_MAJOR, 'U', (lapack_int)n, (lapack_int)band, a,
+                           (lapack_int)ld) == 0) {
+            break;
+        }
+        sigma = (sigma == 0.0) ? -1e-10 * kmax / mmax : 100.0 * sigma;
+    }
+    if (r == 6) {
+        st = AEF_ERR_NOT_PD;
+        goto out;
+    }
+    /* start: the diagonal of M, then pseudo-random vectors */
+    for (c = 0; c < p; ++c) {
+        for (i = 0; i < n; ++i) {
+            double u;
+            seed = (seed * 48271UL) % 2147483647UL;
+            u = (double)seed / 2147483647.0 - 0.5;
+            X[(size_t)c * n + i] = c == 0 ? mb[band + (size_t)i * ld] : u;
+        }
+    }
+    band_mult(mb, n, band, X, Y, p); /* Y = M X, solved in place below */
+    for (i = 0; i < p; ++i) {
+        wold[i] = HUGE_VAL;
+    }
+    for (it = 1; it <= 500; ++it) {
+        int done = 1;
+        if (LAPACKE_dpbtrs(LAPACK_COL_MAJOR, 'U', (lapack_int)n, (lapack_int)band,
+                           (lapack_int)p, a, (lapack_int)ld, Y, (lapack_int)n) != 0) {
+            st = AEF_ERR_NOCONV;
+            goto out;
+        }
+        band_mult(kb, n, band, Y, KY, p);
+        band_mult(mb, n, band, Y, MY, p);
+        gram(Y, KY, n, p, kr);
+        gram(Y, MY, n, p, mr);
+        if (LAPACKE_dsygv(LAPACK_COL_MAJOR, 1, 'V', 'U', (lapack_int)p, kr,
+                          (lapack_int)p, mr, (lapack_int)p, w) != 0) {
+            st = AEF_ERR_NOCONV;
+            goto out;
+        }
+        /* X = Y S and the next right-hand side M X = (M Y) S */
+        for (c = 0; c < p; ++c) {
+            double *xc = X + (size_t)c * n;
+            memset(xc, 0, n * sizeof *xc);
+            for (r = 0; r < p; ++r) {
+                const double s = kr[r + (size_t)c * p];
+                const double *yr = Y + (size_t)r * n;
+                for (i = 0; i < n; ++i) {
+                    xc[i] += s * yr[i];
+                }
+            }
+        }
+        for (c = 0; c < p; ++c) {
+            double *yc = Y + (size_t)c * n;
+            memset(yc, 0, n * sizeof *yc);
+            for (r = 0; r < p; ++r) {
+                const double s = kr[r + (size_t)c * p];
+                const double *mr_ = MY + (size_t)r * n;
+                for (i = 0; i < n; ++i) {
+                    yc[i] += s * mr_[i];
+                }
+            }
+        }
+        for (i = 0; i < count; ++i) {
+            if (!(fabs(w[i] - wold[i]) <= 1e-12 * fabs(w[i]) + 1e-14 * fabs(w[p - 1]))) {
+                done = 0;
+            }
+            wold[i] = w[i];
+        }
+        if (done) {
+            break;
+        }
+    }
+    if (it > 500) {
+        st = AEF_ERR_NOCONV;
+        goto out;
+    }
+    memcpy(lambda, w, count * sizeof *lambda);
+    memcpy(x, X, (size_t)n * count * sizeof *x);
+    if (iterations != NULL) {
+        *iterations = it;
+    }
+    st = AEF_OK;
+out:
+    free(a);
+    free(X);
+    free(Y);
+    free(KY);
+    free(MY);
+    free(kr);
+    free(mr);
+    free(w);
+    free(wold);
+    return st;
+}
