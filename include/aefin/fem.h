@@ -17,12 +17,22 @@
 
 #include "aefin/fem_element.h"
 
+/* Most independent DOFs of one multipoint constraint. */
+#define AEF_FEM_MPC_TERMS 4
+
+/* u_dep = sum_k c[k] u_{ind[k]}; n = 0 marks an independent DOF. */
+typedef struct aef_fem_mpc {
+    unsigned n;
+    unsigned ind[AEF_FEM_MPC_TERMS];
+    double c[AEF_FEM_MPC_TERMS];
+} aef_fem_mpc_t;
+
 typedef struct aef_fem {
     unsigned nnode, ndof;
     double *xyz;          /* nnode x 3, m */
     double *K, *M;        /* ndof x ndof */
     unsigned char *fixed; /* ndof: 1 = constrained to zero */
-    unsigned *tie_to;     /* ndof: u_d = u_{tie_to[d]} when tie_to[d] != d */
+    aef_fem_mpc_t *mpc;   /* ndof: the constraint of each dependent DOF */
 } aef_fem_t;
 
 typedef struct aef_fem_modes {
@@ -61,12 +71,26 @@ aef_status_t aef_fem_add_mass(aef_fem_t *fem, unsigned node, double m,
 aef_status_t aef_fem_fix(aef_fem_t *fem, unsigned node, unsigned mask);
 
 /*
- * aef_fem_tie: multipoint constraint u_dep = u_ind (e.g. the translations
- * across a hinge). The dependent DOF is eliminated when modes are
- * computed. AEF_ERR_RANGE when dep is already tied, ind is itself a
- * dependent DOF, or dep = ind.
+ * aef_fem_mpc: multipoint constraint u_dep = sum_k c[k] u_{ind[k]},
+ * 1 <= n <= AEF_FEM_MPC_TERMS terms (m/m, m/rad, rad/m, rad/rad). The
+ * dependent DOF is eliminated when modes are computed (A' = T^T A T) and
+ * recovered in the shapes. AEF_ERR_RANGE when dep is already dependent or
+ * already serves as an independent DOF, an independent DOF is itself
+ * dependent, dep is among the independents, or a coefficient is not finite.
  */
+aef_status_t aef_fem_mpc(aef_fem_t *fem, unsigned dep, unsigned n,
+                         const unsigned *ind, const double *c);
+
+/* aef_fem_tie: u_dep = u_ind (e.g. the translations across a hinge). */
 aef_status_t aef_fem_tie(aef_fem_t *fem, unsigned dep, unsigned ind);
+
+/*
+ * aef_fem_rigid_link: the DOFs of node `slave` whose bits are set in mask
+ * follow node `master` as a rigid body: u_s = u_m + theta_m x (x_s - x_m),
+ * theta_s = theta_m (NASTRAN's RBE2). Statuses of aef_fem_mpc.
+ */
+aef_status_t aef_fem_rigid_link(aef_fem_t *fem, unsigned master, unsigned slave,
+                                unsigned mask);
 
 /*
  * aef_fem_modes: the lowest `count` modes of K phi = omega^2 M phi over the

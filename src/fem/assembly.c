@@ -1,4 +1,5 @@
 /* aefin offline: FE model and assembly (aefin/fem.h). */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -21,14 +22,11 @@ aef_status_t aef_fem_create(aef_fem_t *f, unsigned nnode)
     f->K = calloc(n * n, sizeof *f->K);
     f->M = calloc(n * n, sizeof *f->M);
     f->fixed = calloc(n, 1);
-    f->tie_to = malloc(n * sizeof *f->tie_to);
+    f->mpc = calloc(n, sizeof *f->mpc);
     if (f->xyz == NULL || f->K == NULL || f->M == NULL || f->fixed == NULL ||
-        f->tie_to == NULL) {
+        f->mpc == NULL) {
         aef_fem_free(f);
         return AEF_ERR_NOMEM;
-    }
-    for (n = 0; n < f->ndof; ++n) {
-        f->tie_to[n] = (unsigned)n;
     }
     return AEF_OK;
 }
@@ -40,7 +38,7 @@ void aef_fem_free(aef_fem_t *f)
         free(f->K);
         free(f->M);
         free(f->fixed);
-        free(f->tie_to);
+        free(f->mpc);
         memset(f, 0, sizeof *f);
     }
 }
@@ -177,21 +175,73 @@ aef_status_t aef_fem_fix(aef_fem_t *f, unsigned node, unsigned mask)
     return AEF_OK;
 }
 
+aef_status_t aef_fem_mpc(aef_fem_t *f, unsigned dep, unsigned n,
+                         const unsigned *ind, const double *c)
+{
+    unsigned d, k, t;
+    if (f == NULL || ind == NULL || c == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (dep >= f->ndof || n < 1 || n > AEF_FEM_MPC_TERMS || f->mpc[dep].n != 0) {
+        return AEF_ERR_RANGE;
+    }
+    for (k = 0; k < n; ++k) {
+        if (ind[k] >= f->ndof || ind[k] == dep || f->mpc[ind[k]].n != 0 ||
+            !isfinite(c[k])) {
+            return AEF_ERR_RANGE;
+        }
+    }
+    for (d = 0; d < f->ndof; ++d) { /* dep must not drive another DOF */
+        for (t = 0; t < f->mpc[d].n; ++t) {
+            if (f->mpc[d].ind[t] == dep) {
+                return AEF_ERR_RANGE;
+            }
+        }
+    }
+    f->mpc[dep].n = n;
+    for (k = 0; k < n; ++k) {
+        f->mpc[dep].ind[k] = ind[k];
+        f->mpc[dep].c[k] = c[k];
+    }
+    return AEF_OK;
+}
+
 aef_status_t aef_fem_tie(aef_fem_t *f, unsigned dep, unsigned ind)
 {
+    const double one = 1.0;
+    return aef_fem_mpc(f, dep, 1, &ind, &one);
+}
+
+aef_status_t aef_fem_rigid_link(aef_fem_t *f, unsigned master, unsigned slave,
+                                unsigned mask)
+{
+    double r[3];
     unsigned d;
+    aef_status_t st = AEF_OK;
     if (f == NULL) {
         return AEF_ERR_NULL;
     }
-    if (dep >= f->ndof || ind >= f->ndof || dep == ind ||
-        f->tie_to[dep] != dep || f->tie_to[ind] != ind) {
+    if (master >= f->nnode || slave >= f->nnode || master == slave || mask > 63u) {
         return AEF_ERR_RANGE;
     }
-    for (d = 0; d < f->ndof; ++d) {
-        if (f->tie_to[d] == dep && d != dep) {
-            return AEF_ERR_RANGE; /* dep is some other DOF's independent */
+    for (d = 0; d < 3; ++d) {
+        r[d] = f->xyz[3 * slave + d] - f->xyz[3 * master + d];
+    }
+    for (d = 0; d < 6 && st == AEF_OK; ++d) {
+        const unsigned m6 = 6 * master, dep = 6 * slave + d;
+        if (!(mask & (1u << d))) {
+            continue;
+        }
+        if (d < 3) {
+            /* u_d + (theta x r)_d: x: ty rz - tz ry, y: tz rx - tx rz,
+             * z: tx ry - ty rx */
+            const unsigned a = (d + 1) % 3, b = (d + 2) % 3;
+            const unsigned ind[3] = {m6 + d, m6 + 3 + a, m6 + 3 + b};
+            const double c[3] = {1.0, r[b], -r[a]};
+            st = aef_fem_mpc(f, dep, 3, ind, c);
+        } else {
+            st = aef_fem_tie(f, dep, m6 + d);
         }
     }
-    f->tie_to[dep] = ind;
-    return AEF_OK;
+    return st;
 }

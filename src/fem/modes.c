@@ -18,25 +18,33 @@ void aef_fem_modes_free(aef_fem_modes_t *md)
 }
 
 /*
- * Eliminate the ties u_d = u_i from a symmetric matrix A (in place):
- * A' = T^T A T, i.e. row d added to row i, then column d to column i (the
- * second pass sees the first's update, which supplies the A_dd term); row
- * and column d are then zero.
+ * Eliminate the constraints u_d = sum_k c_k u_k from a symmetric matrix A
+ * (in place): A' = T^T A T, i.e. row d added c_k times to each row k, then
+ * column d to each column k (the second pass sees the first's update, which
+ * supplies the c_k c_l A_dd terms); row and column d are then zero.
+ * Independent DOFs are never dependent, so the order does not matter.
  */
-static void eliminate_ties(const aef_fem_t *f, double *a)
+static void eliminate_mpcs(const aef_fem_t *f, double *a)
 {
     const size_t n = f->ndof;
     size_t d, j;
+    unsigned t;
     for (d = 0; d < n; ++d) {
-        const size_t i = f->tie_to[d];
-        if (i == d) {
+        const aef_fem_mpc_t *c = &f->mpc[d];
+        if (c->n == 0) {
             continue;
         }
-        for (j = 0; j < n; ++j) {
-            a[i * n + j] += a[d * n + j];
+        for (t = 0; t < c->n; ++t) {
+            const size_t k = c->ind[t];
+            for (j = 0; j < n; ++j) {
+                a[k * n + j] += c->c[t] * a[d * n + j];
+            }
         }
-        for (j = 0; j < n; ++j) {
-            a[j * n + i] += a[j * n + d];
+        for (t = 0; t < c->n; ++t) {
+            const size_t k = c->ind[t];
+            for (j = 0; j < n; ++j) {
+                a[j * n + k] += c->c[t] * a[j * n + d];
+            }
         }
         for (j = 0; j < n; ++j) {
             a[d * n + j] = 0.0;
@@ -185,11 +193,11 @@ aef_status_t aef_fem_modes_with(const aef_fem_t *f, unsigned count,
     }
     memcpy(kt, f->K, (size_t)f->ndof * f->ndof * sizeof *kt);
     memcpy(mt, f->M, (size_t)f->ndof * f->ndof * sizeof *mt);
-    eliminate_ties(f, kt);
-    eliminate_ties(f, mt);
+    eliminate_mpcs(f, kt);
+    eliminate_mpcs(f, mt);
     for (i = 0; i < f->ndof; ++i) {
         size_t d = (size_t)i * f->ndof + i;
-        if (!f->fixed[i] && f->tie_to[i] == i && (kt[d] != 0.0 || mt[d] != 0.0)) {
+        if (!f->fixed[i] && f->mpc[i].n == 0 && (kt[d] != 0.0 || mt[d] != 0.0)) {
             map[nf++] = i;
         }
     }
@@ -287,10 +295,15 @@ aef_status_t aef_fem_modes_with(const aef_fem_t *f, unsigned count,
             md->shape[(size_t)j * f->ndof + perm[i]] =
                 col_major ? z[i + (size_t)j * nf] : z[(size_t)i * count + j];
         }
-        for (i = 0; i < f->ndof; ++i) { /* dependent DOFs follow their ties */
-            if (f->tie_to[i] != i) {
-                md->shape[(size_t)j * f->ndof + i] =
-                    md->shape[(size_t)j * f->ndof + f->tie_to[i]];
+        for (i = 0; i < f->ndof; ++i) { /* dependent DOFs from their MPCs */
+            const aef_fem_mpc_t *c = &f->mpc[i];
+            unsigned t;
+            double u = 0.0;
+            for (t = 0; t < c->n; ++t) {
+                u += c->c[t] * md->shape[(size_t)j * f->ndof + c->ind[t]];
+            }
+            if (c->n > 0) {
+                md->shape[(size_t)j * f->ndof + i] = u;
             }
         }
     }

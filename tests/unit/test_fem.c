@@ -349,6 +349,88 @@ static void test_subspace_matches_dense(void **state)
     }
 }
 
+/* Orthotropy: a cantilever plate with the stiff axis along its span gives
+ * the same modes as the plate turned 90 degrees with the material turned
+ * with it (the element's axis 1 follows its first edge); and turning only
+ * the material changes them. */
+static void test_orthotropic_rotation(void **state)
+{
+    aef_fem_material_t stiff_x = aef_fem_isotropic(70e9, 0.3, 2700.0);
+    aef_fem_material_t stiff_y;
+    const unsigned n = 8, nn = n + 1;
+    aef_fem_t a, b;
+    aef_fem_modes_t ma, mb, mc;
+    unsigned i, j, k;
+    (void)state;
+    stiff_x.E1 = 140e9;
+    stiff_x.E2 = 40e9;
+    stiff_x.nu12 = 0.3;
+    stiff_x.G12 = 20e9;
+    stiff_y = stiff_x;
+    stiff_y.E1 = 40e9;
+    stiff_y.E2 = 140e9;
+    stiff_y.nu12 = 0.3 * 40.0 / 140.0; /* nu21 of the first: nu12 E2 / E1 */
+    assert_int_equal(aef_fem_create(&a, nn * nn), AEF_OK);
+    assert_int_equal(aef_fem_create(&b, nn * nn), AEF_OK);
+    for (j = 0; j < nn; ++j) {
+        for (i = 0; i < nn; ++i) {
+            aef_fem_node(&a, j * nn + i, 1.0 * i / n, 0.5 * j / n, 0.0);
+            aef_fem_node(&b, j * nn + i, -0.5 * j / n, 1.0 * i / n, 0.0); /* turned */
+        }
+    }
+    for (j = 0; j < n; ++j) {
+        for (i = 0; i < n; ++i) {
+            const unsigned q[4] = {j * nn + i, j * nn + i + 1, (j + 1) * nn + i + 1,
+                                   (j + 1) * nn + i};
+            assert_int_equal(aef_fem_add_quad4(&a, q, 0.005, &stiff_x), AEF_OK);
+            assert_int_equal(aef_fem_add_quad4(&b, q, 0.005, &stiff_x), AEF_OK);
+        }
+    }
+    for (j = 0; j < nn; ++j) {
+        aef_fem_fix(&a, j * nn, 63);
+        aef_fem_fix(&b, j * nn, 63);
+    }
+    /* subspace iteration: the low eigenvalues to 1e-12 of themselves (the
+     * dense solver's are good to ~eps lambda_max / lambda_1 ~ 1e-7 here,
+     * the membrane modes being 1e10 times stiffer) */
+    assert_int_equal(aef_fem_modes_with(&a, 5, AEF_FEM_SUBSPACE, &ma), AEF_OK);
+    assert_int_equal(aef_fem_modes_with(&b, 5, AEF_FEM_SUBSPACE, &mb), AEF_OK);
+    for (k = 0; k < 5; ++k) {
+        aef_assert_close(mb.freq[k], ma.freq[k], 1e-9, 0.0);
+    }
+    /* the same mesh as a, stiff axis across the span: the first (bending)
+     * mode drops by about sqrt(40/140) */
+    aef_fem_free(&b);
+    assert_int_equal(aef_fem_create(&b, nn * nn), AEF_OK);
+    for (j = 0; j < nn; ++j) {
+        for (i = 0; i < nn; ++i) {
+            aef_fem_node(&b, j * nn + i, 1.0 * i / n, 0.5 * j / n, 0.0);
+        }
+    }
+    for (j = 0; j < n; ++j) {
+        for (i = 0; i < n; ++i) {
+            const unsigned q[4] = {j * nn + i, j * nn + i + 1, (j + 1) * nn + i + 1,
+                                   (j + 1) * nn + i};
+            assert_int_equal(aef_fem_add_quad4(&b, q, 0.005, &stiff_y), AEF_OK);
+        }
+    }
+    for (j = 0; j < nn; ++j) {
+        aef_fem_fix(&b, j * nn, 63);
+    }
+    assert_int_equal(aef_fem_modes(&b, 5, &mc), AEF_OK);
+    print_message("orthotropic: first mode %.2f Hz stiff along the span, %.2f across "
+                  "(ratio %.3f, sqrt(E2/E1) %.3f)\n", ma.freq[0], mc.freq[0],
+                  mc.freq[0] / ma.freq[0], sqrt(40.0 / 140.0));
+    /* beam-like first bending scales with sqrt(E_span): within 10 % (the
+     * plate's Poisson and width effects) */
+    aef_assert_close(mc.freq[0] / ma.freq[0], sqrt(40.0 / 140.0), 0.10, 0.0);
+    aef_fem_modes_free(&ma);
+    aef_fem_modes_free(&mb);
+    aef_fem_modes_free(&mc);
+    aef_fem_free(&a);
+    aef_fem_free(&b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -359,6 +441,7 @@ int main(void)
         cmocka_unit_test(test_element_properties),
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_subspace_matches_dense),
+        cmocka_unit_test(test_orthotropic_rotation),
     };
     return cmocka_run_group_tests_name("fem", tests, NULL, NULL);
 }

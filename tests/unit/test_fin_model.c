@@ -175,6 +175,32 @@ static void test_tie_joins_two_beams(void **state)
     aef_fem_free(&b);
 }
 
+/* A rigid link carries an offset mass: a rotor on a torsion spring whose
+ * inertia gains m e^2 from a mass at distance e (exact). */
+static void test_rigid_link_offset_mass(void **state)
+{
+    const double e = 0.3, k = 500.0, mb = 2.0, iyy = 0.2;
+    aef_fem_t r;
+    aef_fem_modes_t m;
+    (void)state;
+    assert_int_equal(aef_fem_create(&r, 2), AEF_OK);
+    aef_fem_node(&r, 0, 0.0, 0.0, 0.0);
+    aef_fem_node(&r, 1, 0.0, 0.0, e);
+    assert_int_equal(aef_fem_add_mass(&r, 0, 1.0, 0.1, iyy, 0.3), AEF_OK);
+    assert_int_equal(aef_fem_add_mass(&r, 1, mb, 0.0, 0.0, 0.0), AEF_OK);
+    assert_int_equal(aef_fem_fix(&r, 0, 63u & ~(1u << 4)), AEF_OK); /* theta_y free */
+    assert_int_equal(aef_fem_add_spring(&r, 4, -1, k), AEF_OK);
+    assert_int_equal(aef_fem_rigid_link(&r, 0, 1, 63u), AEF_OK);
+    assert_int_equal(aef_fem_modes(&r, 1, &m), AEF_OK);
+    aef_assert_close(m.omega[0], sqrt(k / (iyy + mb * e * e)), 1e-13, 0.0);
+    /* the slave moves with the rotation: u_x = theta_y e */
+    aef_assert_close(m.shape[6], m.shape[4] * e, 1e-14, 0.0);
+    /* a dependent DOF cannot drive another constraint */
+    assert_int_equal(aef_fem_tie(&r, 2, 6), AEF_ERR_RANGE);
+    aef_fem_modes_free(&m);
+    aef_fem_free(&r);
+}
+
 static void test_bad_geometry(void **state)
 {
     aef_fin_params_t p;
@@ -197,6 +223,7 @@ int main(void)
         cmocka_unit_test(test_pitch_mode_follows_k_theta),
         cmocka_unit_test(test_mesh_convergence),
         cmocka_unit_test(test_tie_joins_two_beams),
+        cmocka_unit_test(test_rigid_link_offset_mass),
         cmocka_unit_test(test_bad_geometry),
     };
     return cmocka_run_group_tests_name("fin_model", tests, NULL, NULL);
