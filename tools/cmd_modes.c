@@ -7,8 +7,8 @@
  *
  * Writes into DIR (default out/modes): frequencies.csv, table2.csv,
  * fm_basis.csv, fm_generalized_mass.csv, fm_generalized_stiffness.csv,
- * mode_shapes.csv, fm_shapes.csv, mode_grid.dat and (with gnuplot)
- * modes.png. Formats: README.md.
+ * mode_shapes.csv, fm_shapes.csv, fm_basis.bin (aefin/modes_file.h),
+ * mode_grid.dat and (with gnuplot) modes.png. Formats: README.md.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,6 +18,7 @@
 #include "aefin/case_fin.h"
 #include "aefin/csv.h"
 #include "aefin/fm_basis.h"
+#include "aefin/modes_file.h"
 #include "aefin/plot.h"
 #include "cli.h"
 #include "commands.h"
@@ -385,6 +386,31 @@ int aef_cmd_modes(int argc, char **argv)
                           "FM basis generalized stiffness Phi^T K Phi (no root spring; "
                           "add k_theta phi_r^T phi_r)",
                           fm.Kg, nm, "1/s^2");
+    }
+    if (st == AEF_OK) { /* the binary the later stages read */
+        aef_modes_file_t mf;
+        char *path = join(dir, "fm_basis.bin");
+        double *fhz = malloc(nm * sizeof *fhz);
+        if (path == NULL || fhz == NULL) {
+            st = AEF_ERR_NOMEM;
+        } else {
+            for (k = 0; k < nm; ++k) {
+                fhz[k] = fm.omega_fm[k] / (2.0 * 3.14159265358979323846);
+            }
+            mf.nnode = base.nnode;
+            mf.nm = nm;
+            mf.root_dof = fm.dof;
+            mf.fm_inertia = fm.inertia;
+            mf.xyz = base.xyz;
+            mf.freq = fhz;
+            mf.Mg = fm.Mg;
+            mf.Kg = fm.Kg;
+            mf.phi_r = fm.phi_r;
+            mf.shape = fm.shape;
+            st = aef_modes_write(path, &mf);
+        }
+        free(path);
+        free(fhz);
     }
     if (st == AEF_OK) {
         st = write_shapes(dir, "mode_shapes.csv", "mode shapes of the direct model",

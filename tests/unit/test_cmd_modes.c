@@ -11,6 +11,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "aefin/modes_file.h"
+
 static const char *aefin;
 static char dir[64];
 
@@ -34,7 +36,7 @@ static void test_bundled_case(void **state)
     static const char *const files[] = {
         "frequencies.csv", "table2.csv", "fm_basis.csv", "fm_generalized_mass.csv",
         "fm_generalized_stiffness.csv", "mode_shapes.csv", "fm_shapes.csv",
-        "mode_grid.dat"};
+        "mode_grid.dat", "fm_basis.bin"};
     char args[256], out[16384], path[128], line[512];
     FILE *fp;
     size_t i;
@@ -67,6 +69,18 @@ static void test_bundled_case(void **state)
     }
     fclose(fp);
     assert_int_equal(rows, 6);
+    /* the binary basis reads back with its fictitious inertia and root row */
+    {
+        aef_modes_file_t mf;
+        snprintf(path, sizeof path, "%s/fm_basis.bin", dir);
+        assert_int_equal(aef_modes_read(path, &mf), AEF_OK);
+        assert_int_equal(mf.nm, 8);
+        aef_assert_close(mf.fm_inertia, 1.0, 1e-15, 0.0);
+        assert_true(mf.root_dof < 6 * mf.nnode);
+        /* Mg = I - I_F phi_r phi_r^T (aefin/fm_basis.h) */
+        aef_assert_close(mf.Mg[0], 1.0 - mf.phi_r[0] * mf.phi_r[0], 0.0, 1e-9);
+        aef_modes_file_free(&mf);
+    }
     snprintf(args, sizeof args, "rm -rf '%s'", dir);
     assert_int_equal(system(args), 0);
 }
