@@ -5,17 +5,24 @@
  *
  *   aefin modes CASE.ini [-o DIR] [--k-theta K1,K2,...]
  *
+ * A case with a [planform] is a fin (aefin/case_fin.h); any other is a
+ * general structure (aefin/case_struct.h), for which frequencies.csv,
+ * mode_shapes.csv and modes.bin are written.
+ *
  * Writes into DIR (default out/modes): frequencies.csv, table2.csv,
  * fm_basis.csv, fm_generalized_mass.csv, fm_generalized_stiffness.csv,
  * mode_shapes.csv, fm_shapes.csv, fm_basis.bin (aefin/modes_file.h),
  * mode_grid.dat and (with gnuplot) modes.png. Formats: README.md.
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "aefin/afile.h"
 #include "aefin/case_fin.h"
+#include "aefin/case_struct.h"
+#include "aefin/ini_lines.h"
 #include "aefin/csv.h"
 #include "aefin/fm_basis.h"
 #include "aefin/modes_file.h"
@@ -200,6 +207,99 @@ static int parse_list(const char *text, double *out, unsigned *n)
     return *n == 0;
 }
 
+/* A general structure case (aefin/case_struct.h): modes, frequencies,
+ * shapes and the binary file (no fictitious mass, no root row). */
+static int run_struct_case(const char *case_path, const char *dir)
+{
+    aef_case_struct_t cs;
+    aef_fem_t f;
+    aef_fem_modes_t md;
+    char err[1024], *path;
+    aef_status_t st;
+    unsigned k, i;
+    int rc = 1;
+    st = aef_case_struct_load(case_path, &cs, &f, err, sizeof err);
+    if (st != AEF_OK) {
+        fprintf(stderr, "%s\n", err);
+        return 1;
+    }
+    if (aef_mkdirs(dir) != AEF_OK) {
+        aef_cli_error(cmd, "%s: cannot create directory", dir);
+        aef_fem_free(&f);
+        return 1;
+    }
+    aef_cli_progress(cmd, "step 1/2: %u modes of %u DOFs", cs.n_modes, f.ndof);
+    st = aef_fem_modes(&f, cs.n_modes, &md);
+    if (st != AEF_OK) {
+        aef_cli_error(cmd, "%s: modes: %s%s", case_path, aef_status_str(st),
+                      st == AEF_ERR_NOT_PD ? " (a DOF with stiffness but no mass?)" : "");
+        aef_fem_free(&f);
+        return 1;
+    }
+    if (md.nrigid > 0) {
+        aef_cli_progress(cmd, "note: %u rigid-body (zero-frequency) modes: the model is "
+                              "not fully held", md.nrigid);
+    }
+    aef_cli_progress(cmd, "step 2/2: writing %s", dir);
+    path = join(dir, "frequencies.csv");
+    if (path != NULL) {
+        static const char *const n1[] = {"mode", "freq"};
+        static const char *const u1[] = {"-", "Hz"};
+        aef_csv_t csv;
+        st = aef_csv_open(&csv, path, "natural frequencies", 2, n1, u1);
+        for (k = 0; k < md.n && st == AEF_OK; ++k) {
+            double row[2];
+            row[0] = k + 1;
+            row[1] = md.freq[k];
+            printf("mode %2u: %12.4f Hz\n", k + 1, md.freq[k]);
+            st = aef_csv_row(&csv, row);
+        }
+        st = st == AEF_OK ? aef_csv_close(&csv) : (aef_csv_abort(&csv), st);
+    }
+    free(path);
+    if (st == AEF_OK) {
+        st = write_shapes(dir, "mode_shapes.csv", "mode shapes", &f, md.shape, md.n);
+    }
+    if (st == AEF_OK) {
+        aef_modes_file_t mf;
+        double *mg = calloc((size_t)md.n * md.n, sizeof *mg);
+        double *kg = calloc((size_t)md.n * md.n, sizeof *kg);
+        double *phi = calloc(md.n, sizeof *phi);
+        path = join(dir, "modes.bin");
+        if (mg == NULL || kg == NULL || phi == NULL || path == NULL) {
+            st = AEF_ERR_NOMEM;
+        } else {
+            for (i = 0; i < md.n; ++i) { /* mass-normalized modes */
+                mg[i * md.n + i] = 1.0;
+                kg[i * md.n + i] = md.omega[i] * fabs(md.omega[i]);
+            }
+            mf.nnode = f.nnode;
+            mf.nm = md.n;
+            mf.root_dof = AEF_MODES_NO_ROOT;
+            mf.fm_inertia = 0.0;
+            mf.xyz = f.xyz;
+            mf.freq = md.freq;
+            mf.Mg = mg;
+            mf.Kg = kg;
+            mf.phi_r = phi;
+            mf.shape = md.shape;
+            st = aef_modes_write(path, &mf);
+        }
+        free(mg);
+        free(kg);
+        free(phi);
+        free(path);
+    }
+    if (st != AEF_OK) {
+        aef_cli_error(cmd, "%s: %s", dir, aef_status_str(st));
+    } else {
+        rc = 0;
+    }
+    aef_fem_modes_free(&md);
+    aef_fem_free(&f);
+    return rc;
+}
+
 int aef_cmd_modes(int argc, char **argv)
 {
     const char *dir = "out/modes", *case_path = NULL, *klist = NULL;
@@ -239,6 +339,15 @@ int aef_cmd_modes(int argc, char **argv)
         aef_cli_error(cmd, "no case file");
         modes_usage(stderr);
         return 2;
+    }
+    if (aef_ini_line_of(case_path, "planform", "span") == 0 &&
+        aef_ini_line_of(case_path, "planform", "root_chord") == 0) {
+        /* no fin planform: a general structure */
+        if (klist != NULL) {
+            aef_cli_error(cmd, "--k-theta needs a fin case ([planform] ...)");
+            return 2;
+        }
+        return run_struct_case(case_path, dir);
     }
     st = aef_case_fin_load(case_path, &cs, err, sizeof err);
     if (st != AEF_OK) {

@@ -9,6 +9,10 @@
  *   DENSITY    kg/m^3, g/cm^3
  *   ROT_STIFF  N*m/rad, N*mm/rad, kN*m/rad  (rotational springs)
  *   INERTIA    kg*m^2, kg*mm^2, g*cm^2
+ *   MASS       kg, g
+ *   STIFF      N/m, N/mm, kN/m                 (linear springs)
+ *   AREA       m^2, mm^2
+ *   AREA_MOM   m^4, mm^4                       (second moments, torsion)
  *   NONE       no unit allowed
  */
 #ifndef AEFIN_UNITS_H
@@ -24,7 +28,11 @@ typedef enum aef_unit_kind {
     AEF_UNIT_PRESSURE,
     AEF_UNIT_DENSITY,
     AEF_UNIT_ROT_STIFF,
-    AEF_UNIT_INERTIA
+    AEF_UNIT_INERTIA,
+    AEF_UNIT_MASS,
+    AEF_UNIT_STIFF,
+    AEF_UNIT_AREA,
+    AEF_UNIT_AREA_MOM
 } aef_unit_kind_t;
 
 /* The SI unit of a kind, for messages ("m", "Pa", ...; "" for NONE). */

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "aefin/ini_lines.h"
 #include "aefin/units.h"
 
 /* Raw values as read, SI. */
@@ -144,43 +145,6 @@ static int handler(void *user, const char *section, const char *name,
     return 1;
 }
 
-/* Line of `key` in `[section]` of the file (0 if not found): for messages
- * about combinations of keys, found after the parse. */
-static int line_of(const char *path, const char *section, const char *key)
-{
-    char line[512], cur[64] = "";
-    int n = 0;
-    FILE *fp = fopen(path, "r");
-    if (fp == NULL) {
-        return 0;
-    }
-    while (fgets(line, sizeof line, fp) != NULL) {
-        char *p = line, *e;
-        ++n;
-        while (*p == ' ' || *p == '\t') {
-            ++p;
-        }
-        if (*p == '[' && (e = strchr(p, ']')) != NULL) {
-            size_t len = (size_t)(e - p - 1);
-            if (len < sizeof cur) {
-                memcpy(cur, p + 1, len);
-                cur[len] = '\0';
-            }
-        } else if (strcmp(cur, section) == 0 && strncmp(p, key, strlen(key)) == 0) {
-            const char *q = p + strlen(key);
-            while (*q == ' ' || *q == '\t') {
-                ++q;
-            }
-            if (*q == '=' || *q == ':') {
-                fclose(fp);
-                return n;
-            }
-        }
-    }
-    fclose(fp);
-    return 0;
-}
-
 static double get(const ctx_t *c, size_t i, double dflt)
 {
     double v;
@@ -206,7 +170,7 @@ static aef_status_t combo_error(const char *path, const char *section,
                                 const char *key, const char *why, char *err,
                                 size_t err_len)
 {
-    snprintf(err, err_len, "%s:%d: [%s] %s: %s", path, line_of(path, section, key),
+    snprintf(err, err_len, "%s:%d: [%s] %s: %s", path, aef_ini_line_of(path, section, key),
              section, key, why);
     return AEF_ERR_PARSE;
 }

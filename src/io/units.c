@@ -30,6 +30,15 @@ static const unit_entry_t units[] = {
     {AEF_UNIT_INERTIA, "kg*m^2", 1.0},
     {AEF_UNIT_INERTIA, "kg*mm^2", 1e-6},
     {AEF_UNIT_INERTIA, "g*cm^2", 1e-7},
+    {AEF_UNIT_MASS, "kg", 1.0},
+    {AEF_UNIT_MASS, "g", 1e-3},
+    {AEF_UNIT_STIFF, "N/m", 1.0},
+    {AEF_UNIT_STIFF, "N/mm", 1e3},
+    {AEF_UNIT_STIFF, "kN/m", 1e3},
+    {AEF_UNIT_AREA, "m^2", 1.0},
+    {AEF_UNIT_AREA, "mm^2", 1e-6},
+    {AEF_UNIT_AREA_MOM, "m^4", 1.0},
+    {AEF_UNIT_AREA_MOM, "mm^4", 1e-12},
 };
 
 const char *aef_unit_si(aef_unit_kind_t kind)

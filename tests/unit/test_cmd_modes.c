@@ -85,6 +85,34 @@ static void test_bundled_case(void **state)
     assert_int_equal(system(args), 0);
 }
 
+/* A general structure case: the validation beam's first frequency. */
+static void test_structure_case(void **state)
+{
+    char args[256], out[8192], path[128], line[256];
+    FILE *fp;
+    double m = 0.0, fq = 0.0;
+    (void)state;
+    strcpy(dir, "/tmp/aef_cmd_struct_XXXXXX");
+    assert_non_null(mkdtemp(dir));
+    snprintf(args, sizeof args, "modes data/validation/cantilever_beam.ini -o %s", dir);
+    assert_int_equal(run(args, out, sizeof out), 0);
+    snprintf(path, sizeof path, "%s/frequencies.csv", dir);
+    fp = fopen(path, "r");
+    assert_non_null(fp);
+    while (fgets(line, sizeof line, fp) != NULL && m != 1.0) {
+        if (sscanf(line, "%lf,%lf", &m, &fq) != 2) {
+            m = 0.0;
+        }
+    }
+    fclose(fp);
+    /* 1.87510^2 sqrt(EI/(m L^4)) / (2 pi) for the rod of the case */
+    aef_assert_close(fq, 14.2465, 1e-4, 0.0);
+    snprintf(path, sizeof path, "%s/modes.bin", dir);
+    assert_int_equal(access(path, R_OK), 0);
+    snprintf(args, sizeof args, "rm -rf '%s'", dir);
+    assert_int_equal(system(args), 0);
+}
+
 static void test_broken_case(void **state)
 {
     char out[4096], bad[] = "/tmp/aef_bad_case_XXXXXX", args[256];
@@ -110,6 +138,7 @@ int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_bundled_case),
+        cmocka_unit_test(test_structure_case),
         cmocka_unit_test(test_broken_case),
     };
     if (argc != 2) {

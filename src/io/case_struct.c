@@ -1,0 +1,542 @@
+/* aefin offline: general structure case file (aefin/case_struct.h). */
+#include "aefin/case_struct.h"
+
+#include <ini.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "aefin/ini_lines.h"
+#include "aefin/units.h"
+
+/* ---- the file, as (section, key, value) triples ---- */
+
+typedef struct entry {
+    char section[64], key[32], value[256];
+} entry_t;
+
+typedef struct file {
+    entry_t *e;
+    size_t n, cap;
+    int bad;
+} file_t;
+
+static int collect(void *user, const char *section, const char *key,
+                   const char *value)
+{
+    file_t *f = user;
+    entry_t *e;
+    size_t i;
+    if (strlen(section) >= sizeof f->e[0].section || strlen(key) >= sizeof f->e[0].key ||
+        strlen(value) >= sizeof f->e[0].value) {
+        return 0;
+    }
+    for (i = 0; i < f->n; ++i) {
+        if (strcmp(f->e[i].section, section) == 0 && strcmp(f->e[i].key, key) == 0) {
+            f->bad = 1; /* given twice: reported with the line by the caller */
+            return 0;
+        }
+    }
+    if (f->n == f->cap) {
+        size_t cap = f->cap ? 2 * f->cap : 64;
+        entry_t *ne = realloc(f->e, cap * sizeof *ne);
+        if (ne == NULL) {
+            return 0;
+        }
+        f->e = ne;
+        f->cap = cap;
+    }
+    e = &f->e[f->n++];
+    strcpy(e->section, section);
+    strcpy(e->key, key);
+    strcpy(e->value, value);
+    return 1;
+}
+
+/* ---- reading values, with messages ---- */
+
+typedef struct reader {
+    const char *path;
+    const file_t *f;
+    char *err;
+    size_t err_len;
+    int failed;
+    unsigned char *used; /* per entry */
+} reader_t;
+
+static void fail_at(reader_t *r, const char *section, const char *key, const char *why)
+{
+    if (!r->failed) {
+        snprintf(r->err, r->err_len, "%s:%d: [%s] %s: %s", r->path,
+                 aef_ini_line_of(r->path, section, key), section, key, why);
+        r->failed = 1;
+    }
+}
+
+static const char *find(reader_t *r, const char *section, const char *key)
+{
+    size_t i;
+    for (i = 0; i < r->f->n; ++i) {
+        if (strcmp(r->f->e[i].section, section) == 0 && strcmp(r->f->e[i].key, key) == 0) {
+            r->used[i] = 1;
+            return r->f->e[i].value;
+        }
+    }
+    return NULL;
+}
+
+/* Up to `max` numbers with one optional trailing unit; returns the count
+ * (0 and a message on error or absence when required). */
+static unsigned vec(reader_t *r, const char *section, const char *key,
+                    aef_unit_kind_t kind, double *out, unsigned max, int required)
+{
+    const char *v = find(r, section, key);
+    char buf[256], *tok, *save = NULL, *toks[64], why[200];
+    unsigned n = 0, i, nt = 0;
+    double factor = 1.0;
+    if (v == NULL) {
+        if (required) {
+            const char *u = aef_unit_si(kind);
+            snprintf(why, sizeof why, "missing%s%s%s", u[0] ? " (" : "", u, u[0] ? ")" : "");
+            snprintf(r->err, r->err_len, "%s: [%s] %s: %s", r->path, section, key, why);
+            r->failed = r->failed ? r->failed : 1;
+        }
+        return 0;
+    }
+    snprintf(buf, sizeof buf, "%s", v);
+    for (tok = strtok_r(buf, " \t,", &save); tok != NULL && nt < 64;
+         tok = strtok_r(NULL, " \t,", &save)) {
+        toks[nt++] = tok;
+    }
+    if (nt > 0) {
+        char *end;
+        strtod(toks[nt - 1], &end);
+        if (*end != '\0') { /* a trailing unit */
+            char probe[64];
+            snprintf(probe, sizeof probe, "1 %s", toks[nt - 1]);
+            if (aef_unit_parse(probe, kind, &factor, why, sizeof why) != AEF_OK) {
+                fail_at(r, section, key, why);
+                return 0;
+            }
+            --nt;
+        }
+    }
+    for (i = 0; i < nt; ++i) {
+        double x;
+        if (n == max || aef_unit_parse(toks[i], AEF_UNIT_NONE, &x, why, sizeof why) != AEF_OK) {
+            snprintf(why, sizeof why, "expected %u number%s", max, max > 1 ? "s" : "");
+            fail_at(r, section, key, why);
+            return 0;
+        }
+        out[n++] = x * factor;
+    }
+    if (n != max) {
+        snprintf(why, sizeof why, "expected %u number%s, got %u", max, max > 1 ? "s" : "", n);
+        fail_at(r, section, key, why);
+        return 0;
+    }
+    return n;
+}
+
+static double num(reader_t *r, const char *section, const char *key,
+                  aef_unit_kind_t kind, int required, double dflt, int positive)
+{
+    double v = dflt;
+    if (vec(r, section, key, kind, &v, 1, required) == 0) {
+        return dflt;
+    }
+    if (positive && !(v > 0.0)) {
+        fail_at(r, section, key, "must be > 0");
+    } else if (!(v >= 0.0)) {
+        fail_at(r, section, key, "must be >= 0");
+    }
+    return v;
+}
+
+/* ---- the model being built ---- */
+
+typedef struct pool {
+    double *xyz;
+    unsigned n, cap;
+    double tol;
+} pool_t;
+
+static long pool_find(const pool_t *p, const double *x)
+{
+    unsigned i;
+    for (i = 0; i < p->n; ++i) {
+        const double *y = p->xyz + 3 * (size_t)i;
+        if (fabs(x[0] - y[0]) <= p->tol && fabs(x[1] - y[1]) <= p->tol &&
+            fabs(x[2] - y[2]) <= p->tol) {
+            return (long)i;
+        }
+    }
+    return -1;
+}
+
+static long pool_add(pool_t *p, const double *x)
+{
+    long i = pool_find(p, x);
+    if (i >= 0) {
+        return i;
+    }
+    if (p->n == p->cap) {
+        unsigned cap = p->cap ? 2 * p->cap : 256;
+        double *nx = realloc(p->xyz, 3 * (size_t)cap * sizeof *nx);
+        if (nx == NULL) {
+            return -1;
+        }
+        p->xyz = nx;
+        p->cap = cap;
+    }
+    memcpy(p->xyz + 3 * (size_t)p->n, x, 3 * sizeof *x);
+    return (long)p->n++;
+}
+
+static int is_kind(const char *section, const char *kind, const char **name)
+{
+    size_t n = strlen(kind);
+    if (strncmp(section, kind, n) == 0 && section[n] == '.' && section[n + 1] != '\0') {
+        *name = section + n + 1;
+        return 1;
+    }
+    return 0;
+}
+
+static int material(reader_t *r, const char *name, aef_fem_material_t *m)
+{
+    char sec[80];
+    snprintf(sec, sizeof sec, "material.%s", name);
+    if (find(r, sec, "E") != NULL) {
+        double E = num(r, sec, "E", AEF_UNIT_PRESSURE, 1, 0.0, 1);
+        double nu = num(r, sec, "nu", AEF_UNIT_NONE, 1, 0.0, 0);
+        if (!(nu < 0.5)) {
+            fail_at(r, sec, "nu", "must be in [0, 0.5)");
+        }
+        *m = aef_fem_isotropic(E, nu, num(r, sec, "rho", AEF_UNIT_DENSITY, 1, 0.0, 0));
+    } else {
+        m->E1 = num(r, sec, "E1", AEF_UNIT_PRESSURE, 1, 0.0, 1);
+        m->E2 = num(r, sec, "E2", AEF_UNIT_PRESSURE, 1, 0.0, 1);
+        m->nu12 = num(r, sec, "nu12", AEF_UNIT_NONE, 1, 0.0, 0);
+        m->G12 = num(r, sec, "G12", AEF_UNIT_PRESSURE, 1, 0.0, 1);
+        m->G13 = num(r, sec, "G13", AEF_UNIT_PRESSURE, 1, 0.0, 1);
+        m->G23 = num(r, sec, "G23", AEF_UNIT_PRESSURE, 1, 0.0, 1);
+        m->rho = num(r, sec, "rho", AEF_UNIT_DENSITY, 1, 0.0, 0);
+    }
+    return !r->failed;
+}
+
+/* Node of a point, or a message. */
+static long node_of(reader_t *r, const pool_t *p, const char *sec, const char *key,
+                    const double *x)
+{
+    long i = pool_find(p, x);
+    if (i < 0) {
+        char why[160];
+        snprintf(why, sizeof why, "no node at (%g, %g, %g)", x[0], x[1], x[2]);
+        fail_at(r, sec, key, why);
+    }
+    return i;
+}
+
+/* Build pass: kind 0 collects nodes, kind 1 adds elements and loads. */
+static aef_status_t build(reader_t *r, pool_t *p, aef_fem_t *fem, int pass)
+{
+    size_t i;
+    for (i = 0; i < r->f->n && !r->failed; ++i) {
+        const char *sec = r->f->e[i].section, *name;
+        if (i > 0 && strcmp(sec, r->f->e[i - 1].section) == 0) {
+            continue; /* one visit per section */
+        }
+        if (is_kind(sec, "plate", &name)) {
+            double c[12], dv[2], h;
+            unsigned n1, n2, a, b;
+            const char *mat = find(r, sec, "material");
+            aef_fem_material_t m;
+            vec(r, sec, "corners", AEF_UNIT_LENGTH, c, 12, 1);
+            vec(r, sec, "divisions", AEF_UNIT_NONE, dv, 2, 1);
+            h = num(r, sec, "thickness", AEF_UNIT_LENGTH, 1, 0.0, 1);
+            if (r->failed) {
+                break;
+            }
+            if (!(dv[0] >= 1 && dv[1] >= 1 && dv[0] == floor(dv[0]) && dv[1] == floor(dv[1]) &&
+                  dv[0] * dv[1] <= 1e6)) {
+                fail_at(r, sec, "divisions", "two whole numbers >= 1");
+                break;
+            }
+            if (mat == NULL) {
+                snprintf(r->err, r->err_len, "%s: [%s] material: missing", r->path, sec);
+                r->failed = 1;
+                break;
+            }
+            n1 = (unsigned)dv[0];
+            n2 = (unsigned)dv[1];
+            for (b = 0; b <= n2 && !r->failed; ++b) {
+                for (a = 0; a <= n1 && !r->failed; ++a) {
+                    const double s = (double)a / n1, t = (double)b / n2;
+                    double x[3];
+                    unsigned d;
+                    for (d = 0; d < 3; ++d) {
+                        x[d] = (1 - s) * (1 - t) * c[d] + s * (1 - t) * c[3 + d] +
+                               s * t * c[6 + d] + (1 - s) * t * c[9 + d];
+                    }
+                    if (pass == 0) {
+                        if (pool_add(p, x) < 0) {
+                            return AEF_ERR_NOMEM;
+                        }
+                    } else if (a < n1 && b < n2) {
+                        double y[4][3];
+                        unsigned q[4], k;
+                        for (k = 0; k < 4; ++k) {
+                            const double ss = (double)(a + (k == 1 || k == 2)) / n1;
+                            const double tt = (double)(b + (k >= 2)) / n2;
+                            for (d = 0; d < 3; ++d) {
+                                y[k][d] = (1 - ss) * (1 - tt) * c[d] + ss * (1 - tt) * c[3 + d] +
+                                          ss * tt * c[6 + d] + (1 - ss) * tt * c[9 + d];
+                            }
+                            q[k] = (unsigned)pool_find(p, y[k]);
+                        }
+                        if (!material(r, mat, &m)) {
+                            break;
+                        }
+                        if (aef_fem_add_quad4(fem, q, h, &m) != AEF_OK) {
+                            fail_at(r, sec, "corners", "a degenerate or warped element");
+                        }
+                    }
+                }
+            }
+        } else if (is_kind(sec, "beam", &name)) {
+            double a[3], b[3], up[3] = {0.0, 0.0, 1.0}, ne;
+            aef_fem_beam_section_t bs;
+            unsigned k;
+            vec(r, sec, "from", AEF_UNIT_LENGTH, a, 3, 1);
+            vec(r, sec, "to", AEF_UNIT_LENGTH, b, 3, 1);
+            ne = num(r, sec, "elements", AEF_UNIT_NONE, 1, 1.0, 1);
+            if (fabs(b[0] - a[0]) + fabs(b[1] - a[1]) < 1e-12 * (fabs(b[2] - a[2]) + 1e-300)) {
+                up[1] = 1.0;
+                up[2] = 0.0;
+            }
+            vec(r, sec, "up", AEF_UNIT_NONE, up, 3, 0);
+            bs.E = num(r, sec, "E", AEF_UNIT_PRESSURE, 1, 1.0, 1);
+            bs.G = num(r, sec, "G", AEF_UNIT_PRESSURE, 1, 1.0, 1);
+            bs.rho = num(r, sec, "rho", AEF_UNIT_DENSITY, 1, 0.0, 0);
+            bs.A = num(r, sec, "A", AEF_UNIT_AREA, 1, 1.0, 1);
+            bs.Iy = num(r, sec, "Iy", AEF_UNIT_AREA_MOM, 1, 1.0, 1);
+            bs.Iz = num(r, sec, "Iz", AEF_UNIT_AREA_MOM, 1, 1.0, 1);
+            bs.J = num(r, sec, "J", AEF_UNIT_AREA_MOM, 1, 1.0, 1);
+            if (r->failed) {
+                break;
+            }
+            if (ne != floor(ne) || ne > 1e5) {
+                fail_at(r, sec, "elements", "must be a whole number");
+                break;
+            }
+            for (k = 0; k <= (unsigned)ne; ++k) {
+                double x[3], y[3];
+                unsigned d;
+                for (d = 0; d < 3; ++d) {
+                    x[d] = a[d] + (b[d] - a[d]) * k / ne;
+                    y[d] = a[d] + (b[d] - a[d]) * (k + 1) / ne;
+                }
+                if (pass == 0) {
+                    if (pool_add(p, x) < 0) {
+                        return AEF_ERR_NOMEM;
+                    }
+                } else if (k < (unsigned)ne) {
+                    if (aef_fem_add_beam2(fem, (unsigned)pool_find(p, x),
+                                          (unsigned)pool_find(p, y), up, &bs) != AEF_OK) {
+                        fail_at(r, sec, "up", "parallel to the beam, or a zero length");
+                    }
+                }
+            }
+        } else if (pass == 1 && is_kind(sec, "spring", &name)) {
+            double x[3], dof;
+            double k;
+            long nd;
+            vec(r, sec, "at", AEF_UNIT_LENGTH, x, 3, 1);
+            dof = num(r, sec, "dof", AEF_UNIT_NONE, 1, 1.0, 1);
+            if (r->failed) {
+                break;
+            }
+            if (!(dof >= 1 && dof <= 6 && dof == floor(dof))) {
+                fail_at(r, sec, "dof", "must be 1..6");
+                break;
+            }
+            k = num(r, sec, "k", dof > 3 ? AEF_UNIT_ROT_STIFF : AEF_UNIT_STIFF, 1, 0.0, 0);
+            nd = node_of(r, p, sec, "at", x);
+            if (!r->failed) {
+                aef_fem_add_spring(fem, 6 * (unsigned)nd + (unsigned)dof - 1, -1, k);
+            }
+        } else if (pass == 1 && is_kind(sec, "mass", &name)) {
+            double x[3];
+            long nd;
+            double m, ixx, iyy, izz;
+            vec(r, sec, "at", AEF_UNIT_LENGTH, x, 3, 1);
+            m = num(r, sec, "m", AEF_UNIT_MASS, 1, 0.0, 0);
+            ixx = num(r, sec, "Ixx", AEF_UNIT_INERTIA, 0, 0.0, 0);
+            iyy = num(r, sec, "Iyy", AEF_UNIT_INERTIA, 0, 0.0, 0);
+            izz = num(r, sec, "Izz", AEF_UNIT_INERTIA, 0, 0.0, 0);
+            nd = r->failed ? -1 : node_of(r, p, sec, "at", x);
+            if (!r->failed) {
+                aef_fem_add_mass(fem, (unsigned)nd, m, ixx, iyy, izz);
+            }
+        } else if (pass == 1 && is_kind(sec, "fix", &name)) {
+            const char *dofs = find(r, sec, "dofs");
+            unsigned mask = 0, nfix = 0, k;
+            double a[3], b[3];
+            int segment = find(r, sec, "from") != NULL;
+            if (dofs == NULL) {
+                snprintf(r->err, r->err_len, "%s: [%s] dofs: missing", r->path, sec);
+                r->failed = 1;
+                break;
+            }
+            for (k = 0; dofs[k] != '\0'; ++k) {
+                if (dofs[k] < '1' || dofs[k] > '6') {
+                    fail_at(r, sec, "dofs", "digits 1..6 only");
+                    break;
+                }
+                mask |= 1u << (dofs[k] - '1');
+            }
+            if (segment) {
+                vec(r, sec, "from", AEF_UNIT_LENGTH, a, 3, 1);
+                vec(r, sec, "to", AEF_UNIT_LENGTH, b, 3, 1);
+            } else {
+                vec(r, sec, "at", AEF_UNIT_LENGTH, a, 3, 1);
+                memcpy(b, a, sizeof b);
+            }
+            if (r->failed) {
+                break;
+            }
+            for (k = 0; k < p->n; ++k) { /* nodes on the segment a-b */
+                const double *y = p->xyz + 3 * (size_t)k;
+                double ab[3], ay[3], l2 = 0.0, t = 0.0, d2 = 0.0;
+                unsigned d;
+                for (d = 0; d < 3; ++d) {
+                    ab[d] = b[d] - a[d];
+                    ay[d] = y[d] - a[d];
+                    l2 += ab[d] * ab[d];
+                    t += ab[d] * ay[d];
+                }
+                t = l2 > 0.0 ? t / l2 : 0.0;
+                if (t < -1e-9 || t > 1.0 + 1e-9) {
+                    continue;
+                }
+                for (d = 0; d < 3; ++d) {
+                    double e = ay[d] - t * ab[d];
+                    d2 += e * e;
+                }
+                if (sqrt(d2) <= p->tol) {
+                    aef_fem_fix(fem, k, mask);
+                    ++nfix;
+                }
+            }
+            if (nfix == 0) {
+                fail_at(r, sec, segment ? "from" : "at", "no node there");
+            }
+        } else if (pass == 0 && !is_kind(sec, "material", &name) &&
+                   !is_kind(sec, "spring", &name) && !is_kind(sec, "mass", &name) &&
+                   !is_kind(sec, "fix", &name) && strcmp(sec, "case") != 0 &&
+                   strcmp(sec, "modes") != 0) {
+            fail_at(r, sec, r->f->e[i].key, "unknown section");
+        }
+    }
+    return AEF_OK;
+}
+
+aef_status_t aef_case_struct_load(const char *path, aef_case_struct_t *c,
+                                  aef_fem_t *fem, char *err, size_t err_len)
+{
+    file_t f = {NULL, 0, 0, 0};
+    reader_t r;
+    pool_t p = {NULL, 0, 0, 0.0};
+    aef_status_t st = AEF_OK;
+    size_t i;
+    int rc;
+    if (path == NULL || c == NULL || fem == NULL || err == NULL) {
+        return AEF_ERR_NULL;
+    }
+    memset(fem, 0, sizeof *fem);
+    rc = ini_parse(path, collect, &f);
+    if (rc < 0) {
+        snprintf(err, err_len, "%s: cannot read the file", path);
+        free(f.e);
+        return AEF_ERR_IO;
+    }
+    if (rc > 0) {
+        snprintf(err, err_len, "%s:%d: %s", path, rc,
+                 f.bad ? "key given twice in its section" : "malformed line");
+        free(f.e);
+        return AEF_ERR_PARSE;
+    }
+    r.path = path;
+    r.f = &f;
+    r.err = err;
+    r.err_len = err_len;
+    r.failed = 0;
+    r.used = calloc(f.n + 1, 1);
+    if (r.used == NULL) {
+        free(f.e);
+        return AEF_ERR_NOMEM;
+    }
+    memset(c, 0, sizeof *c);
+    snprintf(c->name, sizeof c->name, "%s", path);
+    {
+        const char *nm = find(&r, "case", "name");
+        if (nm != NULL) {
+            snprintf(c->name, sizeof c->name, "%s", nm);
+        }
+    }
+    c->n_modes = (unsigned)num(&r, "modes", "count", AEF_UNIT_NONE, 0, 6.0, 1);
+    /* the model's size sets the node-merging tolerance */
+    {
+        double lo = HUGE_VAL, hi = -HUGE_VAL;
+        for (i = 0; i < f.n; ++i) {
+            const char *k = f.e[i].key;
+            if (strcmp(k, "corners") == 0 || strcmp(k, "from") == 0 || strcmp(k, "to") == 0) {
+                double v[12];
+                unsigned n = strcmp(k, "corners") == 0 ? 12u : 3u, j;
+                if (vec(&r, f.e[i].section, k, AEF_UNIT_LENGTH, v, n, 1) == n) {
+                    for (j = 0; j < n; ++j) {
+                        lo = fmin(lo, v[j]);
+                        hi = fmax(hi, v[j]);
+                    }
+                }
+            }
+        }
+        p.tol = hi > lo ? 1e-6 * (hi - lo) : 1e-9;
+    }
+    if (!r.failed) {
+        st = build(&r, &p, fem, 0);
+    }
+    if (st == AEF_OK && !r.failed && p.n == 0) {
+        snprintf(err, err_len, "%s: no plate or beam: nothing to analyse", path);
+        r.failed = 1;
+    }
+    if (st == AEF_OK && !r.failed) {
+        st = aef_fem_create(fem, p.n);
+        if (st == AEF_OK) {
+            for (i = 0; i < p.n; ++i) {
+                aef_fem_node(fem, (unsigned)i, p.xyz[3 * i], p.xyz[3 * i + 1], p.xyz[3 * i + 2]);
+            }
+            st = build(&r, &p, fem, 1);
+        }
+    }
+    for (i = 0; i < f.n && st == AEF_OK && !r.failed; ++i) { /* keys nobody read */
+        const char *name;
+        if (!r.used[i] && strcmp(f.e[i].section, "case") != 0 &&
+            !is_kind(f.e[i].section, "material", &name)) {
+            fail_at(&r, f.e[i].section, f.e[i].key, "unknown key");
+        }
+    }
+    if (st == AEF_OK && r.failed) {
+        st = AEF_ERR_PARSE;
+    }
+    if (st != AEF_OK) {
+        aef_fem_free(fem);
+    }
+    free(p.xyz);
+    free(r.used);
+    free(f.e);
+    return st;
+}

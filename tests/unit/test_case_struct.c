@@ -1,0 +1,117 @@
+/*
+ * Tests of the general structure case file (src/io/case_struct.c): the
+ * validation cases of data/validation/ against their published answers,
+ * and errors naming file, line and key.
+ */
+#include "aef_test.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "aefin/case_struct.h"
+
+static const double pi = 3.14159265358979323846;
+
+static void test_cantilever_beam_case(void **state)
+{
+    static const double lambda[3] = {1.87510407, 4.69409113, 7.85475744};
+    const double E = 70e9, rho = 2700.0, r = 0.01, A = pi * r * r, I = pi * r * r * r * r / 4;
+    aef_case_struct_t c;
+    aef_fem_t f;
+    aef_fem_modes_t md;
+    char err[512];
+    unsigned i;
+    (void)state;
+    assert_int_equal(aef_case_struct_load("data/validation/cantilever_beam.ini", &c, &f, err,
+                                          sizeof err),
+                     AEF_OK);
+    assert_int_equal(f.nnode, 21);
+    assert_int_equal(c.n_modes, 6);
+    assert_int_equal(aef_fem_modes(&f, c.n_modes, &md), AEF_OK);
+    for (i = 0; i < 6; ++i) {
+        double exact = lambda[i / 2] * lambda[i / 2] * sqrt(E * I / (rho * A));
+        /* the case file's section numbers carry 9 digits */
+        aef_assert_close(md.omega[i], exact, 3e-3, 0.0);
+    }
+    aef_fem_modes_free(&md);
+    aef_fem_free(&f);
+}
+
+static void test_cantilever_plate_case(void **state)
+{
+    static const double gorman[5] = {3.471, 8.507, 21.29, 27.20, 30.96};
+    const double E = 70e9, nu = 0.3, rho = 2700.0, h = 0.01;
+    const double D = E * h * h * h / (12.0 * (1.0 - nu * nu));
+    aef_case_struct_t c;
+    aef_fem_t f;
+    aef_fem_modes_t md;
+    char err[512];
+    unsigned i;
+    (void)state;
+    assert_int_equal(aef_case_struct_load("data/validation/cantilever_plate.ini", &c, &f, err,
+                                          sizeof err),
+                     AEF_OK);
+    assert_int_equal(f.nnode, 17 * 17);
+    assert_int_equal(aef_fem_modes(&f, c.n_modes, &md), AEF_OK);
+    for (i = 0; i < 5; ++i) {
+        double lam = md.omega[i] * sqrt(rho * h / D);
+        print_message("case plate mode %u: lambda %.3f (Gorman %.3f, %+.2f%%)\n", i + 1, lam,
+                      gorman[i], 100.0 * (lam / gorman[i] - 1.0));
+        aef_assert_close(lam, gorman[i], 0.015, 0.0); /* issue target, 16 x 16 */
+    }
+    aef_fem_modes_free(&md);
+    aef_fem_free(&f);
+}
+
+static void expect_error(const char *text, const char *want)
+{
+    char path[] = "/tmp/aef_struct_XXXXXX", err[512];
+    int fd = mkstemp(path);
+    FILE *fp;
+    aef_case_struct_t c;
+    aef_fem_t f;
+    assert_true(fd >= 0);
+    fp = fdopen(fd, "w");
+    fputs(text, fp);
+    fclose(fp);
+    assert_int_equal(aef_case_struct_load(path, &c, &f, err, sizeof err), AEF_ERR_PARSE);
+    if (strstr(err, want) == NULL) {
+        print_error("got '%s', wanted '%s'\n", err, want);
+        fail();
+    }
+    unlink(path);
+}
+
+static void test_errors(void **state)
+{
+    static const char beam[] =
+        "[beam.b]\nfrom = 0 0 0\nto = 1 0 0 m\nelements = 4\nE = 70 GPa\nG = 27 GPa\n"
+        "rho = 2700\nA = 1e-4\nIy = 1e-9\nIz = 1e-9\nJ = 2e-9\n";
+    char text[1024];
+    (void)state;
+    snprintf(text, sizeof text, "%s[fix.f]\nat = 0.5 0.3 0\ndofs = 123\n", beam);
+    expect_error(text, ":13: [fix.f] at: no node there");
+    snprintf(text, sizeof text, "%s[fix.f]\nat = 0 0 0\ndofs = 127\n", beam);
+    expect_error(text, ":14: [fix.f] dofs: digits 1..6 only");
+    snprintf(text, sizeof text, "%slength = 3\n", beam);
+    expect_error(text, ":12: [beam.b] length: unknown key");
+    expect_error("[beam.b]\nfrom = 0 0\nto = 1 0 0\n", ":2: [beam.b] from: expected 3 numbers, got 2");
+    expect_error("[beam.b]\nfrom = 0 0 0 inch\n", ":2: [beam.b] from: unknown unit 'inch'");
+    expect_error("[wing]\nspan = 1\n", ":2: [wing] span: unknown section");
+    expect_error("[modes]\ncount = 3\n", "no plate or beam");
+    expect_error("[plate.p]\ncorners = 0 0 0 1 0 0 1 1 0 0 1 0\ndivisions = 2 2\n"
+                 "thickness = 1 mm\n", "[plate.p] material: missing");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_cantilever_beam_case),
+        cmocka_unit_test(test_cantilever_plate_case),
+        cmocka_unit_test(test_errors),
+    };
+    return cmocka_run_group_tests_name("case_struct", tests, NULL, NULL);
+}
