@@ -173,7 +173,9 @@ aef_status_t aef_fem_modes_with(const aef_fem_t *f, unsigned count,
     const double pi = 3.14159265358979323846;
     unsigned *map = NULL, nf = 0, i, j;
     double *k = NULL, *m = NULL, *w = NULL, *z = NULL, kmax = 0.0, mmax = 0.0;
-    double *kt = NULL, *mt = NULL;
+    const double *kt, *mt;
+    double *kc = NULL, *mc = NULL;
+    int has_mpc = 0;
     unsigned *perm = NULL, band;
     int col_major = 0;
     lapack_int *ifail = NULL, found = 0, info;
@@ -183,18 +185,31 @@ aef_status_t aef_fem_modes_with(const aef_fem_t *f, unsigned count,
     }
     memset(md, 0, sizeof *md);
     map = malloc(f->ndof * sizeof *map);
-    kt = malloc((size_t)f->ndof * f->ndof * sizeof *kt);
-    mt = malloc((size_t)f->ndof * f->ndof * sizeof *mt);
-    if (map == NULL || kt == NULL || mt == NULL) {
-        free(map);
-        free(kt);
-        free(mt);
+    if (map == NULL) {
         return AEF_ERR_NOMEM;
     }
-    memcpy(kt, f->K, (size_t)f->ndof * f->ndof * sizeof *kt);
-    memcpy(mt, f->M, (size_t)f->ndof * f->ndof * sizeof *mt);
-    eliminate_mpcs(f, kt);
-    eliminate_mpcs(f, mt);
+    for (i = 0; i < f->ndof && !has_mpc; ++i) {
+        has_mpc = f->mpc[i].n > 0;
+    }
+    if (has_mpc) { /* eliminate the constraints on copies */
+        kc = malloc((size_t)f->ndof * f->ndof * sizeof *kc);
+        mc = malloc((size_t)f->ndof * f->ndof * sizeof *mc);
+        if (kc == NULL || mc == NULL) {
+            free(map);
+            free(kc);
+            free(mc);
+            return AEF_ERR_NOMEM;
+        }
+        memcpy(kc, f->K, (size_t)f->ndof * f->ndof * sizeof *kc);
+        memcpy(mc, f->M, (size_t)f->ndof * f->ndof * sizeof *mc);
+        eliminate_mpcs(f, kc);
+        eliminate_mpcs(f, mc);
+        kt = kc;
+        mt = mc;
+    } else {
+        kt = f->K;
+        mt = f->M;
+    }
     for (i = 0; i < f->ndof; ++i) {
         size_t d = (size_t)i * f->ndof + i;
         if (!f->fixed[i] && f->mpc[i].n == 0 && (kt[d] != 0.0 || mt[d] != 0.0)) {
@@ -203,8 +218,8 @@ aef_status_t aef_fem_modes_with(const aef_fem_t *f, unsigned count,
     }
     if (count == 0 || count > nf) {
         free(map);
-        free(kt);
-        free(mt);
+        free(kc);
+        free(mc);
         return AEF_ERR_RANGE;
     }
     perm = malloc(nf * sizeof *perm);
@@ -309,8 +324,8 @@ aef_status_t aef_fem_modes_with(const aef_fem_t *f, unsigned count,
     }
     st = AEF_OK;
 out:
-    free(kt);
-    free(mt);
+    free(kc);
+    free(mc);
     free(perm);
     free(map);
     free(k);

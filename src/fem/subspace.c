@@ -46,6 +46,56 @@ static void gram(const double *a, const double *b, unsigned n, unsigned p,
     }
 }
 
+/*
+ * M-orthonormalize the p columns of Y (with MY = M Y kept in step) by
+ * modified Gram-Schmidt, twice ("twice is enough"): inverse iteration
+ * makes the columns nearly parallel, which a Rayleigh-Ritz step on the raw
+ * columns cannot resolve. A column that vanishes is replaced by a fresh
+ * pseudo-random one.
+ */
+static void m_orthonormalize(double *Y, double *MY, unsigned n, unsigned p,
+                             unsigned long *seed, const double *mb, unsigned band)
+{
+    unsigned c, r, pass, i;
+    for (c = 0; c < p; ++c) {
+        double *yc = Y + (size_t)c * n, *mc = MY + (size_t)c * n, norm0 = 0.0, norm;
+        for (i = 0; i < n; ++i) {
+            norm0 += yc[i] * mc[i];
+        }
+        for (pass = 0; pass < 2; ++pass) {
+            for (r = 0; r < c; ++r) {
+                const double *yr = Y + (size_t)r * n, *mr_ = MY + (size_t)r * n;
+                double d = 0.0;
+                for (i = 0; i < n; ++i) {
+                    d += yr[i] * mc[i];
+                }
+                for (i = 0; i < n; ++i) {
+                    yc[i] -= d * yr[i];
+                    mc[i] -= d * mr_[i];
+                }
+            }
+        }
+        norm = 0.0;
+        for (i = 0; i < n; ++i) {
+            norm += yc[i] * mc[i];
+        }
+        if (!(norm > 1e-24 * norm0) || !(norm > 0.0)) {
+            for (i = 0; i < n; ++i) { /* lost: restart this column */
+                *seed = (*seed * 48271UL) % 2147483647UL;
+                yc[i] = (double)*seed / 2147483647.0 - 0.5;
+            }
+            band_mult(mb, n, band, yc, mc, 1);
+            --c; /* orthogonalize the new column again */
+            continue;
+        }
+        norm = 1.0 / sqrt(norm);
+        for (i = 0; i < n; ++i) {
+            yc[i] *= norm;
+            mc[i] *= norm;
+        }
+    }
+}
+
 aef_status_t aef_fem_subspace(unsigned n, unsigned band, const double *kb,
                               const double *mb, unsigned count, double *lambda,
                               double *x, unsigned *iterations)
@@ -55,6 +105,8 @@ aef_status_t aef_fem_subspace(unsigned n, unsigned band, const double *kb,
     double *a = NULL, *X = NULL, *Y = NULL, *KY = NULL, *MY = NULL, *kr = NULL;
     double *mr = NULL, *w = NULL, *wold = NULL, sigma = 0.0, kmax = 0.0, mmax = 0.0;
     unsigned long seed = 12345UL;
+    double best_change = HUGE_VAL;
+    unsigned stale = 0;
     unsigned i, c, it, r;
     aef_status_t st = AEF_ERR_NOMEM;
     if (p > n) {
@@ -105,14 +157,14 @@ aef_status_t aef_fem_subspace(unsigned n, unsigned band, const double *kb,
         wold[i] = HUGE_VAL;
     }
     for (it = 1; it <= 500; ++it) {
-        int done = 1;
         if (LAPACKE_dpbtrs(LAPACK_COL_MAJOR, 'U', (lapack_int)n, (lapack_int)band,
                            (lapack_int)p, a, (lapack_int)ld, Y, (lapack_int)n) != 0) {
             st = AEF_ERR_NOCONV;
             goto out;
         }
-        band_mult(kb, n, band, Y, KY, p);
         band_mult(mb, n, band, Y, MY, p);
+        m_orthonormalize(Y, MY, n, p, &seed, mb, band);
+        band_mult(kb, n, band, Y, KY, p);
         gram(Y, KY, n, p, kr);
         gram(Y, MY, n, p, mr);
         if (LAPACKE_dsygv(LAPACK_COL_MAJOR, 1, 'V', 'U', (lapack_int)p, kr,
@@ -143,14 +195,28 @@ aef_status_t aef_fem_subspace(unsigned n, unsigned band, const double *kb,
                 }
             }
         }
-        for (i = 0; i < count; ++i) {
-            if (!(fabs(w[i] - wold[i]) <= 1e-12 * fabs(w[i]) + 1e-14 * fabs(w[p - 1]))) {
-                done = 0;
+        {
+            /* converged when the wanted eigenvalues move by < 1e-12; or,
+             * on an ill-conditioned model whose rounding noise is above
+             * that, when they have stopped improving below 1e-8 */
+            double change = 0.0;
+            for (i = 0; i < count; ++i) {
+                /* near-zero (rigid) eigenvalues: judged on 1e-3 of the
+                 * largest wanted one */
+                double d = fabs(w[i] - wold[i]) /
+                           fmax(fabs(w[i]), 1e-3 * fabs(w[count - 1]));
+                change = d > change ? d : change;
+                wold[i] = w[i];
             }
-            wold[i] = w[i];
-        }
-        if (done) {
-            break;
+            if (change <= 1e-12) {
+                break;
+            }
+            if (change < best_change) {
+                best_change = change;
+                stale = 0;
+            } else if (++stale >= 10 && best_change < 1e-8) {
+                break;
+            }
         }
     }
     if (it > 500) {

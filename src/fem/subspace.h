@@ -11,8 +11,9 @@
  * dimension band + 1). Subspace iteration (Bathe) with a block of
  * p = max(2 count, count + 8) vectors, inverse iteration on K - sigma M
  * (banded Cholesky; sigma = 0, or slightly negative when K is singular),
- * Rayleigh-Ritz each step, until the wanted eigenvalues change by less
- * than 1e-12 relative. lambda: count; x: n x count column-major,
+ * Rayleigh-Ritz each step (after an M-orthonormalization), until the
+ * wanted eigenvalues change by less than 1e-12 relative, or stop improving
+ * below 1e-8 (the rounding floor of an ill-conditioned model). lambda: count; x: n x count column-major,
  * M-orthonormal. AEF_ERR_NOCONV after 500 iterations; AEF_ERR_NOT_PD if
  * M or the shifted K cannot be factored; AEF_ERR_NOMEM.
  */

@@ -135,6 +135,37 @@ static void test_cantilever_plate_gorman(void **state)
     }
 }
 
+/* No shear locking: a ten times thinner plate has the same nondimensional
+ * eigenvalue on the same coarse mesh (a locking element stiffens without
+ * bound as h/a -> 0). */
+static void test_no_shear_locking(void **state)
+{
+    const double E = 70e9, nu = 0.3, rho = 2700.0;
+    const aef_fem_material_t mat = aef_fem_isotropic(E, nu, rho);
+    static const double hs[3] = {1e-2, 1e-3, 1e-4};
+    double lam[3];
+    unsigned t, i;
+    (void)state;
+    for (t = 0; t < 3; ++t) {
+        plate_mesh_t p;
+        aef_fem_modes_t md;
+        const double D = E * hs[t] * hs[t] * hs[t] / (12.0 * (1.0 - nu * nu));
+        square_plate(&p, 8, 1.0, hs[t], &mat);
+        for (i = 0; i <= 8; ++i) {
+            aef_fem_fix(&p.f, i * 9, 63);
+        }
+        assert_int_equal(aef_fem_modes_with(&p.f, 2, AEF_FEM_SUBSPACE, &md), AEF_OK);
+        lam[t] = md.omega[1] * sqrt(rho * hs[t] / D); /* the torsion mode */
+        print_message("h/a = %.0e: lambda_2 = %.4f\n", hs[t], lam[t]);
+        aef_fem_modes_free(&md);
+        aef_fem_free(&p.f);
+    }
+    /* Mindlin-to-Kirchhoff difference at h/a = 1e-2 is ~0.1 %; locking
+     * would be many percent at 1e-4 on an 8 x 8 mesh */
+    aef_assert_close(lam[1], lam[0], 5e-3, 0.0);
+    aef_assert_close(lam[2], lam[1], 1e-3, 0.0);
+}
+
 static void test_free_plate_six_rigid_modes(void **state)
 {
     const aef_fem_material_t mat = aef_fem_isotropic(70e9, 0.3, 2700.0);
@@ -436,6 +467,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_cantilever_beam),
         cmocka_unit_test(test_cantilever_plate_gorman),
+        cmocka_unit_test(test_no_shear_locking),
         cmocka_unit_test(test_free_plate_six_rigid_modes),
         cmocka_unit_test(test_patch),
         cmocka_unit_test(test_element_properties),
