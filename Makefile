@@ -231,7 +231,8 @@ sanitize-run: deps-check $(SAN_TESTS) $(TEST_ARGS)
 	 tests/run-tests.sh $(SAN_TESTS)
 
 demo: deps-check $(AEFIN)
-	$(AEFIN) df -o out/df
+	$(AEFIN) modes data/fin/fin.ini -o out/fin/modes --k-theta 4.9e3,8.2e3,14e3
+	$(AEFIN) df -o out/fin/df
 
 # Instructions per step of the integrator under callgrind (counted inside
 # aef_sim_step only), against nx^2, the cost of one dense state-transition
