@@ -6,6 +6,7 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 int aef_cli_quiet = 0;
 
@@ -76,4 +77,14 @@ int aef_cli_int(const char *cmd, const char *name, const char *text, long lo,
     }
     *value = v;
     return 0;
+}
+
+char *aef_cli_join(const char *dir, const char *name)
+{
+    size_t n = strlen(dir) + strlen(name) + 2;
+    char *p = malloc(n);
+    if (p != NULL) {
+        snprintf(p, n, "%s/%s", dir, name);
+    }
+    return p;
 }

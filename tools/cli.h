@@ -35,4 +35,8 @@ int aef_cli_double(const char *cmd, const char *name, const char *text,
 int aef_cli_int(const char *cmd, const char *name, const char *text, long lo,
                 long hi, long *value);
 
+/* aef_cli_join: "dir/name" in a new heap string (free() it); NULL when
+ * out of memory. */
+char *aef_cli_join(const char *dir, const char *name);
+
 #endif /* AEFIN_TOOLS_CLI_H */

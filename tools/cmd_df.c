@@ -39,16 +39,6 @@ static void df_usage(FILE *fp)
             "DIR/df.png; the CSV format is described in README.md.\n");
 }
 
-static char *join(const char *dir, const char *name)
-{
-    size_t n = strlen(dir) + strlen(name) + 2;
-    char *p = malloc(n);
-    if (p != NULL) {
-        snprintf(p, n, "%s/%s", dir, name);
-    }
-    return p;
-}
-
 static aef_status_t write_single(const char *path, double amax, long n)
 {
     static const char *const names[] = {
@@ -263,9 +253,9 @@ int aef_cmd_df(int argc, char **argv)
         aef_cli_error(cmd, "%s: cannot create directory", dir);
         return 1;
     }
-    single = join(dir, "df_single.csv");
-    bias = join(dir, "df_bias.csv");
-    png = join(dir, "df.png");
+    single = aef_cli_join(dir, "df_single.csv");
+    bias = aef_cli_join(dir, "df_bias.csv");
+    png = aef_cli_join(dir, "df.png");
     if (single == NULL || bias == NULL || png == NULL) {
         aef_cli_error(cmd, "out of memory");
         goto done;

@@ -43,22 +43,12 @@ static void modes_usage(FILE *fp)
             "               (default: the case's k_theta)\n");
 }
 
-static char *join(const char *dir, const char *name)
-{
-    size_t n = strlen(dir) + strlen(name) + 2;
-    char *p = malloc(n);
-    if (p != NULL) {
-        snprintf(p, n, "%s/%s", dir, name);
-    }
-    return p;
-}
-
 /* A CSV of one header and rows built by the caller; NULL path -> error. */
 static aef_status_t write_matrix(const char *dir, const char *file,
                                  const char *title, const double *a, unsigned n,
                                  const char *unit)
 {
-    char *path = join(dir, file);
+    char *path = aef_cli_join(dir, file);
     const char **names = malloc(n * sizeof *names), **units = malloc(n * sizeof *units);
     char(*buf)[16] = malloc(n * sizeof *buf);
     aef_csv_t csv;
@@ -95,7 +85,7 @@ static aef_status_t write_shapes(const char *dir, const char *file,
                                         "uy", "uz", "rx", "ry", "rz"};
     static const char *const units[] = {"-", "-", "m", "m", "m", "mode", "mode",
                                         "mode", "mode", "mode", "mode"};
-    char *path = join(dir, file);
+    char *path = aef_cli_join(dir, file);
     aef_csv_t csv;
     aef_status_t st;
     unsigned m, n, d;
@@ -241,7 +231,7 @@ static int run_struct_case(const char *case_path, const char *dir)
                               "not fully held", md.nrigid);
     }
     aef_cli_progress(cmd, "step 2/2: writing %s", dir);
-    path = join(dir, "frequencies.csv");
+    path = aef_cli_join(dir, "frequencies.csv");
     if (path != NULL) {
         static const char *const n1[] = {"mode", "freq"};
         static const char *const u1[] = {"-", "Hz"};
@@ -265,7 +255,7 @@ static int run_struct_case(const char *case_path, const char *dir)
         double *mg = calloc((size_t)md.n * md.n, sizeof *mg);
         double *kg = calloc((size_t)md.n * md.n, sizeof *kg);
         double *phi = calloc(md.n, sizeof *phi);
-        path = join(dir, "modes.bin");
+        path = aef_cli_join(dir, "modes.bin");
         if (mg == NULL || kg == NULL || phi == NULL || path == NULL) {
             st = AEF_ERR_NOMEM;
         } else {
@@ -413,7 +403,7 @@ int aef_cmd_modes(int argc, char **argv)
             goto out_md;
         }
         st = aef_fm_frequencies(&fm, cs.fin.k_theta, fq);
-        path = join(dir, "frequencies.csv");
+        path = aef_cli_join(dir, "frequencies.csv");
         if (st == AEF_OK && path != NULL) {
             st = aef_csv_open(&csv, path, "natural frequencies, direct model and FM basis "
                                           "at the case's k_theta", 4, n1, u1);
@@ -428,7 +418,7 @@ int aef_cmd_modes(int argc, char **argv)
             st = st == AEF_OK ? aef_csv_close(&csv) : (aef_csv_abort(&csv), st);
         }
         free(path);
-        path = join(dir, "table2.csv");
+        path = aef_cli_join(dir, "table2.csv");
         printf("%-10s %5s %12s %12s %9s\n", "k_theta", "mode", "direct (Hz)", "FM (Hz)",
                "diff (%)");
         if (st == AEF_OK && path != NULL) {
@@ -469,7 +459,7 @@ int aef_cmd_modes(int argc, char **argv)
             st = st == AEF_OK ? aef_csv_close(&csv) : (aef_csv_abort(&csv), st);
         }
         free(path);
-        path = join(dir, "fm_basis.csv");
+        path = aef_cli_join(dir, "fm_basis.csv");
         if (st == AEF_OK && path != NULL) {
             st = aef_csv_open(&csv, path, "fictitious-mass basis: frequencies with I_F "
                                           "and the root-pitch row", 3, n3, u3);
@@ -498,7 +488,7 @@ int aef_cmd_modes(int argc, char **argv)
     }
     if (st == AEF_OK) { /* the binary the later stages read */
         aef_modes_file_t mf;
-        char *path = join(dir, "fm_basis.bin");
+        char *path = aef_cli_join(dir, "fm_basis.bin");
         double *fhz = malloc(nm * sizeof *fhz);
         if (path == NULL || fhz == NULL) {
             st = AEF_ERR_NOMEM;
@@ -535,7 +525,7 @@ int aef_cmd_modes(int argc, char **argv)
     }
     /* 4. picture */
     {
-        char *grid = join(dir, "mode_grid.dat"), *png = join(dir, "modes.png");
+        char *grid = aef_cli_join(dir, "mode_grid.dat"), *png = aef_cli_join(dir, "modes.png");
         unsigned nplot = md.n < 4 ? md.n : 4;
         st = (grid != NULL && png != NULL) ? write_grid(grid, &cs.fin, &direct, md.shape, nplot)
                                            : AEF_ERR_NOMEM;

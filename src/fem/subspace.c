@@ -46,6 +46,24 @@ static void gram(const double *a, const double *b, unsigned n, unsigned p,
     }
 }
 
+/* dst = src S for n x p src, p x p S (all column-major). */
+static void combine(double *dst, const double *src, const double *s, unsigned n,
+                    unsigned p)
+{
+    unsigned c, r, i;
+    for (c = 0; c < p; ++c) {
+        double *dc = dst + (size_t)c * n;
+        memset(dc, 0, n * sizeof *dc);
+        for (r = 0; r < p; ++r) {
+            const double f = s[r + (size_t)c * p];
+            const double *sr = src + (size_t)r * n;
+            for (i = 0; i < n; ++i) {
+                dc[i] += f * sr[i];
+            }
+        }
+    }
+}
+
 /*
  * M-orthonormalize the p columns of Y (with MY = M Y kept in step) by
  * modified Gram-Schmidt, twice ("twice is enough"): inverse iteration
@@ -173,28 +191,8 @@ aef_status_t aef_fem_subspace(unsigned n, unsigned band, const double *kb,
             goto out;
         }
         /* X = Y S and the next right-hand side M X = (M Y) S */
-        for (c = 0; c < p; ++c) {
-            double *xc = X + (size_t)c * n;
-            memset(xc, 0, n * sizeof *xc);
-            for (r = 0; r < p; ++r) {
-                const double s = kr[r + (size_t)c * p];
-                const double *yr = Y + (size_t)r * n;
-                for (i = 0; i < n; ++i) {
-                    xc[i] += s * yr[i];
-                }
-            }
-        }
-        for (c = 0; c < p; ++c) {
-            double *yc = Y + (size_t)c * n;
-            memset(yc, 0, n * sizeof *yc);
-            for (r = 0; r < p; ++r) {
-                const double s = kr[r + (size_t)c * p];
-                const double *mr_ = MY + (size_t)r * n;
-                for (i = 0; i < n; ++i) {
-                    yc[i] += s * mr_[i];
-                }
-            }
-        }
+        combine(X, Y, kr, n, p);
+        combine(Y, MY, kr, n, p);
         {
             /* converged when the wanted eigenvalues move by < 1e-12; or,
              * on an ill-conditioned model whose rounding noise is above

@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <sys/wait.h>
 
 void aef_test_close(double actual, double expected, double rtol, double atol,
                     const char *what, const char *file, int line)
@@ -61,4 +62,21 @@ double aef_test_uniform(unsigned long *seed)
 {
     *seed = (*seed * 48271UL) % 2147483647UL;
     return (double)*seed / 2147483647.0 * 2.0 - 1.0;
+}
+
+int aef_test_run(const char *program, const char *args, char *out, size_t cap)
+{
+    char cmd[2048];
+    FILE *p;
+    size_t n;
+    int st;
+    snprintf(cmd, sizeof cmd, "%s %s 2>&1", program, args);
+    p = popen(cmd, "r");
+    if (p == NULL) {
+        return -1;
+    }
+    n = fread(out, 1, cap - 1, p);
+    out[n] = '\0';
+    st = pclose(p);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }

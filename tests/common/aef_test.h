@@ -35,4 +35,11 @@ double aef_test_quad(aef_test_fn fn, void *ctx, double a, double b,
  * sequence on every machine for a given seed (never 0). */
 double aef_test_uniform(unsigned long *seed);
 
+/*
+ * Run "program args" through the shell, stderr merged into stdout; the
+ * output (at most cap - 1 bytes, NUL-terminated) goes to out. Returns the
+ * exit status, or -1 if the program did not exit normally.
+ */
+int aef_test_run(const char *program, const char *args, char *out, size_t cap);
+
 #endif /* AEF_TEST_H */

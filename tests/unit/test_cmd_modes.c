@@ -18,17 +18,7 @@ static char dir[64];
 
 static int run(const char *args, char *out, size_t cap)
 {
-    char cmd[1024];
-    FILE *p;
-    size_t n;
-    int st;
-    snprintf(cmd, sizeof cmd, "%s %s 2>&1", aefin, args);
-    p = popen(cmd, "r");
-    assert_non_null(p);
-    n = fread(out, 1, cap - 1, p);
-    out[n] = '\0';
-    st = pclose(p);
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    return aef_test_run(aefin, args, out, cap);
 }
 
 static void test_bundled_case(void **state)
