@@ -1,0 +1,48 @@
+/*
+ * aefin offline: lifting-surface geometry for the aerodynamic stage.
+ *
+ * A panel is a trapezoid given like NASTRAN's CAERO1: its leading-edge
+ * points p1 (inboard) and p4 (outboard) and the streamwise (x) chords c1
+ * and c4 there, divided into nchord x nspan boxes of equal chord fraction
+ * and equal span fraction. Coordinates in m, x downstream (the free stream
+ * is +x), y spanwise, z up. Boxes are numbered chordwise first within a
+ * spanwise strip, strips inboard to outboard, panel after panel.
+ *
+ * Each box carries (vortex-lattice / doublet-lattice convention): its four
+ * corners, the quarter-chord line (the bound vortex or doublet line) from
+ * the inboard to the outboard edge, the three-quarter-chord mid point (the
+ * control or downwash point), the unit normal (right-handed from the
+ * quarter-chord direction and +x: +z for a flat wing in the xy-plane), its
+ * area and its centre-line chord.
+ *
+ * Memory: aef_aero_mesh_build allocates; aef_aero_mesh_free releases.
+ */
+#ifndef AEFIN_AERO_MESH_H
+#define AEFIN_AERO_MESH_H
+
+#include "aefin/rt/status.h"
+
+typedef struct aef_aero_panel {
+    double p1[3], c1; /* inboard leading edge (m) and chord (m, > 0) */
+    double p4[3], c4; /* outboard leading edge and chord */
+    unsigned nchord, nspan; /* boxes, >= 1 */
+} aef_aero_panel_t;
+
+typedef struct aef_aero_mesh {
+    unsigned nbox;
+    double *corner;  /* nbox x 4 x 3: inboard LE, inboard TE, outboard TE, outboard LE */
+    double *qa, *qb; /* nbox x 3: quarter-chord line, inboard and outboard ends */
+    double *ctrl;    /* nbox x 3: three-quarter-chord centre point */
+    double *normal;  /* nbox x 3 */
+    double *area;    /* nbox, m^2 */
+    double *chord;   /* nbox, m */
+} aef_aero_mesh_t;
+
+/* Build the boxes of npanel panels. AEF_ERR_RANGE for a chord <= 0, zero
+ * divisions, or a panel of zero span; AEF_ERR_NOMEM. */
+aef_status_t aef_aero_mesh_build(const aef_aero_panel_t *panels, unsigned npanel,
+                                 aef_aero_mesh_t *mesh);
+
+void aef_aero_mesh_free(aef_aero_mesh_t *mesh);
+
+#endif /* AEFIN_AERO_MESH_H */
