@@ -1,0 +1,105 @@
+/* Tests of the infinite-plate spline (src/aero/spline_ips.c): rigid
+ * plunge, pitch and roll exactly, a quadratic deflection to the spline's
+ * accuracy (which improves as points are added), and the slope. */
+#include "aef_test.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+#include "aefin/spline.h"
+
+#define NS 36
+#define NP 25
+
+static double xs[2 * NS], xp[2 * NP], G[NP * NS], Gx[NP * NS];
+
+static void grid(double *xy, unsigned nx, unsigned ny, double x0, double x1, double y0,
+                 double y1, double jitter)
+{
+    unsigned i, j;
+    for (j = 0; j < ny; ++j) {
+        for (i = 0; i < nx; ++i) {
+            xy[2 * (j * nx + i)] = x0 + (x1 - x0) * i / (nx - 1) + jitter * sin(3.0 * i + j);
+            xy[2 * (j * nx + i) + 1] = y0 + (y1 - y0) * j / (ny - 1) + jitter * cos(i + 2.0 * j);
+        }
+    }
+}
+
+static void test_rigid_motions_exact(void **state)
+{
+    unsigned k, j, c;
+    (void)state;
+    grid(xs, 6, 6, 0.0, 1.0, 0.0, 2.0, 0.02);      /* irregular structure grid */
+    grid(xp, 5, 5, 0.05, 0.95, 0.1, 1.9, 0.0);     /* aerodynamic points */
+    assert_int_equal(aef_ips_build(NS, xs, NP, xp, G, Gx), AEF_OK);
+    for (c = 0; c < 3; ++c) { /* plunge, pitch about x = 0.3, roll */
+        for (k = 0; k < NP; ++k) {
+            double w = 0.0, wx = 0.0, want, want_x;
+            for (j = 0; j < NS; ++j) {
+                const double x = xs[2 * j], y = xs[2 * j + 1];
+                const double wj = c == 0 ? 0.01 : c == 1 ? -0.02 * (x - 0.3) : 0.005 * y;
+                w += G[k * NS + j] * wj;
+                wx += Gx[k * NS + j] * wj;
+            }
+            want = c == 0 ? 0.01 : c == 1 ? -0.02 * (xp[2 * k] - 0.3) : 0.005 * xp[2 * k + 1];
+            want_x = c == 1 ? -0.02 : 0.0;
+            aef_assert_close(w, want, 0.0, 1e-12);
+            aef_assert_close(wx, want_x, 0.0, 1e-11);
+        }
+    }
+}
+
+/* Largest error of the spline of w = x^2 + 0.5 x y on an n x n grid. */
+static double quadratic_error(unsigned n)
+{
+    double *s = malloc(2 * n * n * sizeof *s), *g = malloc((size_t)NP * n * n * sizeof *g);
+    double worst = 0.0;
+    unsigned k, j;
+    grid(s, n, n, 0.0, 1.0, 0.0, 2.0, 0.0);
+    grid(xp, 5, 5, 0.05, 0.95, 0.1, 1.9, 0.0);
+    assert_int_equal(aef_ips_build(n * n, s, NP, xp, g, NULL), AEF_OK);
+    for (k = 0; k < NP; ++k) {
+        double w = 0.0, x = xp[2 * k], y = xp[2 * k + 1];
+        for (j = 0; j < n * n; ++j) {
+            w += g[k * n * n + j] * (s[2 * j] * s[2 * j] + 0.5 * s[2 * j] * s[2 * j + 1]);
+        }
+        worst = fmax(worst, fabs(w - (x * x + 0.5 * x * y)));
+    }
+    free(s);
+    free(g);
+    return worst;
+}
+
+static void test_quadratic_to_spline_accuracy(void **state)
+{
+    double e4, e8, e16;
+    (void)state;
+    e4 = quadratic_error(4);
+    e8 = quadratic_error(8);
+    e16 = quadratic_error(16);
+    print_message("quadratic deflection (max 2): spline error %.2e, %.2e, %.2e on 4^2, 8^2, "
+                  "16^2 points\n", e4, e8, e16);
+    /* the thin-plate spline converges (about as h^2 log h): each
+     * doubling at least halves the error, and 16 x 16 is within 1 % */
+    assert_true(e8 < 0.5 * e4);
+    assert_true(e16 < 0.5 * e8);
+    assert_true(e16 < 0.02);
+}
+
+static void test_collinear_is_singular(void **state)
+{
+    const double line[8] = {0, 0, 1, 1, 2, 2, 3, 3};
+    (void)state;
+    assert_int_equal(aef_ips_build(4, line, 1, line, G, NULL), AEF_ERR_SINGULAR);
+    assert_int_equal(aef_ips_build(2, line, 1, line, G, NULL), AEF_ERR_RANGE);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_rigid_motions_exact),
+        cmocka_unit_test(test_quadratic_to_spline_accuracy),
+        cmocka_unit_test(test_collinear_is_singular),
+    };
+    return cmocka_run_group_tests_name("spline", tests, NULL, NULL);
+}
