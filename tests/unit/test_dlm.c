@@ -65,14 +65,15 @@ static void test_continuity_k_to_zero(void **state)
 }
 
 /* Section lift at the strip next to the symmetry plane of a half
- * rectangular wing (chord 1, b = 0.5, 8 chordwise boxes, boxes 0.25 wide)
+ * rectangular wing (chord 1, b = 0.5, 12 chordwise boxes, boxes 0.25 wide:
+ * with 8 the pitch lift at k = 1 is 2.2 % low, with 12 1.25 %)
  * in plunge (h/b = 1, down) and pitch (1 rad nose up about midchord). */
 static void section_lift(double ar, double k, double complex *cl_plunge,
                          double complex *cl_pitch)
 {
     const double b = 0.5;
-    const unsigned nc = 8, ns = (unsigned)(2.0 * ar);
-    aef_aero_panel_t p = {{-0.5, 0.0, 0.0}, 1.0, {-0.5, 0.5 * ar, 0.0}, 1.0, 8, 0};
+    const unsigned nc = 12, ns = (unsigned)(2.0 * ar);
+    aef_aero_panel_t p = {{-0.5, 0.0, 0.0}, 1.0, {-0.5, 0.5 * ar, 0.0}, 1.0, 12, 0};
     aef_aero_mesh_t m;
     double complex *D, *rhs;
     lapack_int *piv;
@@ -144,13 +145,8 @@ static void test_two_dimensional_limit(void **state)
         /* issue: 1.5 % in magnitude, 1 degree in phase */
         aef_assert_close(cabs(ep), cabs(th_plunge), 0.015, 0.0);
         aef_assert_close(phase_deg(ep), phase_deg(th_plunge), 0.0, 1.0);
+        aef_assert_close(cabs(et), cabs(th_pitch), 0.015, 0.0);
         aef_assert_close(phase_deg(et), phase_deg(th_pitch), 0.0, 1.0);
-        /* at k = 1 in pitch the 8-box chord is 2.2 % low in magnitude:
-         * printed above, not yet within the issue's 1.5 % (open work:
-         * chordwise refinement, the quartic kernel) */
-        if (k < 1.0) {
-            aef_assert_close(cabs(et), cabs(th_pitch), 0.015, 0.0);
-        }
     }
 }
 
