@@ -26,6 +26,7 @@ aef_status_t aef_ips_build(unsigned n, const double *xy, unsigned np,
     double *a, *b;
     lapack_int *piv, info;
     unsigned i, j, k;
+    aef_status_t st = AEF_OK;
     if (xy == NULL || p == NULL || G == NULL) {
         return AEF_ERR_NULL;
     }
@@ -36,10 +37,8 @@ aef_status_t aef_ips_build(unsigned n, const double *xy, unsigned np,
     b = calloc((size_t)m * n, sizeof *b);
     piv = malloc(m * sizeof *piv);
     if (a == NULL || b == NULL || piv == NULL) {
-        free(a);
-        free(b);
-        free(piv);
-        return AEF_ERR_NOMEM;
+        st = AEF_ERR_NOMEM;
+        goto out;
     }
     /* unknowns [a0, a1, a2, F_1..F_n]; rows: 3 side conditions, then
      * w(x_i) = w_i. Solved for the identity right-hand side: the columns
@@ -60,10 +59,8 @@ aef_status_t aef_ips_build(unsigned n, const double *xy, unsigned np,
     info = LAPACKE_dgesv(LAPACK_ROW_MAJOR, (lapack_int)m, (lapack_int)n, a, (lapack_int)m,
                          piv, b, (lapack_int)n);
     if (info != 0) {
-        free(a);
-        free(b);
-        free(piv);
-        return AEF_ERR_SINGULAR;
+        st = AEF_ERR_SINGULAR;
+        goto out;
     }
     /* G(p, j) = a0_j + a1_j x + a2_j y + sum_i F_ij K(p - x_i) */
     for (k = 0; k < np; ++k) {
@@ -82,8 +79,9 @@ aef_status_t aef_ips_build(unsigned n, const double *xy, unsigned np,
             }
         }
     }
+out:
     free(a);
     free(b);
     free(piv);
-    return AEF_OK;
+    return st;
 }

@@ -270,6 +270,9 @@ static aef_status_t build(reader_t *r, pool_t *p, aef_fem_t *fem, int pass)
                 r->failed = 1;
                 break;
             }
+            if (pass == 1 && !material(r, mat, &m)) { /* once per region */
+                break;
+            }
             n1 = (unsigned)dv[0];
             n2 = (unsigned)dv[1];
             for (b = 0; b <= n2 && !r->failed; ++b) {
@@ -296,9 +299,6 @@ static aef_status_t build(reader_t *r, pool_t *p, aef_fem_t *fem, int pass)
                                           ss * tt * c[6 + d] + (1 - ss) * tt * c[9 + d];
                             }
                             q[k] = (unsigned)pool_find(p, y[k]);
-                        }
-                        if (!material(r, mat, &m)) {
-                            break;
                         }
                         if (aef_fem_add_quad4(fem, q, h, &m) != AEF_OK) {
                             fail_at(r, sec, "corners", "a degenerate or warped element");
