@@ -3,8 +3,10 @@
  *
  * A panel is a trapezoid given like NASTRAN's CAERO1: its leading-edge
  * points p1 (inboard) and p4 (outboard) and the streamwise (x) chords c1
- * and c4 there, divided into nchord x nspan boxes of equal chord fraction
- * and equal span fraction. Coordinates in m, x downstream (the free stream
+ * and c4 there, divided into nchord x nspan boxes, of equal chord and span
+ * fractions or at the user's division points (fractions from 0 to 1,
+ * increasing: chord_div[nchord + 1], span_div[nspan + 1]; NULL for equal
+ * divisions; read during aef_aero_mesh_build only). Coordinates in m, x downstream (the free stream
  * is +x), y spanwise, z up. Boxes are numbered chordwise first within a
  * spanwise strip, strips inboard to outboard, panel after panel.
  *
@@ -26,6 +28,7 @@ typedef struct aef_aero_panel {
     double p1[3], c1; /* inboard leading edge (m) and chord (m, > 0) */
     double p4[3], c4; /* outboard leading edge and chord */
     unsigned nchord, nspan; /* boxes, >= 1 */
+    const double *chord_div, *span_div; /* NULL or nchord + 1, nspan + 1 fractions */
 } aef_aero_panel_t;
 
 typedef struct aef_aero_mesh {
@@ -39,7 +42,8 @@ typedef struct aef_aero_mesh {
 } aef_aero_mesh_t;
 
 /* Build the boxes of npanel panels. AEF_ERR_RANGE for a chord <= 0, zero
- * divisions, or a panel of zero span; AEF_ERR_NOMEM. */
+ * divisions, division points not rising from 0 to 1, or a panel of zero
+ * span; AEF_ERR_NOMEM. */
 aef_status_t aef_aero_mesh_build(const aef_aero_panel_t *panels, unsigned npanel,
                                  aef_aero_mesh_t *mesh);
 

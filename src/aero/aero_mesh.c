@@ -29,6 +29,30 @@ static void at(const aef_aero_panel_t *p, double s, double t, double *x)
     x[0] += s * (p->c1 + t * (p->c4 - p->c1));
 }
 
+/* Division point i of n (uniform when div is NULL). */
+static double division(const double *div, unsigned i, unsigned n)
+{
+    return div != NULL ? div[i] : (double)i / n;
+}
+
+/* Division points rise strictly from 0 to 1. */
+static int divisions_ok(const double *div, unsigned n)
+{
+    unsigned i;
+    if (div == NULL) {
+        return 1;
+    }
+    if (div[0] != 0.0 || div[n] != 1.0) {
+        return 0;
+    }
+    for (i = 0; i < n; ++i) {
+        if (!(div[i + 1] > div[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
 aef_status_t aef_aero_mesh_build(const aef_aero_panel_t *panels, unsigned npanel,
                                  aef_aero_mesh_t *m)
 {
@@ -41,7 +65,8 @@ aef_status_t aef_aero_mesh_build(const aef_aero_panel_t *panels, unsigned npanel
         const aef_aero_panel_t *p = &panels[k];
         double dy = p->p4[1] - p->p1[1], dz = p->p4[2] - p->p1[2];
         if (!(p->c1 > 0.0) || !(p->c4 > 0.0) || p->nchord < 1 || p->nspan < 1 ||
-            !(dy * dy + dz * dz > 0.0)) {
+            !(dy * dy + dz * dz > 0.0) || !divisions_ok(p->chord_div, p->nchord) ||
+            !divisions_ok(p->span_div, p->nspan)) {
             return AEF_ERR_RANGE;
         }
         n += p->nchord * p->nspan;
@@ -64,9 +89,11 @@ aef_status_t aef_aero_mesh_build(const aef_aero_panel_t *panels, unsigned npanel
     for (k = 0; k < npanel; ++k) {
         const aef_aero_panel_t *p = &panels[k];
         for (j = 0; j < p->nspan; ++j) {
-            const double t0 = (double)j / p->nspan, t1 = (double)(j + 1) / p->nspan;
+            const double t0 = division(p->span_div, j, p->nspan);
+            const double t1 = division(p->span_div, j + 1, p->nspan);
             for (i = 0; i < p->nchord; ++i, ++b) {
-                const double s0 = (double)i / p->nchord, s1 = (double)(i + 1) / p->nchord;
+                const double s0 = division(p->chord_div, i, p->nchord);
+                const double s1 = division(p->chord_div, i + 1, p->nchord);
                 double *c = m->corner + 12 * (size_t)b, e[3], f[3], nrm[3], len;
                 double mid_in[3], mid_out[3];
                 at(p, s0, t0, c);

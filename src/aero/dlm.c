@@ -1,23 +1,26 @@
 /*
- * aefin offline: doublet-lattice method, planar kernel (aefin/dlm.h).
+ * aefin offline: doublet-lattice and doublet-hybrid matrices (aefin/dlm.h).
  *
- * Incremental kernel (Landahl; Albano & Rodden) between a receiving point
- * and a point of a doublet line, with x0, y0 the receiving point relative
- * to the doublet point, r1 = |y0| (planar), beta^2 = 1 - M^2:
- *   R = sqrt(x0^2 + beta^2 r1^2), u1 = (M R - x0)/(beta^2 r1),
- *   k1 = omega r1 / U,
- *   K1 = -I1(u1, k1) - M r1 e^{-i k1 u1} / (R sqrt(1 + u1^2)),
- *   I1 = int_{u1}^inf e^{-i k1 u} (1 + u^2)^{-3/2} du,
- *   K10 = -1 - x0/R (the steady value),
- *   P = e^{-i omega x0/U} K1 - K10,   the numerator of (K - K0) r1^2.
- * With B(u) = 1 - u/sqrt(1 + u^2) ~ sum a_n e^{-n c u} (Laschka, u >= 0)
- * integration by parts gives
- *   I1(u1) = e^{-i k1 u1} [B(u1) - i k1 sum a_n e^{-n c u1}/(n c + i k1)],
- * and for u1 < 0, I1(u1) = 2 Re I1(0) - conj(I1(-u1)).
- * P is fitted by a parabola through the line's ends and middle and
- * integrated in closed form over the line:
- *   D1 = chord/(8 pi) [ 2 e A + (ybar A + B/2) ln((ybar - e)^2/(ybar + e)^2)
- *        + (ybar^2 A + ybar B + C) 2e/(ybar^2 - e^2) ].
+ * Each box j sends from its doublet line (the quarter-chord line), in the
+ * line's frame: midpoint m, spanwise unit e_s and normal n_s (both in the
+ * yz-plane: CAERO-like panels are streamwise), half width e (in the
+ * yz-plane) and sweep dx/d(eta) = tl. A receiving point r (a control point,
+ * normal n_r) has lateral and normal offsets ybar = (r - m).e_s,
+ * zbar = (r - m).n_s. Along the line, at eta = e s:
+ *   x0 = (r - m)_x - eta tl,  r1^2 = (ybar - eta)^2 + zbar^2,
+ *   T1 = n_r . n_s,
+ *   T2 = (r_perp . n_r)(r_perp . n_s) = zbar [(ybar - eta)(e_s . n_r) + zbar T1]
+ * (r_perp = (ybar - eta) e_s + zbar n_s, the yz-part of the separation).
+ * The increment (Albano & Rodden; Rodden, Giesing & Kalman) is
+ *   D1 = -(chord / (8 pi)) int [P1 / r1^2 + P2 / r1^4] d(eta),
+ *   P1 = (e^{-i omega x0/U} K1 - K10) T1,  P2 = (e^{-i omega x0/U} K2 - K20) T2,
+ * the numerators sampled at the scheme's points (aefin/dlm_line.h gives
+ * the weights; in s, d(eta) = e ds, r1^2 = e^2 ((y - s)^2 + z^2)). The
+ * published kernel is written for the opposite sign of normalwash to this
+ * file's (w along n): the increment enters negated, which is what makes
+ * the 2-D limit match Theodorsen and the steady kernel match the vortex
+ * lattice (test_dlm.c). A receiving point within AEF_DLM_LINE_ZMIN e of
+ * the sending plane is taken in it (zbar = 0, T2 = 0).
  */
 #include "aefin/dlm.h"
 
@@ -26,133 +29,205 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "aefin/dlm_line.h"
 #include "aefin/vlm.h"
 
 static const double pi = 3.14159265358979323846;
-static const double laschka_a[11] = {0.24186198,  -2.7918027, 24.991079, -111.59196,
-                                     271.43549,   -305.75288, -41.183630, 545.98537,
-                                     -644.78155,  328.72755,  -64.279511};
-static const double laschka_c = 0.372;
 
-/* I1 for u1 >= 0. */
-static double complex i1_pos(double u1, double k1)
+void aef_dlm_opts_default(aef_dlm_opts_t *o, aef_dlm_scheme_t scheme)
 {
-    double complex s = 0.0;
-    unsigned n;
-    for (n = 1; n <= 11; ++n) {
-        const double nc = n * laschka_c;
-        s += laschka_a[n - 1] * exp(-nc * u1) / (nc + (double complex)I * k1);
-    }
-    return cexp(-(double complex)I * k1 * u1) *
-           ((1.0 - u1 / sqrt(1.0 + u1 * u1)) - (double complex)I * k1 * s);
+    o->mach = 0.0;
+    o->b_ref = 1.0;
+    o->symmetry = 0;
+    o->scheme = scheme;
+    o->fit = scheme == AEF_DLM_PARABOLIC ? AEF_DLM_LASCHKA : AEF_DLM_DESMARAIS;
 }
 
-static double complex i1(double u1, double k1)
+static unsigned degree_of(aef_dlm_scheme_t s)
 {
-    if (u1 >= 0.0) {
-        return i1_pos(u1, k1);
-    }
-    return 2.0 * creal(i1_pos(0.0, k1)) - conj(i1_pos(-u1, k1));
+    return s == AEF_DLM_QUARTIC ? 4u : s == AEF_DHM ? 0u : 2u;
 }
 
-/* Numerator P of the incremental kernel at (x0, y0) (planar). */
-static double complex numerator(double x0, double y0, double mach, double w_over_u)
+unsigned aef_dlm_samples(aef_dlm_scheme_t scheme)
 {
-    const double beta2 = 1.0 - mach * mach;
-    const double r1 = fabs(y0);
-    const double R = sqrt(x0 * x0 + beta2 * r1 * r1);
-    double complex k1v;
-    double u1, k1, k10;
-    if (r1 < 1e-12 * (fabs(x0) + 1e-300)) {
-        /* on the doublet line's extension: the limit r1 -> 0 */
-        if (x0 > 0.0) { /* downstream: K1 -> -2 e^{-i w x0/U}, K10 = -2 */
-            return -2.0 * cexp(-(double complex)I * w_over_u * x0) + 2.0;
+    return degree_of(scheme) + 1;
+}
+
+/* A sending line's frame. */
+typedef struct line {
+    double m[3], es[2], ns[2], e, tl, chord; /* es, ns: y and z components */
+} line_t;
+
+static void line_of(const aef_aero_mesh_t *mesh, unsigned j, int image, line_t *l)
+{
+    const double *a = mesh->qa + 3 * (size_t)j, *b = mesh->qb + 3 * (size_t)j;
+    const double *n = mesh->normal + 3 * (size_t)j;
+    const double dy = b[1] - a[1], dz = b[2] - a[2], len = sqrt(dy * dy + dz * dz);
+    const double f = image ? -1.0 : 1.0; /* the mirror y -> -y */
+    l->m[0] = 0.5 * (a[0] + b[0]);
+    l->m[1] = f * 0.5 * (a[1] + b[1]);
+    l->m[2] = 0.5 * (a[2] + b[2]);
+    l->es[0] = f * dy / len;
+    l->es[1] = dz / len;
+    l->ns[0] = f * n[1];
+    l->ns[1] = n[2];
+    l->e = 0.5 * len;
+    l->tl = (b[0] - a[0]) / len;
+    l->chord = mesh->chord[j];
+}
+
+/* What a receiving point sees of a line, shared by the frequencies. */
+typedef struct pair {
+    unsigned ns;
+    double w1[5], w2[5];             /* line weights, scaled to eta */
+    double t1[5], t2[5];             /* T1 and T2 at the samples */
+    aef_dlm_kernel_geom_t g[5];
+} pair_t;
+
+static void pair_of(const aef_dlm_opts_t *o, const double *r, const double *nr, const line_t *l,
+                    pair_t *p)
+{
+    const double d[3] = {r[0] - l->m[0], r[1] - l->m[1], r[2] - l->m[2]};
+    const double ybar = d[1] * l->es[0] + d[2] * l->es[1];
+    double zbar = d[1] * l->ns[0] + d[2] * l->ns[1];
+    const double t1 = nr[1] * l->ns[0] + nr[2] * l->ns[1];
+    const double c = nr[1] * l->es[0] + nr[2] * l->es[1];
+    const unsigned deg = degree_of(o->scheme);
+    double s[5];
+    unsigned m;
+    int nonplanar;
+    if (fabs(zbar) < AEF_DLM_LINE_ZMIN * l->e) {
+        zbar = 0.0;
+    }
+    nonplanar = zbar != 0.0;
+    p->ns = aef_dlm_line_nodes(deg, s);
+    aef_dlm_line_weights(deg, ybar / l->e, fabs(zbar) / l->e, p->w1, nonplanar ? p->w2 : NULL);
+    for (m = 0; m < p->ns; ++m) {
+        const double eta = l->e * s[m], dy = ybar - eta;
+        const double x0 = d[0] - eta * l->tl, r1 = sqrt(dy * dy + zbar * zbar);
+        p->w1[m] /= l->e;
+        p->w2[m] = nonplanar ? p->w2[m] / (l->e * l->e * l->e) : 0.0;
+        p->t1[m] = t1;
+        p->t2[m] = zbar * (dy * c + zbar * t1);
+        aef_dlm_kernel_geom(o->fit, o->mach, x0, r1, nonplanar, &p->g[m]);
+    }
+}
+
+/* The increment of one pair at omega/U = w (without the sign of an image). */
+static double complex increment(const pair_t *p, double w, double chord)
+{
+    double complex acc = 0.0;
+    unsigned m;
+    for (m = 0; m < p->ns; ++m) {
+        aef_dlm_kernel_terms_t t;
+        aef_dlm_kernel_at(&p->g[m], w, &t);
+        acc += (t.k1e - t.k10) * p->t1[m] * p->w1[m];
+        if (p->g[m].nonplanar) {
+            acc += (t.k2e - t.k20) * p->t2[m] * p->w2[m];
         }
-        return 0.0; /* upstream: both vanish */
     }
-    u1 = (mach * R - x0) / (beta2 * r1);
-    k1 = w_over_u * r1;
-    k1v = -i1(u1, k1) - mach * r1 * cexp(-(double complex)I * k1 * u1) /
-                           (R * sqrt(1.0 + u1 * u1));
-    k10 = -1.0 - x0 / R;
-    return cexp(-(double complex)I * w_over_u * x0) * k1v - k10;
+    return -chord / (8.0 * pi) * acc;
 }
 
-aef_status_t aef_dlm_matrix(const aef_aero_mesh_t *m, double mach, double k,
-                            double b_ref, int sym, double complex *D)
+static int opts_ok(const aef_dlm_opts_t *o)
 {
-    const double w_over_u = k / b_ref; /* omega / U, 1/m */
+    return o->mach >= 0.0 && o->mach < 1.0 && o->b_ref > 0.0 && o->symmetry >= -1 &&
+           o->symmetry <= 1 &&
+           (o->scheme == AEF_DLM_PARABOLIC || o->scheme == AEF_DLM_QUARTIC ||
+            o->scheme == AEF_DHM) &&
+           (o->fit == AEF_DLM_LASCHKA || o->fit == AEF_DLM_DESMARAIS);
+}
+
+aef_status_t aef_dlm_matrices(const aef_aero_mesh_t *mesh, const aef_dlm_opts_t *o,
+                              unsigned nk, const double *k, double complex *const *D)
+{
     double *aic;
-    unsigned i, j, img;
+    line_t *lines;
+    unsigned q, nimg;
+    long i;
     aef_status_t st;
-    if (m == NULL || D == NULL) {
+    if (mesh == NULL || o == NULL || (nk > 0 && (k == NULL || D == NULL))) {
         return AEF_ERR_NULL;
     }
-    if (!(k >= 0.0) || !(b_ref > 0.0) || !(mach >= 0.0 && mach < 1.0) || sym < -1 ||
-        sym > 1) {
+    if (!opts_ok(o)) {
         return AEF_ERR_RANGE;
     }
-    for (i = 0; i < m->nbox; ++i) { /* planar only */
-        if (fabs(m->normal[3 * i + 2] - 1.0) > 1e-12 ||
-            fabs(m->ctrl[3 * i + 2] - m->ctrl[2]) > 1e-12) {
-            return AEF_ERR_RANGE;
+    for (q = 0; q < nk; ++q) {
+        if (!(k[q] >= 0.0) || !isfinite(k[q]) || D[q] == NULL) {
+            return D[q] == NULL ? AEF_ERR_NULL : AEF_ERR_RANGE;
         }
     }
-    aic = malloc((size_t)m->nbox * m->nbox * sizeof *aic);
-    if (aic == NULL) {
+    nimg = o->symmetry != 0 ? 2u : 1u;
+    aic = malloc((size_t)mesh->nbox * mesh->nbox * sizeof *aic);
+    lines = malloc((size_t)mesh->nbox * nimg * sizeof *lines);
+    if (aic == NULL || lines == NULL) {
+        free(aic);
+        free(lines);
         return AEF_ERR_NOMEM;
     }
-    st = aef_vlm_aic(m, mach, sym, aic);
+    st = aef_vlm_aic(mesh, o->mach, o->symmetry, aic);
     if (st != AEF_OK) {
         free(aic);
+        free(lines);
         return st;
     }
-    for (i = 0; i < m->nbox; ++i) {
-        const double xr = m->ctrl[3 * i], yr = m->ctrl[3 * i + 1];
-        for (j = 0; j < m->nbox; ++j) {
-            const double *a = m->qa + 3 * (size_t)j, *b = m->qb + 3 * (size_t)j;
-            const double chord = m->chord[j];
-            double complex d = 0.5 * chord * aic[(size_t)i * m->nbox + j];
-            if (k > 0.0) {
-                for (img = 0; img < (sym != 0 ? 2u : 1u); ++img) {
-                    /* the line and, for a half model, its mirror image */
-                    const double ya = img ? -b[1] : a[1], yb = img ? -a[1] : b[1];
-                    const double xa = img ? b[0] : a[0], xb = img ? a[0] : b[0];
-                    const double e = 0.5 * (yb - ya), ym = 0.5 * (ya + yb);
-                    const double xm = 0.5 * (xa + xb), tl = (xb - xa) / (yb - ya);
-                    const double ybar = yr - ym;
-                    const double complex pl = numerator(xr - (xm - e * tl), ybar + e, mach, w_over_u);
-                    const double complex p0 = numerator(xr - xm, ybar, mach, w_over_u);
-                    const double complex pr = numerator(xr - (xm + e * tl), ybar - e, mach, w_over_u);
-                    const double complex A = (pr - 2.0 * p0 + pl) / (2.0 * e * e);
-                    const double complex B = (pr - pl) / (2.0 * e);
-                    const double complex C = p0;
-                    const double complex d1 =
-                        chord / (8.0 * pi) *
-                        (2.0 * e * A +
-                         (ybar * A + 0.5 * B) * log((ybar - e) * (ybar - e) / ((ybar + e) * (ybar + e))) +
-                         (ybar * ybar * A + ybar * B + C) * 2.0 * e / (ybar * ybar - e * e));
-                    /* the published kernel is written for the opposite sign
-                     * of normalwash to this file's (n = +z, w up): the
-                     * increment enters negated, which is what makes the
-                     * 2-D limit match Theodorsen (test_dlm.c) */
-                    d -= (img ? (double)sym : 1.0) * d1;
+    for (i = 0; i < (long)mesh->nbox; ++i) {
+        unsigned img;
+        for (img = 0; img < nimg; ++img) {
+            line_of(mesh, (unsigned)i, (int)img, &lines[(size_t)i * nimg + img]);
+        }
+    }
+#ifdef _OPENMP
+#pragma omp parallel for schedule(dynamic, 4)
+#endif
+    for (i = 0; i < (long)mesh->nbox; ++i) {
+        const double *r = mesh->ctrl + 3 * (size_t)i, *nr = mesh->normal + 3 * (size_t)i;
+        unsigned j, img, qq;
+        for (j = 0; j < mesh->nbox; ++j) {
+            const size_t ij = (size_t)i * mesh->nbox + j;
+            const double d0 = 0.5 * mesh->chord[j] * aic[ij];
+            for (qq = 0; qq < nk; ++qq) {
+                D[qq][ij] = d0;
+            }
+            for (img = 0; img < nimg; ++img) {
+                const line_t *l = &lines[(size_t)j * nimg + img];
+                const double f = img ? (double)o->symmetry : 1.0;
+                pair_t p;
+                int any = 0;
+                for (qq = 0; qq < nk; ++qq) {
+                    any |= k[qq] > 0.0;
+                }
+                if (!any) {
+                    break;
+                }
+                pair_of(o, r, nr, l, &p);
+                for (qq = 0; qq < nk; ++qq) {
+                    if (k[qq] > 0.0) {
+                        D[qq][ij] += f * increment(&p, k[qq] / o->b_ref, l->chord);
+                    }
                 }
             }
-            D[(size_t)i * m->nbox + j] = d;
         }
     }
     free(aic);
+    free(lines);
     return AEF_OK;
 }
 
-aef_status_t aef_dlm_solve(const aef_aero_mesh_t *m, double mach, double k,
-                           double b_ref, int sym, const double complex *w, double complex *dcp)
+aef_status_t aef_dlm_matrix(const aef_aero_mesh_t *mesh, const aef_dlm_opts_t *o, double k,
+                            double complex *D)
+{
+    double complex *const d[1] = {D};
+    return aef_dlm_matrices(mesh, o, 1, &k, d);
+}
+
+aef_status_t aef_dlm_solve(const aef_aero_mesh_t *m, const aef_dlm_opts_t *o, double k,
+                           const double complex *w, double complex *dcp)
 {
     double complex *D;
     lapack_int *piv, info;
     aef_status_t st;
-    if (m == NULL || w == NULL || dcp == NULL) {
+    if (m == NULL || o == NULL || w == NULL || dcp == NULL) {
         return AEF_ERR_NULL;
     }
     D = malloc((size_t)m->nbox * m->nbox * sizeof *D);
@@ -162,7 +237,7 @@ aef_status_t aef_dlm_solve(const aef_aero_mesh_t *m, double mach, double k,
         free(piv);
         return AEF_ERR_NOMEM;
     }
-    st = aef_dlm_matrix(m, mach, k, b_ref, sym, D);
+    st = aef_dlm_matrix(m, o, k, D);
     if (st == AEF_OK) {
         memcpy(dcp, w, m->nbox * sizeof *dcp);
         info = LAPACKE_zgesv(LAPACK_ROW_MAJOR, (lapack_int)m->nbox, 1,

@@ -37,8 +37,9 @@ static void test_continuity_k_to_zero(void **state)
 {
     /* pitch of a tapered wing: the oscillatory solution at k = 1e-7 equals
      * the steady one to 1e-6 */
-    aef_aero_panel_t p = {{0.0, 0.0, 0.0}, 1.0, {0.3, 1.5, 0.0}, 0.5, 6, 10};
+    aef_aero_panel_t p = {{0.0, 0.0, 0.0}, 1.0, {0.3, 1.5, 0.0}, 0.5, 6, 10, NULL, NULL};
     aef_aero_mesh_t m;
+    aef_dlm_opts_t o;
     double complex *w, *c0, *c1;
     double worst = 0.0, big = 0.0;
     unsigned i;
@@ -50,8 +51,12 @@ static void test_continuity_k_to_zero(void **state)
     for (i = 0; i < m.nbox; ++i) {
         w[i] = -1.0;
     }
-    assert_int_equal(aef_dlm_solve(&m, 0.5, 0.0, 0.5, 1, w, c0), AEF_OK);
-    assert_int_equal(aef_dlm_solve(&m, 0.5, 1e-7, 0.5, 1, w, c1), AEF_OK);
+    aef_dlm_opts_default(&o, AEF_DLM_PARABOLIC);
+    o.mach = 0.5;
+    o.b_ref = 0.5;
+    o.symmetry = 1;
+    assert_int_equal(aef_dlm_solve(&m, &o, 0.0, w, c0), AEF_OK);
+    assert_int_equal(aef_dlm_solve(&m, &o, 1e-7, w, c1), AEF_OK);
     for (i = 0; i < m.nbox; ++i) {
         worst = fmax(worst, cabs(c1[i] - c0[i]));
         big = fmax(big, cabs(c0[i]));
@@ -73,8 +78,9 @@ static void section_lift(double ar, double k, double complex *cl_plunge,
 {
     const double b = 0.5;
     const unsigned nc = 12, ns = (unsigned)(2.0 * ar);
-    aef_aero_panel_t p = {{-0.5, 0.0, 0.0}, 1.0, {-0.5, 0.5 * ar, 0.0}, 1.0, 12, 0};
+    aef_aero_panel_t p = {{-0.5, 0.0, 0.0}, 1.0, {-0.5, 0.5 * ar, 0.0}, 1.0, 12, 0, NULL, NULL};
     aef_aero_mesh_t m;
+    aef_dlm_opts_t o;
     double complex *D, *rhs;
     lapack_int *piv;
     unsigned i, n;
@@ -87,7 +93,10 @@ static void section_lift(double ar, double k, double complex *cl_plunge,
     assert_non_null(D);
     assert_non_null(rhs);
     assert_non_null(piv);
-    assert_int_equal(aef_dlm_matrix(&m, 0.0, k, b, 1, D), AEF_OK);
+    aef_dlm_opts_default(&o, AEF_DLM_PARABOLIC);
+    o.b_ref = b;
+    o.symmetry = 1;
+    assert_int_equal(aef_dlm_matrix(&m, &o, k, D), AEF_OK);
     for (i = 0; i < n; ++i) {
         const double x = m.ctrl[3 * i];
         rhs[2 * i] = CI * (k / b) * (-b);              /* plunge: z = -b */

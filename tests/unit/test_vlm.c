@@ -33,7 +33,7 @@ static double cl_alpha(const aef_aero_mesh_t *m, double mach, int sym, double sr
 
 static void rect_wing(aef_aero_mesh_t *m, double y0, unsigned nc, unsigned ns)
 {
-    aef_aero_panel_t p = {{0.0, y0, 0.0}, 1.0, {0.0, 1.0, 0.0}, 1.0, 0, 0};
+    aef_aero_panel_t p = {{0.0, y0, 0.0}, 1.0, {0.0, 1.0, 0.0}, 1.0, 0, 0, NULL, NULL};
     p.nchord = nc;
     p.nspan = ns;
     assert_int_equal(aef_aero_mesh_build(&p, 1, m), AEF_OK);
@@ -68,7 +68,7 @@ static void test_prandtl_glauert(void **state)
     /* a swept, tapered wing at M 0.7 equals the x/beta-stretched wing at
      * M 0, its C_L divided by beta (with the stretched area: same lift) */
     const double mach = 0.7, beta = sqrt(1.0 - mach * mach);
-    aef_aero_panel_t p = {{0.1, 0.0, 0.0}, 0.8, {0.5, 1.2, 0.05}, 0.4, 6, 10};
+    aef_aero_panel_t p = {{0.1, 0.0, 0.0}, 0.8, {0.5, 1.2, 0.05}, 0.4, 6, 10, NULL, NULL};
     aef_aero_panel_t q = p;
     aef_aero_mesh_t m, s;
     double a, b;
@@ -127,7 +127,7 @@ static void test_half_models(void **state)
 
 static void test_errors(void **state)
 {
-    aef_aero_panel_t p = {{0.0, 0.0, 0.0}, 1.0, {0.0, 1.0, 0.0}, 1.0, 2, 2};
+    aef_aero_panel_t p = {{0.0, 0.0, 0.0}, 1.0, {0.0, 1.0, 0.0}, 1.0, 2, 2, NULL, NULL};
     aef_aero_mesh_t m;
     double aic[16];
     (void)state;
