@@ -68,7 +68,10 @@ AEFIN   := $(BUILD)/bin/aefin
 TESTS   := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 BENCHES := $(patsubst tests/bench/%.c,$(BUILD)/bench/%,$(BENCH_SRC))
 
-LIB_LIBS  := -linih -llapacke -lsundials_cvode -lsundials_nvecserial -lm
+# OpenMP threads for the aerodynamic kernel (rows of the AIC in parallel;
+# results do not depend on the thread count). OPENMP= builds without.
+OPENMP    ?= -fopenmp
+LIB_LIBS  := -linih -llapacke -lsundials_cvode -lsundials_nvecserial -lm $(OPENMP)
 TEST_LIBS := -lcmocka $(LIB_LIBS)
 
 .PHONY: all test check demo bench sanitize embedded install uninstall clean \
@@ -85,7 +88,7 @@ $(BUILD)/obj/src/rt/%.o: src/rt/%.c
 
 $(BUILD)/obj/src/%.o: src/%.c
 	@mkdir -p $(@D)
-	$(CC) $(TOOL_WARN) $(POSIX) $(ALL_CPPFLAGS) $(CFLAGS) $(SAN_FLAGS) $(DEPFLAGS) -c $< -o $@
+	$(CC) $(TOOL_WARN) $(POSIX) $(ALL_CPPFLAGS) $(CFLAGS) $(OPENMP) $(SAN_FLAGS) $(DEPFLAGS) -c $< -o $@
 
 $(BUILD)/obj/tools/%.o: tools/%.c
 	@mkdir -p $(@D)
@@ -93,7 +96,7 @@ $(BUILD)/obj/tools/%.o: tools/%.c
 
 $(BUILD)/obj/tests/%.o: tests/%.c
 	@mkdir -p $(@D)
-	$(CC) $(TEST_WARN) $(POSIX) $(ALL_CPPFLAGS) -Itests/common -I$(BUILD)/gen $(CFLAGS) $(SAN_FLAGS) $(DEPFLAGS) -c $< -o $@
+	$(CC) $(TEST_WARN) $(POSIX) $(ALL_CPPFLAGS) -Itests/common -I$(BUILD)/gen $(CFLAGS) $(OPENMP) $(SAN_FLAGS) $(DEPFLAGS) -c $< -o $@
 
 $(RT_LIB): $(RT_OBJ)
 	@mkdir -p $(@D)
@@ -232,13 +235,16 @@ sanitize-run: deps-check $(SAN_TESTS) $(TEST_ARGS)
 
 demo: deps-check $(AEFIN)
 	$(AEFIN) modes data/fin/fin.ini -o out/fin/modes --k-theta 4.9e3,8.2e3,14e3
+	$(AEFIN) aero data/fin/fin.ini --modes out/fin/modes/fm_basis.bin -o out/fin/aero
 	$(AEFIN) df -o out/fin/df
 
 # Instructions per step of the integrator under callgrind (counted inside
 # aef_sim_step only), against nx^2, the cost of one dense state-transition
 # product: the floor for a general model.
+# OpenBLAS runs single-threaded here so that every figure printed as
+# "1 thread" is one; bench_dlm prints its OpenMP figures beside them.
 bench: $(BENCHES)
-	@for b in $(BENCHES); do $$b || exit 1; done
+	@for b in $(BENCHES); do OPENBLAS_NUM_THREADS=1 $$b || exit 1; done
 	@if command -v valgrind >/dev/null 2>&1; then \
 	  echo "instructions per step (valgrind --tool=callgrind, inside aef_sim_step)"; \
 	  for m in synth:38:20000 section:6:100000; do \

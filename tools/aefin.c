@@ -17,6 +17,8 @@ static const subcommand_t subcommands[] = {
      "freeplay describing-function curves (CSV, and PNG with gnuplot)"},
     {"modes", aef_cmd_modes,
      "structural modes of a fin case, direct and fictitious-mass basis"},
+    {"aero", aef_cmd_aero,
+     "unsteady aerodynamics (DLM/DHM) and generalized aerodynamic forces"},
 };
 
 static void usage(FILE *fp)

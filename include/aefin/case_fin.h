@@ -18,6 +18,18 @@
  *               defaults 4, 6, 4, 8, 4)
  *   [modes]     count (modes of the direct model, default 6), fm_count
  *               (modes of the FM basis, default count + 2)
+ *   [aero]      mach (0 <= M < 1, default 0.7), b_ref (length, reference
+ *               semichord, default half the root chord), nchord (chordwise
+ *               boxes, default 10), nspan_lower, nspan_upper (spanwise
+ *               boxes of the lower and the folding fin, defaults 3 and 5:
+ *               the reference paper's 10 x 8 mesh), scheme (dhm, parabolic
+ *               or quartic; default dhm), fit (laschka or desmarais;
+ *               default the scheme's, aefin/dlm.h), symmetry (none,
+ *               symmetric or antisymmetric about the root plane y = 0;
+ *               default none: an isolated fin), k (reduced frequencies
+ *               omega b_ref / U, comma separated, rising, at most
+ *               AEF_CASE_MAX_K; default 0, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5,
+ *               0.7, 1, 1.5, 2)
  * Unknown sections or keys, a key given twice, a malformed value, a value
  * out of range, or a missing required key are errors.
  *
@@ -29,13 +41,24 @@
 
 #include <stddef.h>
 
+#include "aefin/dlm.h"
 #include "aefin/fin_model.h"
+
+#define AEF_CASE_MAX_K 64
+
+typedef struct aef_case_aero {
+    aef_dlm_opts_t dlm;      /* mach, b_ref, symmetry, scheme, fit */
+    unsigned nchord, nspan_lower, nspan_upper;
+    unsigned nk;
+    double k[AEF_CASE_MAX_K];
+} aef_case_aero_t;
 
 typedef struct aef_case_fin {
     char name[64];
     aef_fin_params_t fin;
     unsigned n_modes;
     unsigned n_fm_modes;
+    aef_case_aero_t aero;
 } aef_case_fin_t;
 
 /* AEF_OK, AEF_ERR_IO (cannot read the file), AEF_ERR_PARSE (message in

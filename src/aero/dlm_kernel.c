@@ -92,23 +92,24 @@ double aef_dlm_fit_b(aef_dlm_fit_t fit, double u)
 }
 
 /* e^{i k u} I1 and e^{i k u} I2 at u >= 0 (the phase factored out), given
- * e^{-p_n u} (e), q = 1 + u^2, sq = sqrt(q), b = B(u). */
-static void i12_reduced(aef_dlm_fit_t fit, const double *e, double u, double q, double sq,
-                        double b, double k, int want_2, double complex *r1, double complex *r2)
+ * e^{-p_n u} (e), q = 1 + u^2, sq = sqrt(q), b = B(u) and
+ * d_n = 1/(p_n^2 + k^2). */
+static void i12_reduced(unsigned nt, const double *a, const double *p, const double *d,
+                        const double *e, double u, double q, double sq, double b, double k,
+                        int want_2, double complex *r1, double complex *r2)
 {
     double sir = 0.0, sii = 0.0, sjr = 0.0, sji = 0.0;
-    const double *a, *p;
-    unsigned n, nt = fit_coeffs(fit, &p, &a);
+    unsigned n;
     double complex si;
     for (n = 0; n < nt; ++n) {
-        /* t = a e / (p + i k) = a e (p - i k) / (p^2 + k^2) */
-        const double d = 1.0 / (p[n] * p[n] + k * k), f = a[n] * e[n] * d;
+        /* t = a e / (p + i k) = a e (p - i k) d */
+        const double f = a[n] * e[n] * d[n];
         const double tr = f * p[n], ti = -f * k;
         sir += tr;
         sii += ti;
         if (want_2) {
             /* S_J term t (z u + 1) / z, z = p + i k: (z u + 1)/z = u + (p - i k) d */
-            const double qr = u + p[n] * d, qi = -k * d;
+            const double qr = u + p[n] * d[n], qi = -k * d[n];
             sjr += tr * qr - ti * qi;
             sji += tr * qi + ti * qr;
         }
@@ -124,17 +125,23 @@ static void i12_reduced(aef_dlm_fit_t fit, const double *e, double u, double q, 
 static void i12(const aef_dlm_kernel_geom_t *g, double k1, double complex ph, int want_2,
                 double complex *i1, double complex *i2)
 {
+    static const double ones[12] = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
     double complex r1, r2;
-    const double au = fabs(g->u1);
-    i12_reduced(g->fit, g->e, au, g->q, g->sq, g->b, k1, want_2, &r1, &r2);
+    double d[12];
+    const double *a, *p;
+    const unsigned nt = fit_coeffs(g->fit, &p, &a);
+    unsigned n;
+    for (n = 0; n < nt; ++n) { /* shared by I(|u1|) and I(0) */
+        d[n] = 1.0 / (p[n] * p[n] + k1 * k1);
+    }
+    i12_reduced(nt, a, p, d, g->e, fabs(g->u1), g->q, g->sq, g->b, k1, want_2, &r1, &r2);
     if (g->u1 >= 0.0) {
         *i1 = ph * r1;
         *i2 = ph * r2;
     } else {
         /* I(u) = 2 Re I(0) - conj I(-u), conj I(-u) = e^{-iku} conj(r(-u)) */
-        static const double ones[12] = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
         double complex z1, z2;
-        i12_reduced(g->fit, ones, 0.0, 1.0, 1.0, 1.0, k1, want_2, &z1, &z2);
+        i12_reduced(nt, a, p, d, ones, 0.0, 1.0, 1.0, 1.0, k1, want_2, &z1, &z2);
         *i1 = 2.0 * creal(z1) - ph * conj(r1);
         *i2 = 2.0 * creal(z2) - ph * conj(r2);
     }

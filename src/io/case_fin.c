@@ -17,9 +17,10 @@ typedef struct raw {
     double lt, lE, lnu, lrho, ut, uE, unu, urho;
     double hinge, sx, slen, sr, sE, sG, srho, kt, fm;
     double n_front, n_rear, n_lower, n_upper, n_shaft, count, fm_count;
+    double mach, b_ref, nchord, nspan_lower, nspan_upper;
 } raw_t;
 
-typedef enum { POSITIVE, NONNEG, ANY, POISSON, COUNT } rule_t;
+typedef enum { POSITIVE, NONNEG, ANY, POISSON, COUNT, MACH } rule_t;
 
 typedef struct key {
     const char *section, *name;
@@ -63,6 +64,11 @@ static const case_key_t keys[] = {
     K("mesh", "n_shaft", AEF_UNIT_NONE, n_shaft, 0, COUNT),
     K("modes", "count", AEF_UNIT_NONE, count, 0, COUNT),
     K("modes", "fm_count", AEF_UNIT_NONE, fm_count, 0, COUNT),
+    K("aero", "mach", AEF_UNIT_NONE, mach, 0, MACH),
+    K("aero", "b_ref", AEF_UNIT_LENGTH, b_ref, 0, POSITIVE),
+    K("aero", "nchord", AEF_UNIT_NONE, nchord, 0, COUNT),
+    K("aero", "nspan_lower", AEF_UNIT_NONE, nspan_lower, 0, COUNT),
+    K("aero", "nspan_upper", AEF_UNIT_NONE, nspan_upper, 0, COUNT),
 };
 #undef K
 #define NKEYS (sizeof keys / sizeof keys[0])
@@ -72,7 +78,83 @@ typedef struct ctx {
     unsigned char given[NKEYS];
     char name[64];
     char msg[256];
+    int scheme, fit, symmetry; /* -2: not given */
+    unsigned nk;
+    double k[AEF_CASE_MAX_K];
 } ctx_t;
+
+/* The [aero] keys with words or lists; 1 if handled (c->msg set on error
+ * and 0 returned through *ok). */
+static int aero_word(ctx_t *c, const char *name, const char *value, int *ok)
+{
+    static const char *schemes[3] = {"parabolic", "quartic", "dhm"};
+    static const char *fits[2] = {"laschka", "desmarais"};
+    static const char *syms[3] = {"antisymmetric", "none", "symmetric"};
+    int i;
+    *ok = 1;
+    if (strcmp(name, "scheme") == 0 || strcmp(name, "fit") == 0 ||
+        strcmp(name, "symmetry") == 0) {
+        const char **words = name[0] == 's' && name[1] == 'c' ? schemes
+                             : name[0] == 'f'                 ? fits
+                                                              : syms;
+        const int n = words == fits ? 2 : 3;
+        int *dst = words == schemes ? &c->scheme : words == fits ? &c->fit : &c->symmetry;
+        if (*dst != -2) {
+            snprintf(c->msg, sizeof c->msg, "[aero] %s: given twice", name);
+            *ok = 0;
+            return 1;
+        }
+        for (i = 0; i < n; ++i) {
+            if (strcmp(value, words[i]) == 0) {
+                *dst = words == syms ? i - 1 : i;
+                return 1;
+            }
+        }
+        snprintf(c->msg, sizeof c->msg, "[aero] %s: '%s' is not one of %s, %s%s%s", name,
+                 value, words[0], words[1], n == 3 ? ", " : "", n == 3 ? words[2] : "");
+        *ok = 0;
+        return 1;
+    }
+    if (strcmp(name, "k") == 0) {
+        const char *q = value;
+        if (c->nk != 0) {
+            snprintf(c->msg, sizeof c->msg, "[aero] k: given twice");
+            *ok = 0;
+            return 1;
+        }
+        for (;;) {
+            char *end;
+            const double v = strtod(q, &end);
+            if (end == q || !(v >= 0.0) || !isfinite(v) ||
+                (c->nk > 0 && !(v > c->k[c->nk - 1]))) {
+                snprintf(c->msg, sizeof c->msg,
+                         "[aero] k: want rising reduced frequencies >= 0, comma separated");
+                *ok = 0;
+                return 1;
+            }
+            if (c->nk == AEF_CASE_MAX_K) {
+                snprintf(c->msg, sizeof c->msg, "[aero] k: more than %d values",
+                         AEF_CASE_MAX_K);
+                *ok = 0;
+                return 1;
+            }
+            c->k[c->nk++] = v;
+            while (*end == ' ' || *end == '\t') {
+                ++end;
+            }
+            if (*end == '\0') {
+                return 1;
+            }
+            if (*end != ',') {
+                snprintf(c->msg, sizeof c->msg, "[aero] k: unexpected '%c'", *end);
+                *ok = 0;
+                return 1;
+            }
+            q = end + 1;
+        }
+    }
+    return 0;
+}
 
 static int handler(void *user, const char *section, const char *name,
                    const char *value)
@@ -88,6 +170,12 @@ static int handler(void *user, const char *section, const char *name,
         }
         snprintf(c->name, sizeof c->name, "%s", value);
         return 1;
+    }
+    if (strcmp(section, "aero") == 0) {
+        int ok;
+        if (aero_word(c, name, value, &ok)) {
+            return ok;
+        }
     }
     for (i = 0; i < NKEYS; ++i) {
         if (strcmp(keys[i].section, section) == 0 && strcmp(keys[i].name, name) == 0) {
@@ -134,6 +222,13 @@ static int handler(void *user, const char *section, const char *name,
         if (!(v >= 1.0 && v <= 1000.0 && v == floor(v))) {
             snprintf(c->msg, sizeof c->msg, "[%s] %s: must be a whole number 1..1000",
                      section, name);
+            return 0;
+        }
+        break;
+    case MACH:
+        if (!(v >= 0.0 && v < 1.0)) {
+            snprintf(c->msg, sizeof c->msg, "[%s] %s: must be in [0, 1) (subsonic)", section,
+                     name);
             return 0;
         }
         break;
@@ -191,6 +286,7 @@ aef_status_t aef_case_fin_load(const char *path, aef_case_fin_t *out, char *err,
     if (c == NULL) {
         return AEF_ERR_NOMEM;
     }
+    c->scheme = c->fit = c->symmetry = -2;
     rc = ini_parse(path, handler, c);
     if (rc < 0) {
         snprintf(err, err_len, "%s: cannot read the file", path);
@@ -249,6 +345,28 @@ aef_status_t aef_case_fin_load(const char *path, aef_case_fin_t *out, char *err,
     /* the FM inertia is kept aside: the FM basis is built by the modes
      * stage, the direct model carries none */
     out->fin.fm_inertia = get(c, key_index("root", "fm_inertia"), 1.0);
+    {
+        static const double k_default[11] = {0.0, 0.02, 0.05, 0.1, 0.2, 0.3,
+                                             0.5, 0.7,  1.0,  1.5, 2.0};
+        aef_case_aero_t *a = &out->aero;
+        aef_dlm_opts_default(&a->dlm, c->scheme == -2 ? AEF_DHM : (aef_dlm_scheme_t)c->scheme);
+        if (c->fit != -2) {
+            a->dlm.fit = (aef_dlm_fit_t)c->fit;
+        }
+        a->dlm.symmetry = c->symmetry == -2 ? 0 : c->symmetry;
+        a->dlm.mach = get(c, key_index("aero", "mach"), 0.7);
+        a->dlm.b_ref = get(c, key_index("aero", "b_ref"), 0.5 * p->root_chord);
+        a->nchord = (unsigned)get(c, key_index("aero", "nchord"), 10.0);
+        a->nspan_lower = (unsigned)get(c, key_index("aero", "nspan_lower"), 3.0);
+        a->nspan_upper = (unsigned)get(c, key_index("aero", "nspan_upper"), 5.0);
+        if (c->nk > 0) {
+            a->nk = c->nk;
+            memcpy(a->k, c->k, c->nk * sizeof c->k[0]);
+        } else {
+            a->nk = 11;
+            memcpy(a->k, k_default, sizeof k_default);
+        }
+    }
     /* combinations of keys */
     if (!(p->y_fold < p->span)) {
         st = combo_error(path, "planform", "y_fold", "must be below span", err, err_len);

@@ -1,0 +1,83 @@
+/* aefin offline: generalized aerodynamic forces (aefin/gaf.h). */
+#include "aefin/gaf.h"
+
+#include <lapacke.h>
+#include <stdlib.h>
+
+aef_status_t aef_gaf_compute(const aef_aero_mesh_t *m, const aef_dlm_opts_t *o, unsigned nk,
+                             const double *k, unsigned nm, const double *hd, const double *hc,
+                             const double *dhc, size_t mem_bytes, aef_gaf_progress_t progress,
+                             void *user, double complex *Q)
+{
+    const size_t n = m != NULL ? m->nbox : 0, one = n * n * sizeof(double complex);
+    unsigned batch, q0, q, i, j;
+    double complex **D = NULL, *rhs = NULL;
+    lapack_int *piv = NULL;
+    aef_status_t st = AEF_OK;
+    if (m == NULL || o == NULL || k == NULL || hd == NULL || hc == NULL || dhc == NULL ||
+        Q == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (nk == 0 || nm == 0) {
+        return AEF_ERR_RANGE;
+    }
+    batch = mem_bytes == 0 || mem_bytes / one >= nk ? nk : (unsigned)(mem_bytes / one);
+    if (batch == 0) {
+        batch = 1;
+    }
+    D = calloc(batch, sizeof *D);
+    rhs = malloc(n * nm * sizeof *rhs);
+    piv = malloc(n * sizeof *piv);
+    if (D == NULL || rhs == NULL || piv == NULL) {
+        st = AEF_ERR_NOMEM;
+    }
+    for (q = 0; q < batch && st == AEF_OK; ++q) {
+        D[q] = malloc(one);
+        if (D[q] == NULL) {
+            st = AEF_ERR_NOMEM;
+        }
+    }
+    for (q0 = 0; q0 < nk && st == AEF_OK; q0 += batch) {
+        const unsigned nb = nk - q0 < batch ? nk - q0 : batch;
+        st = aef_dlm_matrices(m, o, nb, k + q0, D);
+        for (q = 0; q < nb && st == AEF_OK; ++q) {
+            const double w = k[q0 + q] / o->b_ref;
+            lapack_int info;
+            for (i = 0; i < n; ++i) { /* column-wise right-hand sides, row-major n x nm */
+                for (j = 0; j < nm; ++j) {
+                    const size_t jb = (size_t)j * n + i;
+                    rhs[i * nm + j] = dhc[jb] + (double complex)I * w * hc[jb];
+                }
+            }
+            info = LAPACKE_zgesv(LAPACK_ROW_MAJOR, (lapack_int)n, (lapack_int)nm,
+                                 (lapack_complex_double *)D[q], (lapack_int)n, piv,
+                                 (lapack_complex_double *)rhs, (lapack_int)nm);
+            if (info != 0) {
+                st = info > 0 ? AEF_ERR_SINGULAR : AEF_ERR_RANGE;
+                break;
+            }
+            for (i = 0; i < nm; ++i) {
+                for (j = 0; j < nm; ++j) {
+                    double complex s = 0.0;
+                    size_t b;
+                    for (b = 0; b < n; ++b) {
+                        s += hd[(size_t)i * n + b] * rhs[b * nm + j] * m->area[b];
+                    }
+                    Q[((size_t)(q0 + q) * nm + i) * nm + j] = s;
+                }
+            }
+            if (progress != NULL) {
+                progress(user, q0 + q, nk, k[q0 + q]);
+            }
+        }
+    }
+    if (D != NULL) {
+        for (q = 0; q < batch; ++q) {
+            free(D[q]);
+        }
+    }
+    free(D);
+    free(rhs);
+    free(piv);
+    return st;
+}

@@ -1,0 +1,300 @@
+/*
+ * `aefin aero`: unsteady aerodynamics of a fin case and the generalized
+ * aerodynamic forces of its modes.
+ *
+ *   aefin aero CASE.ini [--modes FILE] [-o DIR] [--scheme S] [--mem MB]
+ *
+ * Reads the case's [planform] and [aero] (aefin/case_fin.h) and a modes
+ * file (aefin/modes_file.h, written by aefin modes: fm_basis.bin), splines
+ * the modes' normal displacement u_z to the boxes of the lower and the
+ * folding fin (aefin/box_modes.h) and computes Q(ik) at the case's reduced
+ * frequencies (aefin/gaf.h) by its scheme (aefin/dlm.h).
+ *
+ * Writes into DIR (default out/aero): gaf.bin and gaf.csv
+ * (aefin/gaf_file.h), boxes.csv (the boxes: doublet and control points,
+ * normal, area, chord, and the modes at them) and (with gnuplot) gaf.png.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "aefin/box_modes.h"
+#include "aefin/case_fin.h"
+#include "aefin/csv.h"
+#include "aefin/fin_panels.h"
+#include "aefin/gaf.h"
+#include "aefin/gaf_file.h"
+#include "aefin/modes_file.h"
+#include "aefin/plot.h"
+#include "cli.h"
+#include "commands.h"
+
+static const char cmd[] = "aero";
+
+static void aero_usage(FILE *fp)
+{
+    fprintf(fp,
+            "usage: aefin aero CASE.ini [--modes FILE] [-o DIR] [--scheme S] [--mem MB]\n"
+            "  --modes FILE  modes file from aefin modes (default out/modes/fm_basis.bin)\n"
+            "  -o DIR        output directory (default out/aero; created)\n"
+            "  --scheme S    dhm, parabolic or quartic (default: the case's [aero] scheme)\n"
+            "  --mem MB      memory for the kernel matrices of a batch of reduced\n"
+            "                frequencies (default 512)\n");
+}
+
+static void progress(void *user, unsigned q, unsigned nk, double k)
+{
+    (void)user;
+    aef_cli_progress(cmd, "k %u/%u = %g done", q + 1, nk, k);
+}
+
+static aef_status_t write_boxes(const char *dir, const aef_aero_mesh_t *m, unsigned nm,
+                                const double *hd, const double *hc, const double *dhc)
+{
+    static const char *const base_names[12] = {"box", "xd", "yd", "zd", "xc", "yc",
+                                               "zc",  "nx", "ny", "nz", "area", "chord"};
+    static const char *const base_units[12] = {"-", "m", "m", "m", "m", "m",
+                                               "m", "-", "-", "-", "m^2", "m"};
+    const unsigned ncol = 12 + 3 * nm;
+    const char **names = malloc(ncol * sizeof *names), **units = malloc(ncol * sizeof *units);
+    char(*buf)[24] = malloc(3 * (size_t)nm * sizeof *buf);
+    double *row = malloc(ncol * sizeof *row);
+    char *path = aef_cli_join(dir, "boxes.csv");
+    aef_csv_t csv;
+    aef_status_t st = AEF_ERR_NOMEM;
+    unsigned i, j;
+    if (names != NULL && units != NULL && buf != NULL && row != NULL && path != NULL) {
+        for (i = 0; i < 12; ++i) {
+            names[i] = base_names[i];
+            units[i] = base_units[i];
+        }
+        for (j = 0; j < nm; ++j) {
+            snprintf(buf[3 * j], sizeof buf[0], "hd%u", j + 1);
+            snprintf(buf[3 * j + 1], sizeof buf[0], "hc%u", j + 1);
+            snprintf(buf[3 * j + 2], sizeof buf[0], "dhdx%u", j + 1);
+            names[12 + 3 * j] = buf[3 * j];
+            names[13 + 3 * j] = buf[3 * j + 1];
+            names[14 + 3 * j] = buf[3 * j + 2];
+            units[12 + 3 * j] = units[13 + 3 * j] = "m";
+            units[14 + 3 * j] = "-";
+        }
+        st = aef_csv_open(&csv, path,
+                          "aerodynamic boxes: doublet point (d), control point (c), normal; "
+                          "modes normal to the box per unit modal coordinate",
+                          ncol, names, units);
+        for (i = 0; i < m->nbox && st == AEF_OK; ++i) {
+            row[0] = i + 1;
+            for (j = 0; j < 3; ++j) {
+                row[1 + j] = 0.5 * (m->qa[3 * i + j] + m->qb[3 * i + j]);
+                row[4 + j] = m->ctrl[3 * i + j];
+                row[7 + j] = m->normal[3 * i + j];
+            }
+            row[10] = m->area[i];
+            row[11] = m->chord[i];
+            for (j = 0; j < nm; ++j) {
+                row[12 + 3 * j] = hd[(size_t)j * m->nbox + i];
+                row[13 + 3 * j] = hc[(size_t)j * m->nbox + i];
+                row[14 + 3 * j] = dhc[(size_t)j * m->nbox + i];
+            }
+            st = aef_csv_row(&csv, row);
+        }
+        st = st == AEF_OK ? aef_csv_close(&csv) : (aef_csv_abort(&csv), st);
+    }
+    free(names);
+    free(units);
+    free(buf);
+    free(row);
+    free(path);
+    return st;
+}
+
+/* gaf.png: real and imaginary parts of the first diagonal terms vs k. */
+static aef_status_t write_plot(const char *dir, unsigned nm)
+{
+    char script[2048], *csv = aef_cli_join(dir, "gaf.csv"), *png = aef_cli_join(dir, "gaf.png");
+    const unsigned np = nm < 4 ? nm : 4;
+    size_t len;
+    unsigned j;
+    aef_status_t st = AEF_ERR_NOMEM;
+    if (csv != NULL && png != NULL) {
+        len = (size_t)snprintf(script, sizeof script,
+                               "set datafile separator ','\nset key outside right\n"
+                               "set multiplot layout 1,2\nset xlabel 'k = omega b / U'\n"
+                               "set ylabel 'Re Q_jj (m^2)'\nplot ");
+        for (j = 1; j <= np && len < sizeof script; ++j) {
+            len += (size_t)snprintf(script + len, sizeof script - len,
+                                    "'%s' every ::1 using ($2==%u && $3==%u ? $1 : 1/0):4 "
+                                    "with linespoints title 'Q%u%u'%s",
+                                    csv, j, j, j, j, j < np ? ", " : "\n");
+        }
+        len += (size_t)snprintf(script + len, sizeof script - len,
+                                "set ylabel 'Im Q_jj (m^2)'\nplot ");
+        for (j = 1; j <= np && len < sizeof script; ++j) {
+            len += (size_t)snprintf(script + len, sizeof script - len,
+                                    "'%s' every ::1 using ($2==%u && $3==%u ? $1 : 1/0):5 "
+                                    "with linespoints title 'Q%u%u'%s",
+                                    csv, j, j, j, j, j < np ? ", " : "\n");
+        }
+        len += (size_t)snprintf(script + len, sizeof script - len, "unset multiplot\n");
+        st = len < sizeof script ? aef_plot_png(png, 1200, 500, script) : AEF_ERR_RANGE;
+    }
+    free(csv);
+    free(png);
+    return st;
+}
+
+int aef_cmd_aero(int argc, char **argv)
+{
+    const char *case_path = NULL, *modes_path = "out/modes/fm_basis.bin", *dir = "out/aero";
+    const char *scheme = NULL;
+    double mem_mb = 512.0;
+    aef_case_fin_t cs;
+    aef_aero_panel_t panels[2];
+    aef_aero_mesh_t mesh;
+    aef_modes_file_t mf;
+    double *w = NULL, *hd = NULL, *hc = NULL, *dhc = NULL;
+    double complex *Q = NULL;
+    char err[512];
+    aef_status_t st;
+    unsigned nm, i, j;
+    int a, rc = 1;
+    for (a = 1; a < argc; ++a) {
+        if (strcmp(argv[a], "-h") == 0 || strcmp(argv[a], "--help") == 0) {
+            aero_usage(stdout);
+            return 0;
+        } else if (strcmp(argv[a], "-o") == 0 && a + 1 < argc) {
+            dir = argv[++a];
+        } else if (strcmp(argv[a], "--modes") == 0 && a + 1 < argc) {
+            modes_path = argv[++a];
+        } else if (strcmp(argv[a], "--scheme") == 0 && a + 1 < argc) {
+            scheme = argv[++a];
+        } else if (strcmp(argv[a], "--mem") == 0 && a + 1 < argc) {
+            if (aef_cli_double(cmd, "--mem", argv[++a], 1.0, 1e6, &mem_mb) != 0) {
+                return 2;
+            }
+        } else if (argv[a][0] == '-' || case_path != NULL) {
+            aef_cli_error(cmd, "unexpected argument '%s'", argv[a]);
+            aero_usage(stderr);
+            return 2;
+        } else {
+            case_path = argv[a];
+        }
+    }
+    if (case_path == NULL) {
+        aero_usage(stderr);
+        return 2;
+    }
+    st = aef_case_fin_load(case_path, &cs, err, sizeof err);
+    if (st != AEF_OK) {
+        aef_cli_error(cmd, "%s", st == AEF_ERR_PARSE ? err : aef_status_str(st));
+        return 1;
+    }
+    if (scheme != NULL) {
+        const double mach = cs.aero.dlm.mach, b = cs.aero.dlm.b_ref;
+        const int sym = cs.aero.dlm.symmetry;
+        aef_dlm_scheme_t s;
+        if (strcmp(scheme, "dhm") == 0) {
+            s = AEF_DHM;
+        } else if (strcmp(scheme, "parabolic") == 0) {
+            s = AEF_DLM_PARABOLIC;
+        } else if (strcmp(scheme, "quartic") == 0) {
+            s = AEF_DLM_QUARTIC;
+        } else {
+            aef_cli_error(cmd, "--scheme: '%s' is not dhm, parabolic or quartic", scheme);
+            return 2;
+        }
+        aef_dlm_opts_default(&cs.aero.dlm, s);
+        cs.aero.dlm.mach = mach;
+        cs.aero.dlm.b_ref = b;
+        cs.aero.dlm.symmetry = sym;
+    }
+    st = aef_modes_read(modes_path, &mf);
+    if (st != AEF_OK) {
+        aef_cli_error(cmd, "%s: %s (run aefin modes first)", modes_path, aef_status_str(st));
+        return 1;
+    }
+    aef_fin_panels(&cs.fin, cs.aero.nchord, cs.aero.nspan_lower, cs.aero.nspan_upper, panels);
+    st = aef_aero_mesh_build(panels, 2, &mesh);
+    if (st != AEF_OK) {
+        aef_cli_error(cmd, "aerodynamic mesh: %s", aef_status_str(st));
+        aef_modes_file_free(&mf);
+        return 1;
+    }
+    nm = mf.nm;
+    w = malloc((size_t)nm * mf.nnode * sizeof *w);
+    hd = malloc((size_t)nm * mesh.nbox * sizeof *hd);
+    hc = malloc((size_t)nm * mesh.nbox * sizeof *hc);
+    dhc = malloc((size_t)nm * mesh.nbox * sizeof *dhc);
+    Q = malloc((size_t)cs.aero.nk * nm * nm * sizeof *Q);
+    if (w == NULL || hd == NULL || hc == NULL || dhc == NULL || Q == NULL) {
+        aef_cli_error(cmd, "%s", aef_status_str(AEF_ERR_NOMEM));
+        goto out;
+    }
+    for (j = 0; j < nm; ++j) { /* u_z: the normal of the fin's plane */
+        for (i = 0; i < mf.nnode; ++i) {
+            w[(size_t)j * mf.nnode + i] = mf.shape[(size_t)j * 6 * mf.nnode + 6 * (size_t)i + 2];
+        }
+    }
+    st = aef_box_modes_ips(panels, 2, &mesh, mf.nnode, mf.xyz, nm, w, 1e-6 * cs.fin.root_chord,
+                           hd, hc, dhc);
+    if (st != AEF_OK) {
+        aef_cli_error(cmd, "spline from %s to the boxes: %s", modes_path, aef_status_str(st));
+        goto out;
+    }
+    aef_cli_progress(cmd, "%u boxes (%u x (%u + %u)), %u modes, %u reduced frequencies, "
+                          "Mach %g, b_ref %g m, %s",
+                     mesh.nbox, cs.aero.nchord, cs.aero.nspan_lower, cs.aero.nspan_upper, nm,
+                     cs.aero.nk, cs.aero.dlm.mach, cs.aero.dlm.b_ref,
+                     cs.aero.dlm.scheme == AEF_DHM           ? "doublet-hybrid"
+                     : cs.aero.dlm.scheme == AEF_DLM_QUARTIC ? "doublet-lattice, quartic"
+                                                             : "doublet-lattice, parabolic");
+    st = aef_gaf_compute(&mesh, &cs.aero.dlm, cs.aero.nk, cs.aero.k, nm, hd, hc, dhc,
+                         (size_t)(mem_mb * 1048576.0), progress, NULL, Q);
+    if (st != AEF_OK) {
+        aef_cli_error(cmd, "GAFs: %s", aef_status_str(st));
+        goto out;
+    }
+    st = aef_mkdirs(dir);
+    if (st == AEF_OK) {
+        aef_gaf_file_t g;
+        char *bin = aef_cli_join(dir, "gaf.bin"), *csv = aef_cli_join(dir, "gaf.csv");
+        g.nk = cs.aero.nk;
+        g.nm = nm;
+        g.mach = cs.aero.dlm.mach;
+        g.b_ref = cs.aero.dlm.b_ref;
+        g.k = cs.aero.k;
+        g.Q = Q;
+        st = bin != NULL && csv != NULL ? aef_gaf_write(bin, csv, &g) : AEF_ERR_NOMEM;
+        free(bin);
+        free(csv);
+    }
+    if (st == AEF_OK) {
+        st = write_boxes(dir, &mesh, nm, hd, hc, dhc);
+    }
+    if (st != AEF_OK) {
+        aef_cli_error(cmd, "%s: %s", dir, aef_status_str(st));
+        goto out;
+    }
+    if (aef_plot_available()) {
+        st = write_plot(dir, nm);
+        if (st != AEF_OK) {
+            aef_cli_error(cmd, "%s: gaf.png: %s", dir, aef_status_str(st));
+            goto out;
+        }
+    } else {
+        aef_cli_progress(cmd, "gnuplot not found, no gaf.png (tools/install-deps.sh installs it)");
+    }
+    aef_cli_progress(cmd, "wrote %s/gaf.bin, gaf.csv, boxes.csv%s", dir,
+                     aef_plot_available() ? ", gaf.png" : "");
+    rc = 0;
+out:
+    free(w);
+    free(hd);
+    free(hc);
+    free(dhc);
+    free(Q);
+    aef_aero_mesh_free(&mesh);
+    aef_modes_file_free(&mf);
+    return rc;
+}
