@@ -27,4 +27,23 @@
 aef_status_t aef_ips_build(unsigned n, const double *xy, unsigned np,
                            const double *p, double *G, double *Gx);
 
+/*
+ * aef_beam_spline: a beam model's motion at points of a lifting surface in
+ * the plane z = const (NASTRAN's SPLINE2 idea). The beam axis runs from a
+ * (x, y) along the unit direction t (tx, ty) in that plane; its n >= 2
+ * nodes sit at rising stations s[i] (m from a) with the deflection w[i]
+ * (m, along z) and the rotation th[i] (rad, about t, right-handed). Between
+ * nodes w is a natural cubic spline in s and th linear; beyond the ends
+ * both continue linearly (rigidly). At the np points p (np x 2) it gives
+ *   h = w(s) + th(s) (tx dy - ty dx),   d = p - a - s t
+ * (the rotation's z displacement; for an axis along +y, h = w - th dx, a
+ * positive th being nose up for x downstream) and dh/dx. Exact for rigid
+ * motion (w linear in s, th constant). h and dhdx (np each) are the
+ * caller's. AEF_ERR_RANGE (n < 2, stations not rising, t not unit),
+ * AEF_ERR_NULL, AEF_ERR_NOMEM.
+ */
+aef_status_t aef_beam_spline(const double *a, const double *t, unsigned n, const double *s,
+                             const double *w, const double *th, unsigned np, const double *p,
+                             double *h, double *dhdx);
+
 #endif /* AEFIN_SPLINE_H */

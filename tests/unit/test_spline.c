@@ -94,12 +94,105 @@ static void test_collinear_is_singular(void **state)
     assert_int_equal(aef_ips_build(2, line, 1, line, G, NULL), AEF_ERR_RANGE);
 }
 
+/* Beam spline: an axis swept 10 degrees, n nodes over stations 0..1, the
+ * deflection wf and a constant rotation thc. */
+static const double beam_ang = 10.0 * 3.14159265358979323846 / 180.0;
+
+static void beam_case(unsigned n, double (*wf)(double), double thc, const double *pts,
+                      unsigned np, double *h, double *dh)
+{
+    const double a[2] = {0.1, 0.0}, t[2] = {sin(beam_ang), cos(beam_ang)};
+    double s[64], w[64], th[64];
+    unsigned i;
+    for (i = 0; i < n; ++i) {
+        s[i] = (double)i / (n - 1);
+        w[i] = wf(s[i]);
+        th[i] = thc;
+    }
+    assert_int_equal(aef_beam_spline(a, t, n, s, w, th, np, pts, h, dh), AEF_OK);
+}
+
+static double w_linear(double s)
+{
+    return 0.01 + 0.02 * s;
+}
+
+static double w_square(double s)
+{
+    return s * s;
+}
+
+static void shift_x(double *pts, unsigned np, double dx)
+{
+    unsigned i;
+    for (i = 0; i < np; ++i) {
+        pts[2 * i] += dx;
+    }
+}
+
+static void test_beam_spline(void **state)
+{
+    const double t[2] = {sin(beam_ang), cos(beam_ang)};
+    double pts[2 * 20], h[20], dh[20], hp[20], hm[20], dd[20], err[3];
+    unsigned i, r;
+    static const unsigned ns[3] = {6, 11, 21};
+    (void)state;
+    for (i = 0; i < 20; ++i) { /* stations -0.2 .. 1.2: some beyond the ends */
+        const double st = -0.2 + 1.4 * i / 19.0, off = 0.05 * ((i % 5) - 2.0);
+        pts[2 * i] = 0.1 + st * t[0] + off * t[1];
+        pts[2 * i + 1] = st * t[1] - off * t[0];
+    }
+    /* rigid: w linear in s, th constant: h = w(s) + th (tx dy - ty dx) */
+    beam_case(5, w_linear, 0.05, pts, 20, h, dh);
+    for (i = 0; i < 20; ++i) {
+        const double dx0 = pts[2 * i] - 0.1, dy0 = pts[2 * i + 1];
+        const double sp = dx0 * t[0] + dy0 * t[1];
+        const double dx = dx0 - sp * t[0], dy = dy0 - sp * t[1];
+        aef_assert_close(h[i], w_linear(sp) + 0.05 * (t[0] * dy - t[1] * dx), 0.0, 1e-15);
+        aef_assert_close(dh[i], 0.02 * t[0] - 0.05 * t[1], 0.0, 1e-15);
+    }
+    /* dh/dx against a central difference of h: truncation O(1e-12) and
+     * rounding 1e-16 / 1e-6 */
+    beam_case(11, w_square, 0.03, pts, 20, h, dh);
+    shift_x(pts, 20, 1e-6);
+    beam_case(11, w_square, 0.03, pts, 20, hp, dd);
+    shift_x(pts, 20, -2e-6);
+    beam_case(11, w_square, 0.03, pts, 20, hm, dd);
+    shift_x(pts, 20, 1e-6);
+    for (i = 0; i < 20; ++i) {
+        aef_assert_close(dh[i], (hp[i] - hm[i]) / 2e-6, 0.0, 1e-8);
+    }
+    /* a quadratic deflection: the natural spline's error (O(h^2), from
+     * its end condition w'' = 0) falls about fourfold per halving */
+    for (r = 0; r < 3; ++r) {
+        beam_case(ns[r], w_square, 0.0, pts, 20, h, dh);
+        err[r] = 0.0;
+        for (i = 0; i < 20; ++i) {
+            const double sp = (pts[2 * i] - 0.1) * t[0] + pts[2 * i + 1] * t[1];
+            if (sp >= 0.0 && sp <= 1.0) {
+                err[r] = fmax(err[r], fabs(h[i] - sp * sp));
+            }
+        }
+    }
+    print_message("beam spline, w = s^2: max error %.2e, %.2e, %.2e with 6, 11, 21 nodes\n",
+                  err[0], err[1], err[2]);
+    assert_true(err[1] < 0.35 * err[0] && err[2] < 0.35 * err[1]);
+    {
+        const double a[2] = {0.0, 0.0}, bad[2] = {1.0, 1.0}, s2[2] = {0.0, 0.0};
+        const double w2[2] = {0.0, 0.0};
+        assert_int_equal(aef_beam_spline(a, bad, 2, s2, w2, w2, 1, pts, h, dh), AEF_ERR_RANGE);
+        assert_int_equal(aef_beam_spline(a, t, 2, s2, w2, w2, 1, pts, h, dh), AEF_ERR_RANGE);
+        assert_int_equal(aef_beam_spline(a, t, 1, s2, w2, w2, 1, pts, h, dh), AEF_ERR_RANGE);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_rigid_motions_exact),
         cmocka_unit_test(test_quadratic_to_spline_accuracy),
         cmocka_unit_test(test_collinear_is_singular),
+        cmocka_unit_test(test_beam_spline),
     };
     return cmocka_run_group_tests_name("spline", tests, NULL, NULL);
 }
