@@ -109,34 +109,38 @@ static aef_status_t write_boxes(const char *dir, const aef_aero_mesh_t *m, unsig
     return st;
 }
 
+/* One gnuplot plot command: column col (4 real, 5 imaginary) of the first
+ * np diagonal terms of gaf.csv against k; appended at script + len. */
+static size_t plot_diagonal(char *script, size_t size, size_t len, const char *csv,
+                            unsigned np, unsigned col, const char *ylabel)
+{
+    unsigned j;
+    len += (size_t)snprintf(script + len, len < size ? size - len : 0,
+                            "set ylabel '%s'\nplot ", ylabel);
+    for (j = 1; j <= np; ++j) {
+        len += (size_t)snprintf(script + len, len < size ? size - len : 0,
+                                "'%s' every ::1 using ($2==%u && $3==%u ? $1 : 1/0):%u "
+                                "with points title 'Q%u%u'%s",
+                                csv, j, j, col, j, j, j < np ? ", " : "\n");
+    }
+    return len;
+}
+
 /* gaf.png: real and imaginary parts of the first diagonal terms vs k. */
 static aef_status_t write_plot(const char *dir, unsigned nm)
 {
     char script[2048], *csv = aef_cli_join(dir, "gaf.csv"), *png = aef_cli_join(dir, "gaf.png");
     const unsigned np = nm < 4 ? nm : 4;
     size_t len;
-    unsigned j;
     aef_status_t st = AEF_ERR_NOMEM;
     if (csv != NULL && png != NULL) {
         len = (size_t)snprintf(script, sizeof script,
                                "set datafile separator ','\nset key outside right\n"
-                               "set multiplot layout 1,2\nset xlabel 'k = omega b / U'\n"
-                               "set ylabel 'Re Q_jj (m^2)'\nplot ");
-        for (j = 1; j <= np && len < sizeof script; ++j) {
-            len += (size_t)snprintf(script + len, sizeof script - len,
-                                    "'%s' every ::1 using ($2==%u && $3==%u ? $1 : 1/0):4 "
-                                    "with linespoints title 'Q%u%u'%s",
-                                    csv, j, j, j, j, j < np ? ", " : "\n");
-        }
-        len += (size_t)snprintf(script + len, sizeof script - len,
-                                "set ylabel 'Im Q_jj (m^2)'\nplot ");
-        for (j = 1; j <= np && len < sizeof script; ++j) {
-            len += (size_t)snprintf(script + len, sizeof script - len,
-                                    "'%s' every ::1 using ($2==%u && $3==%u ? $1 : 1/0):5 "
-                                    "with linespoints title 'Q%u%u'%s",
-                                    csv, j, j, j, j, j < np ? ", " : "\n");
-        }
-        len += (size_t)snprintf(script + len, sizeof script - len, "unset multiplot\n");
+                               "set multiplot layout 1,2\nset xlabel 'k = omega b / U'\n");
+        len = plot_diagonal(script, sizeof script, len, csv, np, 4, "Re Q_jj (m^2)");
+        len = plot_diagonal(script, sizeof script, len, csv, np, 5, "Im Q_jj (m^2)");
+        len += (size_t)snprintf(script + len, len < sizeof script ? sizeof script - len : 0,
+                                "unset multiplot\n");
         st = len < sizeof script ? aef_plot_png(png, 1200, 500, script) : AEF_ERR_RANGE;
     }
     free(csv);
@@ -158,7 +162,7 @@ int aef_cmd_aero(int argc, char **argv)
     char err[512];
     aef_status_t st;
     unsigned nm, i, j;
-    int a, rc = 1;
+    int a, rc = 1, plotted;
     for (a = 1; a < argc; ++a) {
         if (strcmp(argv[a], "-h") == 0 || strcmp(argv[a], "--help") == 0) {
             aero_usage(stdout);
@@ -276,7 +280,8 @@ int aef_cmd_aero(int argc, char **argv)
         aef_cli_error(cmd, "%s: %s", dir, aef_status_str(st));
         goto out;
     }
-    if (aef_plot_available()) {
+    plotted = aef_plot_available();
+    if (plotted) {
         st = write_plot(dir, nm);
         if (st != AEF_OK) {
             aef_cli_error(cmd, "%s: gaf.png: %s", dir, aef_status_str(st));
@@ -286,7 +291,7 @@ int aef_cmd_aero(int argc, char **argv)
         aef_cli_progress(cmd, "gnuplot not found, no gaf.png (tools/install-deps.sh installs it)");
     }
     aef_cli_progress(cmd, "wrote %s/gaf.bin, gaf.csv, boxes.csv%s", dir,
-                     aef_plot_available() ? ", gaf.png" : "");
+                     plotted ? ", gaf.png" : "");
     rc = 0;
 out:
     free(w);

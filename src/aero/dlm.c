@@ -144,6 +144,7 @@ aef_status_t aef_dlm_matrices(const aef_aero_mesh_t *mesh, const aef_dlm_opts_t 
     double *aic;
     line_t *lines;
     unsigned q, nimg;
+    int oscillating = 0; /* any k > 0: else D is the steady part */
     long i;
     aef_status_t st;
     if (mesh == NULL || o == NULL || (nk > 0 && (k == NULL || D == NULL))) {
@@ -153,9 +154,13 @@ aef_status_t aef_dlm_matrices(const aef_aero_mesh_t *mesh, const aef_dlm_opts_t 
         return AEF_ERR_RANGE;
     }
     for (q = 0; q < nk; ++q) {
-        if (!(k[q] >= 0.0) || !isfinite(k[q]) || D[q] == NULL) {
-            return D[q] == NULL ? AEF_ERR_NULL : AEF_ERR_RANGE;
+        if (D[q] == NULL) {
+            return AEF_ERR_NULL;
         }
+        if (!(k[q] >= 0.0) || !isfinite(k[q])) {
+            return AEF_ERR_RANGE;
+        }
+        oscillating |= k[q] > 0.0;
     }
     nimg = o->symmetry != 0 ? 2u : 1u;
     aic = malloc((size_t)mesh->nbox * mesh->nbox * sizeof *aic);
@@ -189,17 +194,10 @@ aef_status_t aef_dlm_matrices(const aef_aero_mesh_t *mesh, const aef_dlm_opts_t 
             for (qq = 0; qq < nk; ++qq) {
                 D[qq][ij] = d0;
             }
-            for (img = 0; img < nimg; ++img) {
+            for (img = 0; img < nimg && oscillating; ++img) {
                 const line_t *l = &lines[(size_t)j * nimg + img];
                 const double f = img ? (double)o->symmetry : 1.0;
                 pair_t p;
-                int any = 0;
-                for (qq = 0; qq < nk; ++qq) {
-                    any |= k[qq] > 0.0;
-                }
-                if (!any) {
-                    break;
-                }
                 pair_of(o, r, nr, l, &p);
                 for (qq = 0; qq < nk; ++qq) {
                     if (k[qq] > 0.0) {

@@ -26,35 +26,30 @@
 static const double laschka_a[11] = {0.24186198,  -2.7918027, 24.991079, -111.59196,
                                      271.43549,   -305.75288, -41.183630, 545.98537,
                                      -644.78155,  328.72755,  -64.279511};
-static const double laschka_c = 0.372;
 static const double desmarais_a[12] = {0.000319759140, -0.000055461471, 0.002726074362,
                                        0.005749551566, 0.031455895072,  0.106031126212,
                                        0.406838011567, 0.798112357155,  -0.417749229098,
                                        0.077480713894, -0.012677284771, 0.001787032960};
-static const double desmarais_b = 0.009054814793;
 
-/* The fit's exponents p_n and coefficients a_n. */
+/* The fits' exponents p_n. */
+static const double laschka_p[11] = {
+    0.372, 2 * 0.372, 3 * 0.372, 4 * 0.372, 5 * 0.372, 6 * 0.372,
+    7 * 0.372, 8 * 0.372, 9 * 0.372, 10 * 0.372, 11 * 0.372};
+static const double desmarais_p[12] = {
+    2 * 0.009054814793,    4 * 0.009054814793,    8 * 0.009054814793,
+    16 * 0.009054814793,   32 * 0.009054814793,   64 * 0.009054814793,
+    128 * 0.009054814793,  256 * 0.009054814793,  512 * 0.009054814793,
+    1024 * 0.009054814793, 2048 * 0.009054814793, 4096 * 0.009054814793};
+
+/* The fit's exponents p_n and coefficients a_n; the number of terms. */
 static unsigned fit_coeffs(aef_dlm_fit_t fit, const double **p, const double **a)
 {
-    static double p_l[11], p_d[12];
-    static int ready = 0;
-    if (!ready) { /* idempotent: concurrent first calls write the same values */
-        unsigned n;
-        for (n = 0; n < 11; ++n) {
-            p_l[n] = laschka_c * (n + 1);
-        }
-        p_d[0] = 2.0 * desmarais_b;
-        for (n = 1; n < 12; ++n) {
-            p_d[n] = 2.0 * p_d[n - 1];
-        }
-        ready = 1;
-    }
     if (fit == AEF_DLM_DESMARAIS) {
-        *p = p_d;
+        *p = desmarais_p;
         *a = desmarais_a;
         return 12;
     }
-    *p = p_l;
+    *p = laschka_p;
     *a = laschka_a;
     return 11;
 }
@@ -64,13 +59,13 @@ static void fit_exps(aef_dlm_fit_t fit, double u, double *e)
 {
     unsigned n;
     if (fit == AEF_DLM_DESMARAIS) {
-        double en = exp(-2.0 * desmarais_b * u);
+        double en = exp(-desmarais_p[0] * u);
         for (n = 0; n < 12; ++n) {
             e[n] = en;
             en *= en; /* e^{-2 p u} = (e^{-p u})^2 */
         }
     } else {
-        const double e1 = exp(-laschka_c * u);
+        const double e1 = exp(-laschka_p[0] * u);
         double en = e1;
         for (n = 0; n < 11; ++n) {
             e[n] = en;
@@ -147,6 +142,16 @@ static void i12(const aef_dlm_kernel_geom_t *g, double k1, double complex ph, in
     }
 }
 
+/* The u1-dependent parts of g (fit set). */
+static void set_u1(aef_dlm_kernel_geom_t *g, double u1)
+{
+    g->u1 = u1;
+    g->q = 1.0 + u1 * u1;
+    g->sq = sqrt(g->q);
+    g->b = 1.0 - fabs(u1) / g->sq;
+    fit_exps(g->fit, fabs(u1), g->e);
+}
+
 void aef_dlm_kernel_geom(aef_dlm_fit_t fit, double mach, double x0, double r1, int nonplanar,
                          aef_dlm_kernel_geom_t *g)
 {
@@ -163,15 +168,11 @@ void aef_dlm_kernel_geom(aef_dlm_fit_t fit, double mach, double x0, double r1, i
         return;
     }
     g->R = sqrt(x0 * x0 + beta2 * r1 * r1);
-    g->u1 = (mach * g->R - x0) / (beta2 * r1);
-    g->q = 1.0 + g->u1 * g->u1;
-    g->sq = sqrt(g->q);
+    set_u1(g, (mach * g->R - x0) / (beta2 * r1));
     g->mr = mach * r1 / g->R;
-    g->b = 1.0 - fabs(g->u1) / g->sq;
-    fit_exps(fit, fabs(g->u1), g->e);
-    g->k10 = -1.0 - x0 / g->R;
-    g->k20 = nonplanar ? 2.0 + x0 / g->R * (2.0 + beta2 * r1 * r1 / (g->R * g->R)) : 0.0;
     g->c2 = beta2 * r1 * r1 / (g->R * g->R);
+    g->k10 = -1.0 - x0 / g->R;
+    g->k20 = nonplanar ? 2.0 + x0 / g->R * (2.0 + g->c2) : 0.0;
 }
 
 void aef_dlm_kernel_at(const aef_dlm_kernel_geom_t *g, double w, aef_dlm_kernel_terms_t *out)
@@ -214,10 +215,6 @@ void aef_dlm_kernel_integrals(aef_dlm_fit_t fit, double u1, double k1, double co
 {
     aef_dlm_kernel_geom_t g;
     g.fit = fit;
-    g.u1 = u1;
-    g.q = 1.0 + u1 * u1;
-    g.sq = sqrt(g.q);
-    g.b = 1.0 - fabs(u1) / g.sq;
-    fit_exps(fit, fabs(u1), g.e);
+    set_u1(&g, u1);
     i12(&g, k1, cos(k1 * u1) - CI * sin(k1 * u1), 1, i1, i2);
 }

@@ -83,77 +83,84 @@ typedef struct ctx {
     double k[AEF_CASE_MAX_K];
 } ctx_t;
 
-/* The [aero] keys with words or lists; 1 if handled (c->msg set on error
- * and 0 returned through *ok). */
-static int aero_word(ctx_t *c, const char *name, const char *value, int *ok)
+/* The [aero] keys whose values are words: the word's index plus first
+ * is stored (symmetry: -1 antisymmetric, 0 none, +1 symmetric). */
+typedef struct word_key {
+    const char *name;
+    const char *words[3];
+    int nwords, first;
+    size_t offset; /* of the int in ctx_t */
+} word_key_t;
+
+static const word_key_t word_keys[3] = {
+    {"scheme", {"parabolic", "quartic", "dhm"}, 3, 0, offsetof(ctx_t, scheme)},
+    {"fit", {"laschka", "desmarais", ""}, 2, 0, offsetof(ctx_t, fit)},
+    {"symmetry", {"antisymmetric", "none", "symmetric"}, 3, -1, offsetof(ctx_t, symmetry)},
+};
+
+/* 1 if name is a word key (result in *ok: 0 with c->msg on error). */
+static int aero_choice(ctx_t *c, const char *name, const char *value, int *ok)
 {
-    static const char *schemes[3] = {"parabolic", "quartic", "dhm"};
-    static const char *fits[2] = {"laschka", "desmarais"};
-    static const char *syms[3] = {"antisymmetric", "none", "symmetric"};
-    int i;
-    *ok = 1;
-    if (strcmp(name, "scheme") == 0 || strcmp(name, "fit") == 0 ||
-        strcmp(name, "symmetry") == 0) {
-        const char **words = name[0] == 's' && name[1] == 'c' ? schemes
-                             : name[0] == 'f'                 ? fits
-                                                              : syms;
-        const int n = words == fits ? 2 : 3;
-        int *dst = words == schemes ? &c->scheme : words == fits ? &c->fit : &c->symmetry;
-        if (*dst != -2) {
-            snprintf(c->msg, sizeof c->msg, "[aero] %s: given twice", name);
-            *ok = 0;
-            return 1;
-        }
-        for (i = 0; i < n; ++i) {
-            if (strcmp(value, words[i]) == 0) {
-                *dst = words == syms ? i - 1 : i;
-                return 1;
-            }
-        }
-        snprintf(c->msg, sizeof c->msg, "[aero] %s: '%s' is not one of %s, %s%s%s", name,
-                 value, words[0], words[1], n == 3 ? ", " : "", n == 3 ? words[2] : "");
-        *ok = 0;
+    unsigned w;
+    int i, *dst;
+    for (w = 0; w < 3 && strcmp(name, word_keys[w].name) != 0; ++w) {
+    }
+    if (w == 3) {
+        return 0;
+    }
+    dst = (int *)(void *)((char *)c + word_keys[w].offset);
+    *ok = 0;
+    if (*dst != -2) {
+        snprintf(c->msg, sizeof c->msg, "[aero] %s: given twice", name);
         return 1;
     }
-    if (strcmp(name, "k") == 0) {
-        const char *q = value;
-        if (c->nk != 0) {
-            snprintf(c->msg, sizeof c->msg, "[aero] k: given twice");
-            *ok = 0;
+    for (i = 0; i < word_keys[w].nwords; ++i) {
+        if (strcmp(value, word_keys[w].words[i]) == 0) {
+            *dst = i + word_keys[w].first;
+            *ok = 1;
             return 1;
         }
-        for (;;) {
-            char *end;
-            const double v = strtod(q, &end);
-            if (end == q || !(v >= 0.0) || !isfinite(v) ||
-                (c->nk > 0 && !(v > c->k[c->nk - 1]))) {
-                snprintf(c->msg, sizeof c->msg,
-                         "[aero] k: want rising reduced frequencies >= 0, comma separated");
-                *ok = 0;
-                return 1;
-            }
-            if (c->nk == AEF_CASE_MAX_K) {
-                snprintf(c->msg, sizeof c->msg, "[aero] k: more than %d values",
-                         AEF_CASE_MAX_K);
-                *ok = 0;
-                return 1;
-            }
-            c->k[c->nk++] = v;
-            while (*end == ' ' || *end == '\t') {
-                ++end;
-            }
-            if (*end == '\0') {
-                return 1;
-            }
-            if (*end != ',') {
-                snprintf(c->msg, sizeof c->msg, "[aero] k: unexpected '%c'", *end);
-                *ok = 0;
-                return 1;
-            }
-            q = end + 1;
-        }
     }
-    return 0;
+    snprintf(c->msg, sizeof c->msg, "[aero] %s: '%s' is not one of %s, %s%s%s", name, value,
+             word_keys[w].words[0], word_keys[w].words[1], word_keys[w].nwords == 3 ? ", " : "",
+             word_keys[w].words[2]);
+    return 1;
+}
+
+/* [aero] k: rising reduced frequencies, comma separated. 1 on success,
+ * 0 with c->msg. */
+static int aero_k_list(ctx_t *c, const char *value)
+{
+    const char *q = value;
+    if (c->nk != 0) {
+        snprintf(c->msg, sizeof c->msg, "[aero] k: given twice");
+        return 0;
+    }
+    for (;;) {
+        char *end;
+        const double v = strtod(q, &end);
+        if (end == q || !(v >= 0.0) || !isfinite(v) || (c->nk > 0 && !(v > c->k[c->nk - 1]))) {
+            snprintf(c->msg, sizeof c->msg,
+                     "[aero] k: want rising reduced frequencies >= 0, comma separated");
+            return 0;
+        }
+        if (c->nk == AEF_CASE_MAX_K) {
+            snprintf(c->msg, sizeof c->msg, "[aero] k: more than %d values", AEF_CASE_MAX_K);
+            return 0;
+        }
+        c->k[c->nk++] = v;
+        while (*end == ' ' || *end == '\t') {
+            ++end;
+        }
+        if (*end == '\0') {
+            return 1;
+        }
+        if (*end != ',') {
+            snprintf(c->msg, sizeof c->msg, "[aero] k: unexpected '%c'", *end);
+            return 0;
+        }
+        q = end + 1;
+    }
 }
 
 static int handler(void *user, const char *section, const char *name,
@@ -173,7 +180,10 @@ static int handler(void *user, const char *section, const char *name,
     }
     if (strcmp(section, "aero") == 0) {
         int ok;
-        if (aero_word(c, name, value, &ok)) {
+        if (strcmp(name, "k") == 0) {
+            return aero_k_list(c, value);
+        }
+        if (aero_choice(c, name, value, &ok)) {
             return ok;
         }
     }

@@ -7,9 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/afile.h"
+#include "aefin/bin_file.h"
 #include "aefin/csv.h"
-#include "aefin/rt/model.h"
 
 #define HEADER 40u /* 8 + 4 x 4 + 2 x 8 */
 
@@ -17,26 +16,19 @@ static aef_status_t write_bin(const char *path, const aef_gaf_file_t *g)
 {
     unsigned char head[HEADER];
     const uint32_t u[4] = {1u, 0x01020304u, g->nk, g->nm};
-    const size_t nq = 2 * (size_t)g->nk * g->nm * g->nm;
-    uint32_t crc;
-    aef_afile_t f;
-    aef_status_t st;
+    const void *part[3];
+    size_t len[3];
     memcpy(head, "AEFGAF01", 8);
     memcpy(head + 8, u, sizeof u);
     memcpy(head + 24, &g->mach, 8);
     memcpy(head + 32, &g->b_ref, 8);
-    st = aef_afile_open(&f, path);
-    if (st != AEF_OK) {
-        return st;
-    }
-    crc = aef_crc32(0, head, HEADER);
-    crc = aef_crc32(crc, g->k, g->nk * sizeof(double));
-    crc = aef_crc32(crc, g->Q, nq * sizeof(double));
-    fwrite(head, 1, HEADER, f.fp);
-    fwrite(g->k, sizeof(double), g->nk, f.fp);
-    fwrite(g->Q, sizeof(double), nq, f.fp);
-    fwrite(&crc, sizeof crc, 1, f.fp);
-    return aef_afile_commit(&f);
+    part[0] = head;
+    len[0] = HEADER;
+    part[1] = g->k;
+    len[1] = g->nk * sizeof(double);
+    part[2] = g->Q;
+    len[2] = (size_t)g->nk * g->nm * g->nm * sizeof(double complex);
+    return aef_bin_write(path, part, len, 3);
 }
 
 static aef_status_t write_csv(const char *path, const aef_gaf_file_t *g)
@@ -102,56 +94,26 @@ void aef_gaf_file_free(aef_gaf_file_t *g)
 
 aef_status_t aef_gaf_read(const char *path, aef_gaf_file_t *g)
 {
-    FILE *fp;
     unsigned char *buf;
-    long size;
-    uint32_t u[4], crc;
-    size_t nq, i;
-    aef_status_t st = AEF_OK;
+    size_t size, nq, i;
+    uint32_t u[4];
+    aef_status_t st;
     if (path == NULL || g == NULL) {
         return AEF_ERR_NULL;
     }
     memset(g, 0, sizeof *g);
-    fp = fopen(path, "rb");
-    if (fp == NULL) {
-        return AEF_ERR_IO;
+    st = aef_bin_load(path, "AEFGAF01", 1u, HEADER + 4, &buf, &size);
+    if (st != AEF_OK) {
+        return st;
     }
-    if (fseek(fp, 0, SEEK_END) != 0 || (size = ftell(fp)) < 0 || fseek(fp, 0, SEEK_SET) != 0) {
-        fclose(fp);
-        return AEF_ERR_IO;
-    }
-    buf = malloc(size > 0 ? (size_t)size : 1);
-    if (buf == NULL) {
-        fclose(fp);
-        return AEF_ERR_NOMEM;
-    }
-    if (fread(buf, 1, (size_t)size, fp) != (size_t)size) {
-        st = AEF_ERR_IO;
-    }
-    fclose(fp);
-    if (st == AEF_OK && (size < 8 || memcmp(buf, "AEFGAF01", 8) != 0)) {
-        st = size < 8 ? AEF_ERR_TRUNCATED : AEF_ERR_MAGIC;
-    }
-    if (st == AEF_OK && (size_t)size < HEADER + 4) {
+    memcpy(u, buf + 8, sizeof u);
+    nq = 2 * (size_t)u[2] * u[3] * u[3];
+    if (u[2] == 0 || u[3] == 0 || u[2] > 65536u || u[3] > 65536u ||
+        HEADER + 8 * (u[2] + nq) + 4 != size) {
         st = AEF_ERR_TRUNCATED;
     }
     if (st == AEF_OK) {
-        memcpy(u, buf + 8, sizeof u);
-        nq = 2 * (size_t)u[2] * u[3] * u[3];
-        if (u[0] != 1u) {
-            st = AEF_ERR_VERSION;
-        } else if (u[1] != 0x01020304u) {
-            st = AEF_ERR_BYTEORDER;
-        } else if (u[2] == 0 || u[3] == 0 || u[2] > 65536u || u[3] > 65536u ||
-                   HEADER + 8 * (u[2] + nq) + 4 != (size_t)size) {
-            st = AEF_ERR_TRUNCATED;
-        }
-    }
-    if (st == AEF_OK) {
-        memcpy(&crc, buf + size - 4, 4);
-        if (crc != aef_crc32(0, buf, (size_t)size - 4)) {
-            st = AEF_ERR_CRC;
-        }
+        st = aef_bin_crc_check(buf, size);
     }
     if (st == AEF_OK) {
         g->nk = u[2];

@@ -2,12 +2,11 @@
 #include "aefin/modes_file.h"
 
 #include <math.h>
-#include <stdio.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/afile.h"
-#include "aefin/rt/model.h"
+#include "aefin/bin_file.h"
 
 #define HEADER 40u /* 8 + 6 x 4 + 8 */
 
@@ -39,12 +38,11 @@ static unsigned arrays(const aef_modes_file_t *m, double **ptr[6], size_t len[6]
 aef_status_t aef_modes_write(const char *path, const aef_modes_file_t *m)
 {
     unsigned char head[HEADER];
-    uint32_t u[6], crc;
+    uint32_t u[6];
     double **ptr[6];
-    size_t len[6];
+    size_t len[6], bytes[7];
+    const void *part[7];
     unsigned i;
-    aef_afile_t f;
-    aef_status_t st;
     if (path == NULL || m == NULL) {
         return AEF_ERR_NULL;
     }
@@ -66,18 +64,13 @@ aef_status_t aef_modes_write(const char *path, const aef_modes_file_t *m)
     u[5] = 0u;
     memcpy(head + 8, u, sizeof u);
     memcpy(head + 32, &m->fm_inertia, 8);
-    st = aef_afile_open(&f, path);
-    if (st != AEF_OK) {
-        return st;
-    }
-    crc = aef_crc32(0, head, HEADER);
-    fwrite(head, 1, HEADER, f.fp);
+    part[0] = head;
+    bytes[0] = HEADER;
     for (i = 0; i < 6; ++i) {
-        crc = aef_crc32(crc, *ptr[i], len[i] * sizeof(double));
-        fwrite(*ptr[i], sizeof(double), len[i], f.fp);
+        part[i + 1] = *ptr[i];
+        bytes[i + 1] = len[i] * sizeof(double);
     }
-    fwrite(&crc, sizeof crc, 1, f.fp);
-    return aef_afile_commit(&f);
+    return aef_bin_write(path, part, bytes, 7);
 }
 
 void aef_modes_file_free(aef_modes_file_t *m)
@@ -95,57 +88,27 @@ void aef_modes_file_free(aef_modes_file_t *m)
 
 aef_status_t aef_modes_read(const char *path, aef_modes_file_t *m)
 {
-    FILE *fp;
-    unsigned char *buf = NULL;
-    long size;
-    uint32_t u[6], crc;
+    unsigned char *buf;
+    size_t size;
+    uint32_t u[6];
     double **ptr[6];
     size_t len[6], off, i, k;
-    aef_status_t st = AEF_OK;
+    aef_status_t st;
     if (path == NULL || m == NULL) {
         return AEF_ERR_NULL;
     }
     memset(m, 0, sizeof *m);
-    fp = fopen(path, "rb");
-    if (fp == NULL) {
-        return AEF_ERR_IO;
+    st = aef_bin_load(path, "AEFMODES", 1u, HEADER + 4, &buf, &size);
+    if (st != AEF_OK) {
+        return st;
     }
-    if (fseek(fp, 0, SEEK_END) != 0 || (size = ftell(fp)) < 0 ||
-        fseek(fp, 0, SEEK_SET) != 0) {
-        fclose(fp);
-        return AEF_ERR_IO;
-    }
-    buf = malloc(size > 0 ? (size_t)size : 1);
-    if (buf == NULL) {
-        fclose(fp);
-        return AEF_ERR_NOMEM;
-    }
-    if (fread(buf, 1, (size_t)size, fp) != (size_t)size) {
-        st = AEF_ERR_IO;
-    }
-    fclose(fp);
-    if (st == AEF_OK && (size < 8 || memcmp(buf, "AEFMODES", 8) != 0)) {
-        st = size < 8 ? AEF_ERR_TRUNCATED : AEF_ERR_MAGIC;
-    }
-    if (st == AEF_OK && (size_t)size < HEADER + 4) {
+    memcpy(u, buf + 8, sizeof u);
+    if (u[2] == 0 || u[3] == 0 || u[2] > (1u << 20) || u[3] > (1u << 20) ||
+        HEADER + 8 * payload_doubles(u[2], u[3]) + 4 != size) {
         st = AEF_ERR_TRUNCATED;
     }
     if (st == AEF_OK) {
-        memcpy(u, buf + 8, sizeof u);
-        if (u[0] != 1u) {
-            st = AEF_ERR_VERSION;
-        } else if (u[1] != 0x01020304u) {
-            st = AEF_ERR_BYTEORDER;
-        } else if (u[2] == 0 || u[3] == 0 || u[2] > (1u << 20) || u[3] > (1u << 20) ||
-                   HEADER + 8 * payload_doubles(u[2], u[3]) + 4 != (size_t)size) {
-            st = AEF_ERR_TRUNCATED;
-        }
-    }
-    if (st == AEF_OK) {
-        memcpy(&crc, buf + size - 4, 4);
-        if (crc != aef_crc32(0, buf, (size_t)size - 4)) {
-            st = AEF_ERR_CRC;
-        }
+        st = aef_bin_crc_check(buf, size);
     }
     if (st == AEF_OK) {
         m->nnode = u[2];

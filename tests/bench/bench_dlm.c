@@ -74,7 +74,7 @@ int main(void)
         }
         for (s = 0; s < 3; ++s) {
             aef_dlm_opts_t o;
-            double t0, t1, t2, t3, t4;
+            double t0, t1, t2, t3;
             const double k = 0.5;
             aef_dlm_opts_default(&o, (aef_dlm_scheme_t)s);
             o.mach = 0.7;
@@ -89,15 +89,12 @@ int main(void)
             LAPACKE_zgetrf(LAPACK_ROW_MAJOR, (lapack_int)m.nbox, (lapack_int)m.nbox,
                            (lapack_complex_double *)D[0], (lapack_int)m.nbox, piv);
             t3 = now_s();
-            (void)t4;
             if (s == 0) {
                 tpar = t1 - t0;
             }
-            printf("  %6u %-12s %10.3f %10.3f %12.3g %10.3f %12.3f%s\n", m.nbox, name[s], t1 - t0,
-                   t2 - t1,
-                   (double)m.nbox * m.nbox * aef_dlm_samples(o.scheme) / (t1 - t0), t3 - t2,
-                   t1 - t0 + t3 - t2,
-                   s == 1 ? "" : "");
+            printf("  %6u %-12s %10.3f %10.3f %12.3g %10.3f %12.3f\n", m.nbox, name[s], t1 - t0,
+                   t2 - t1, (double)m.nbox * m.nbox * aef_dlm_samples(o.scheme) / (t1 - t0),
+                   t3 - t2, t1 - t0 + t3 - t2);
             if (s == 1) {
                 printf("  %6s quartic / parabolic kernel time: %.2f (target <= 2)\n", "",
                        (t1 - t0) / tpar);

@@ -102,6 +102,39 @@ static void test_errors_name_file_line_key(void **state)
     expect_error(NULL, "[lower]\nE = 1 GPa", "[lower] E: given twice");
 }
 
+static void test_aero_section(void **state)
+{
+    aef_case_fin_t c;
+    char err[512];
+    (void)state;
+    /* defaults: the reference paper's setup */
+    assert_int_equal(aef_case_fin_load("data/fin/fin.ini", &c, err, sizeof err), AEF_OK);
+    assert_true(c.aero.dlm.mach == 0.7 && c.aero.dlm.scheme == AEF_DHM);
+    assert_true(c.aero.dlm.fit == AEF_DLM_DESMARAIS && c.aero.dlm.symmetry == 0);
+    aef_assert_close(c.aero.dlm.b_ref, 0.5 * c.fin.root_chord, 1e-15, 0.0);
+    assert_int_equal(c.aero.nchord * (c.aero.nspan_lower + c.aero.nspan_upper), 80);
+    assert_int_equal(c.aero.nk, 11);
+    /* given */
+    assert_int_equal(aef_case_fin_load(variant(NULL, "[aero]\nscheme = quartic\nfit = laschka\n"
+                                                     "symmetry = antisymmetric\nmach = 0.5\n"
+                                                     "b_ref = 50 mm\nk = 0, 0.25,1.5"),
+                                       &c, err, sizeof err),
+                     AEF_OK);
+    unlink(path);
+    assert_true(c.aero.dlm.scheme == AEF_DLM_QUARTIC && c.aero.dlm.fit == AEF_DLM_LASCHKA);
+    assert_true(c.aero.dlm.symmetry == -1 && c.aero.dlm.mach == 0.5);
+    aef_assert_close(c.aero.dlm.b_ref, 0.05, 1e-15, 0.0);
+    assert_int_equal(c.aero.nk, 3);
+    assert_true(c.aero.k[0] == 0.0 && c.aero.k[1] == 0.25 && c.aero.k[2] == 1.5);
+    /* errors */
+    expect_error(NULL, "[aero]\nscheme = vortex", "[aero] scheme: 'vortex' is not one of");
+    expect_error(NULL, "[aero]\nfit = dhm", "[aero] fit: 'dhm' is not one of laschka, desmarais");
+    expect_error(NULL, "[aero]\nscheme = dhm\nscheme = dhm", "[aero] scheme: given twice");
+    expect_error(NULL, "[aero]\nk = 0, 0.5, 0.5", "[aero] k: want rising");
+    expect_error(NULL, "[aero]\nk = 0.1; 0.2", "[aero] k: unexpected ';'");
+    expect_error(NULL, "[aero]\nmach = 1", "[aero] mach: must be in [0, 1)");
+}
+
 static void test_units(void **state)
 {
     double v;
@@ -130,6 +163,7 @@ int main(void)
         cmocka_unit_test(test_bundled_case_is_the_default_fin),
         cmocka_unit_test(test_errors_name_file_line_key),
         cmocka_unit_test(test_units),
+        cmocka_unit_test(test_aero_section),
     };
     return cmocka_run_group_tests_name("case_fin", tests, NULL, NULL);
 }

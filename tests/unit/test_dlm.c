@@ -175,6 +175,17 @@ static void box_mid(const aef_aero_mesh_t *m, unsigned i, double *c)
     c[2] = m->ctrl[3 * i + 2];
 }
 
+/* Normalwash at k = 0.7, b = 0.4 of pitch about x = 0.3 (sym > 0) or of
+ * the same times y (antisymmetric, sym < 0). */
+static void half_full_motion(const aef_aero_mesh_t *m, int sym, double complex *w)
+{
+    unsigned i;
+    for (i = 0; i < m->nbox; ++i) {
+        const double x = m->ctrl[3 * i], y = m->ctrl[3 * i + 1];
+        w[i] = (-1.0 + CI * (0.7 / 0.4) * (-(x - 0.3))) * (sym > 0 ? 1.0 : y);
+    }
+}
+
 static void test_half_equals_full(void **state)
 {
     /* a tapered swept wing with dihedral: the full wing (two panels) and
@@ -207,15 +218,8 @@ static void test_half_equals_full(void **state)
             aef_dlm_opts_default(&o, (aef_dlm_scheme_t)sc);
             o.mach = 0.6;
             o.b_ref = 0.4;
-            for (i = 0; i < mf.nbox; ++i) {
-                const double x = mf.ctrl[3 * i], y = mf.ctrl[3 * i + 1];
-                /* pitch about x = 0.3, or a roll-like twist times sign(y) */
-                wf[i] = (-1.0 + CI * (0.7 / 0.4) * (-(x - 0.3))) * (sym > 0 ? 1.0 : y);
-            }
-            for (i = 0; i < mh.nbox; ++i) {
-                const double x = mh.ctrl[3 * i], y = mh.ctrl[3 * i + 1];
-                wh[i] = (-1.0 + CI * (0.7 / 0.4) * (-(x - 0.3))) * (sym > 0 ? 1.0 : y);
-            }
+            half_full_motion(&mf, sym, wf);
+            half_full_motion(&mh, sym, wh);
             /* the normals of the mirrored boxes are mirrored: n_y flips,
              * and the normalwash of a motion normal to each box with it */
             o.symmetry = 0;

@@ -172,8 +172,9 @@ static void test_steady_limit(void **state)
             for (p = 0; p < 4; ++p) {
                 aef_dlm_kernel_terms_t t;
                 aef_dlm_kernel((aef_dlm_fit_t)f, machs[m], 1e-9, pts[p][0], pts[p][1], 1, &t);
-                /* K(k1) - K(0) = O(k1): 1e-9 * (r1 + |x0|) / r1 ... well
-                 * under 1e-7 for these points */
+                /* K(k1) - K(0) is O(k1 ln k1) plus O(omega x0 / U) from the
+                 * phase: with omega/U = 1e-9 and |x0|, r1 <= 2 both are below
+                 * 1e-7 (the ln factor is about 20) */
                 assert_true(cabs(t.k1e - t.k10) < 1e-7);
                 assert_true(cabs(t.k2e - t.k20) < 1e-7);
             }

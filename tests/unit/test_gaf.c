@@ -246,8 +246,10 @@ static void test_schemes_on_the_fin(void **state)
                 d0 = fmax(d0, cabs(Q[AEF_DLM_PARABOLIC][16 * q + e] - Q[AEF_DLM_QUARTIC][16 * q + e]));
                 d2 = fmax(d2, cabs(Q[AEF_DHM][16 * q + e] - Q[AEF_DLM_QUARTIC][16 * q + e]));
             }
-            diff[r][0] = q == 1 ? d0 / big : diff[r][0];
-            diff[r][1] = q == 1 ? d2 / big : diff[r][1];
+            if (q == 1) { /* k = 1 for the convergence check */
+                diff[r][0] = d0 / big;
+                diff[r][1] = d2 / big;
+            }
             print_message("fin %2u x %2u (%4u boxes), k %.1f: max |Q_parabolic - Q_quartic| "
                           "%.2e, |Q_DHM - Q_quartic| %.2e of max |Q| %.3g\n",
                           10 * ref[r], 8 * ref[r], m.nbox, ks[q], d0 / big, d2 / big, big);

@@ -1,0 +1,80 @@
+/* aefin offline: checked binary files (aefin/bin_file.h). */
+#include "aefin/bin_file.h"
+
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "aefin/afile.h"
+#include "aefin/rt/model.h"
+
+aef_status_t aef_bin_write(const char *path, const void *const *part, const size_t *len,
+                           unsigned nparts)
+{
+    aef_afile_t f;
+    uint32_t crc = 0;
+    unsigned i;
+    aef_status_t st = aef_afile_open(&f, path);
+    if (st != AEF_OK) {
+        return st;
+    }
+    for (i = 0; i < nparts; ++i) {
+        crc = aef_crc32(crc, part[i], len[i]);
+        fwrite(part[i], 1, len[i], f.fp);
+    }
+    fwrite(&crc, sizeof crc, 1, f.fp);
+    return aef_afile_commit(&f);
+}
+
+aef_status_t aef_bin_load(const char *path, const char magic[8], unsigned version,
+                          size_t min_size, unsigned char **buf, size_t *size)
+{
+    FILE *fp;
+    long n;
+    uint32_t u[2];
+    aef_status_t st = AEF_OK;
+    *buf = NULL;
+    *size = 0;
+    fp = fopen(path, "rb");
+    if (fp == NULL) {
+        return AEF_ERR_IO;
+    }
+    if (fseek(fp, 0, SEEK_END) != 0 || (n = ftell(fp)) < 0 || fseek(fp, 0, SEEK_SET) != 0) {
+        fclose(fp);
+        return AEF_ERR_IO;
+    }
+    *buf = malloc(n > 0 ? (size_t)n : 1);
+    if (*buf == NULL) {
+        fclose(fp);
+        return AEF_ERR_NOMEM;
+    }
+    if (fread(*buf, 1, (size_t)n, fp) != (size_t)n) {
+        st = AEF_ERR_IO;
+    }
+    fclose(fp);
+    if (st == AEF_OK && (n < 8 || memcmp(*buf, magic, 8) != 0)) {
+        st = n < 8 ? AEF_ERR_TRUNCATED : AEF_ERR_MAGIC;
+    }
+    if (st == AEF_OK && (size_t)n < (min_size > 20 ? min_size : 20)) {
+        st = AEF_ERR_TRUNCATED;
+    }
+    if (st == AEF_OK) {
+        memcpy(u, *buf + 8, sizeof u);
+        st = u[0] != version ? AEF_ERR_VERSION : u[1] != 0x01020304u ? AEF_ERR_BYTEORDER : AEF_OK;
+    }
+    if (st != AEF_OK) {
+        free(*buf);
+        *buf = NULL;
+        return st;
+    }
+    *size = (size_t)n;
+    return AEF_OK;
+}
+
+aef_status_t aef_bin_crc_check(const unsigned char *buf, size_t size)
+{
+    uint32_t crc;
+    memcpy(&crc, buf + size - 4, 4);
+    return crc == aef_crc32(0, buf, size - 4) ? AEF_OK : AEF_ERR_CRC;
+}

@@ -1,0 +1,83 @@
+/*
+ * Tests of the `aefin aero` command (tools/cmd_aero.c) run as a user
+ * would: modes of the bundled fin, then its GAFs; the files, their
+ * dimensions, and the errors for bad usage and a missing modes file.
+ * Argument (test_cmd_aero.args): the built aefin.
+ */
+#include "aef_test.h"
+
+#include <complex.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "aefin/gaf_file.h"
+
+static const char *aefin;
+
+static void test_bundled_case(void **state)
+{
+    char dir[64], args[320], out[16384], path[160];
+    static const char *const files[] = {"gaf.bin", "gaf.csv", "boxes.csv"};
+    aef_gaf_file_t g;
+    unsigned i;
+    (void)state;
+    strcpy(dir, "/tmp/aef_cmd_aero_XXXXXX");
+    assert_non_null(mkdtemp(dir));
+    snprintf(args, sizeof args, "modes data/fin/fin.ini -o %s/modes", dir);
+    assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 0);
+    snprintf(args, sizeof args, "aero data/fin/fin.ini --modes %s/modes/fm_basis.bin -o %s/aero",
+             dir, dir);
+    assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 0);
+    assert_non_null(strstr(out, "80 boxes (10 x (3 + 5)), 8 modes, 11 reduced frequencies"));
+    for (i = 0; i < 3; ++i) {
+        snprintf(path, sizeof path, "%s/aero/%s", dir, files[i]);
+        assert_int_equal(access(path, R_OK), 0);
+    }
+    snprintf(path, sizeof path, "%s/aero/gaf.bin", dir);
+    assert_int_equal(aef_gaf_read(path, &g), AEF_OK);
+    assert_int_equal(g.nk, 11);
+    assert_int_equal(g.nm, 8);
+    assert_true(g.mach == 0.7 && g.k[0] == 0.0);
+    /* steady Q is real; at k = 0.3 the diagonal terms of the modes that
+     * move the surface carry damping, Im Q_jj < 0 (e^{+i omega t}) */
+    for (i = 0; i < 64; ++i) {
+        assert_true(cimag(g.Q[i]) == 0.0);
+    }
+    for (i = 1; i < 4; ++i) {
+        assert_true(cimag(g.Q[(5 * 8 + i) * 8 + i]) < 0.0);
+    }
+    aef_gaf_file_free(&g);
+    snprintf(args, sizeof args, "rm -r %s", dir);
+    assert_int_equal(system(args), 0);
+}
+
+static void test_errors(void **state)
+{
+    char out[4096];
+    (void)state;
+    assert_int_equal(aef_test_run(aefin, "aero", out, sizeof out), 2);
+    assert_int_equal(aef_test_run(aefin, "aero data/fin/fin.ini --scheme vortex", out,
+                                  sizeof out),
+                     2);
+    assert_non_null(strstr(out, "--scheme: 'vortex'"));
+    assert_int_equal(aef_test_run(aefin, "aero data/fin/fin.ini --modes /nonexistent/m.bin",
+                                  out, sizeof out),
+                     1);
+    assert_non_null(strstr(out, "run aefin modes first"));
+}
+
+int main(int argc, char **argv)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_bundled_case),
+        cmocka_unit_test(test_errors),
+    };
+    if (argc != 2) {
+        fprintf(stderr, "usage: %s PATH-TO-AEFIN\n", argv[0]);
+        return 2;
+    }
+    aefin = argv[1];
+    return cmocka_run_group_tests_name("cmd_aero", tests, NULL, NULL);
+}
