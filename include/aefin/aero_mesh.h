@@ -24,6 +24,10 @@
 
 #include "aefin/rt/status.h"
 
+/* At most this many boxes in a mesh (a dense matrix of them would hold
+ * 16e12 bytes). */
+#define AEF_AERO_MAX_BOXES 1000000u
+
 typedef struct aef_aero_panel {
     double p1[3], c1; /* inboard leading edge (m) and chord (m, > 0) */
     double p4[3], c4; /* outboard leading edge and chord */
@@ -39,11 +43,14 @@ typedef struct aef_aero_mesh {
     double *normal;  /* nbox x 3 */
     double *area;    /* nbox, m^2 */
     double *chord;   /* nbox, m */
+    int *outboard;   /* nbox: the next box along the chord row of the same
+                        panel (its quarter-chord line starts where this one
+                        ends), or -1 at the panel's outboard edge */
 } aef_aero_mesh_t;
 
 /* Build the boxes of npanel panels. AEF_ERR_RANGE for a chord <= 0, zero
- * divisions, division points not rising from 0 to 1, or a panel of zero
- * span; AEF_ERR_NOMEM. */
+ * divisions, division points not rising from 0 to 1, a panel of zero
+ * span, or more than AEF_AERO_MAX_BOXES boxes; AEF_ERR_NOMEM. */
 aef_status_t aef_aero_mesh_build(const aef_aero_panel_t *panels, unsigned npanel,
                                  aef_aero_mesh_t *mesh);
 

@@ -69,6 +69,10 @@ void aef_dlm_opts_default(aef_dlm_opts_t *o, aef_dlm_scheme_t scheme);
 /* Samples of the numerator per doublet line: 3, 5 or 1. */
 unsigned aef_dlm_samples(aef_dlm_scheme_t scheme);
 
+/* Kernel evaluations aef_dlm_matrices makes per reduced frequency > 0 (a
+ * line end shared by two boxes of a chord row counts once). */
+double aef_dlm_kernel_count(const aef_aero_mesh_t *mesh, const aef_dlm_opts_t *o);
+
 /*
  * aef_dlm_matrices: D for nk reduced frequencies k[0..nk-1] >= 0 in one
  * pass: the steady part and each box pair's geometry (local coordinates,

@@ -78,13 +78,16 @@ typedef struct aef_dlm_kernel_geom {
  * nonplanar = 0 skips K2 (k2e and k20 are 0). On the line r1 = 0 the
  * limits are used: downstream (x0 > 0) K1 -> -2, K2 -> 4 times
  * e^{-i omega x0/U}, upstream both 0 (and so the steady values).
- * aef_dlm_kernel_at: the terms at w = omega/U >= 0 (1/m).
+ * aef_dlm_kernel_at: the terms at w = omega/U >= 0 (1/m), given the
+ * phase ex = e^{-i omega x0/U} (callers with many pairs form it as a
+ * product of a receiving and a sending factor, e^{-i w x_r} e^{+i w x_s}).
  * aef_dlm_kernel: both in one call.
  * Arguments are not checked (a hot path): the caller keeps them in range.
  */
 void aef_dlm_kernel_geom(aef_dlm_fit_t fit, double mach, double x0, double r1, int nonplanar,
                          aef_dlm_kernel_geom_t *g);
-void aef_dlm_kernel_at(const aef_dlm_kernel_geom_t *g, double w, aef_dlm_kernel_terms_t *out);
+void aef_dlm_kernel_at(const aef_dlm_kernel_geom_t *g, double w, double complex ex,
+                       aef_dlm_kernel_terms_t *out);
 void aef_dlm_kernel(aef_dlm_fit_t fit, double mach, double w, double x0, double r1,
                     int nonplanar, aef_dlm_kernel_terms_t *out);
 

@@ -24,6 +24,11 @@
 aef_status_t aef_vlm_aic(const aef_aero_mesh_t *mesh, double mach, int symmetry,
                          double *aic);
 
+/* Row i (< nbox) of the AIC into row (nbox, caller's); arguments as
+ * aef_vlm_aic's, not checked (for callers that build matrices by rows). */
+void aef_vlm_aic_row(const aef_aero_mesh_t *mesh, double mach, int symmetry, unsigned i,
+                     double *row);
+
 /*
  * aef_vlm_solve: circulations gamma (nbox, m^2/s per unit rhs) with
  * AIC gamma = rhs; rhs_i = -(V_inf . n_i) - (surface normal velocity),

@@ -15,6 +15,7 @@ void aef_aero_mesh_free(aef_aero_mesh_t *m)
         free(m->normal);
         free(m->area);
         free(m->chord);
+        free(m->outboard);
         memset(m, 0, sizeof *m);
     }
 }
@@ -69,6 +70,10 @@ aef_status_t aef_aero_mesh_build(const aef_aero_panel_t *panels, unsigned npanel
             !divisions_ok(p->span_div, p->nspan)) {
             return AEF_ERR_RANGE;
         }
+        if (p->nchord > AEF_AERO_MAX_BOXES / p->nspan ||
+            n + p->nchord * p->nspan > AEF_AERO_MAX_BOXES) {
+            return AEF_ERR_RANGE;
+        }
         n += p->nchord * p->nspan;
     }
     if (n == 0) {
@@ -82,7 +87,9 @@ aef_status_t aef_aero_mesh_build(const aef_aero_panel_t *panels, unsigned npanel
     m->normal = malloc((size_t)n * 3 * sizeof *m->normal);
     m->area = malloc(n * sizeof *m->area);
     m->chord = malloc(n * sizeof *m->chord);
-    if (!m->corner || !m->qa || !m->qb || !m->ctrl || !m->normal || !m->area || !m->chord) {
+    m->outboard = malloc(n * sizeof *m->outboard);
+    if (!m->corner || !m->qa || !m->qb || !m->ctrl || !m->normal || !m->area || !m->chord ||
+        !m->outboard) {
         aef_aero_mesh_free(m);
         return AEF_ERR_NOMEM;
     }
@@ -106,6 +113,7 @@ aef_status_t aef_aero_mesh_build(const aef_aero_panel_t *panels, unsigned npanel
                 at(p, s0, 0.5 * (t0 + t1), mid_in);
                 at(p, s1, 0.5 * (t0 + t1), mid_out);
                 m->chord[b] = mid_out[0] - mid_in[0];
+                m->outboard[b] = j + 1 < p->nspan ? (int)(b + p->nchord) : -1;
                 /* normal: x-hat cross the quarter-chord direction (so a
                  * flat wing with y outboard has +z) */
                 for (d = 0; d < 3; ++d) {

@@ -175,9 +175,9 @@ void aef_dlm_kernel_geom(aef_dlm_fit_t fit, double mach, double x0, double r1, i
     g->k20 = nonplanar ? 2.0 + x0 / g->R * (2.0 + g->c2) : 0.0;
 }
 
-void aef_dlm_kernel_at(const aef_dlm_kernel_geom_t *g, double w, aef_dlm_kernel_terms_t *out)
+void aef_dlm_kernel_at(const aef_dlm_kernel_geom_t *g, double w, double complex ex,
+                       aef_dlm_kernel_terms_t *out)
 {
-    const double complex ex = cos(w * g->x0) - CI * sin(w * g->x0); /* e^{-i omega x0/U} */
     double k1;
     double complex ph, ii1, ii2;
     if (g->on_line) {
@@ -207,7 +207,7 @@ void aef_dlm_kernel(aef_dlm_fit_t fit, double mach, double w, double x0, double 
 {
     aef_dlm_kernel_geom_t g;
     aef_dlm_kernel_geom(fit, mach, x0, r1, nonplanar, &g);
-    aef_dlm_kernel_at(&g, w, out);
+    aef_dlm_kernel_at(&g, w, cos(w * x0) - CI * sin(w * x0), out);
 }
 
 void aef_dlm_kernel_integrals(aef_dlm_fit_t fit, double u1, double k1, double complex *i1,

@@ -1,8 +1,9 @@
 /*
  * aefin offline: doublet-line integration weights (aefin/dlm_line.h).
  *
- * Weights are W[m] = int l_m(s) w(s) ds with l_m the Lagrange polynomials
- * of the nodes. Near the line, w's moments M_n = int s^n w ds come from
+ * Weights are W[m] = int l_m(s) w(s) ds = sum_n l_mn M_n with l_mn the
+ * coefficients of the nodes' Lagrange polynomials and M_n = int s^n w ds
+ * the moments: by Gauss-Legendre far from the line; near it from
  * t = s - y, t in [ta, tb] = [-1 - y, 1 - y], s^n = (t + y)^n and
  *   L1_n = int t^n / (t^2 + z^2) dt:
  *     L1_0 = atan2(2 z, z^2 + ta tb) / z   (z = 0: 1/ta - 1/tb, finite part)
@@ -125,49 +126,51 @@ static void moments_near(unsigned degree, double y, double z, double *m1, double
     }
 }
 
+/* Far from the line: the moments by 8-point Gauss-Legendre. */
+static void moments_far(unsigned degree, double y, double z, double *m1, double *m2)
+{
+    unsigned g, n;
+    for (n = 0; n <= degree; ++n) {
+        m1[n] = 0.0;
+        if (m2 != 0) {
+            m2[n] = 0.0;
+        }
+    }
+    for (g = 0; g < 8; ++g) {
+        const double s = gl_x[g], d = 1.0 / ((y - s) * (y - s) + z * z);
+        double f = gl_w[g] * d;
+        for (n = 0; n <= degree; ++n) {
+            m1[n] += f;
+            if (m2 != 0) {
+                m2[n] += f * d;
+            }
+            f *= s;
+        }
+    }
+}
+
 void aef_dlm_line_weights(unsigned degree, double y, double z, double *w1, double *w2)
 {
-    unsigned m, n, g;
+    double m1[5], m2[5];
+    unsigned m, n;
     if (degree != 0 && degree != 4) {
         degree = 2;
     }
     if (y * y + z * z > 36.0) {
-        for (m = 0; m <= degree; ++m) {
-            w1[m] = 0.0;
-            if (w2 != 0) {
-                w2[m] = 0.0;
-            }
-        }
-        for (g = 0; g < 8; ++g) {
-            const double s = gl_x[g], d = 1.0 / ((y - s) * (y - s) + z * z);
-            for (m = 0; m <= degree; ++m) {
-                const double *l = lagrange(degree, m);
-                double v = 0.0;
-                for (n = degree + 1; n-- > 0;) {
-                    v = v * s + l[n];
-                }
-                w1[m] += gl_w[g] * v * d;
-                if (w2 != 0) {
-                    w2[m] += gl_w[g] * v * d * d;
-                }
-            }
-        }
-        return;
-    }
-    {
-        double m1[5], m2[5];
+        moments_far(degree, y, z, m1, w2 != 0 ? m2 : 0);
+    } else {
         moments_near(degree, y, z, m1, w2 != 0 ? m2 : 0);
-        for (m = 0; m <= degree; ++m) {
-            const double *l = lagrange(degree, m);
-            double a = 0.0, b = 0.0;
-            for (n = 0; n <= degree; ++n) {
-                a += l[n] * m1[n];
-                b += w2 != 0 ? l[n] * m2[n] : 0.0;
-            }
-            w1[m] = a;
-            if (w2 != 0) {
-                w2[m] = b;
-            }
+    }
+    for (m = 0; m <= degree; ++m) { /* W[m] = sum_n l_mn M_n */
+        const double *l = lagrange(degree, m);
+        double a = 0.0, b = 0.0;
+        for (n = 0; n <= degree; ++n) {
+            a += l[n] * m1[n];
+            b += w2 != 0 ? l[n] * m2[n] : 0.0;
+        }
+        w1[m] = a;
+        if (w2 != 0) {
+            w2[m] = b;
         }
     }
 }

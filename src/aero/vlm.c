@@ -69,43 +69,48 @@ static void horseshoe(const double *p, const double *a, const double *b, double 
     }
 }
 
+void aef_vlm_aic_row(const aef_aero_mesh_t *m, double mach, int sym, unsigned i, double *row)
+{
+    const double beta = sqrt(1.0 - mach * mach);
+    const double *n = m->normal + 3 * (size_t)i;
+    double p[3];
+    unsigned j, d;
+    memcpy(p, m->ctrl + 3 * (size_t)i, sizeof p);
+    p[0] /= beta; /* Prandtl-Glauert stretch */
+    for (j = 0; j < m->nbox; ++j) {
+        double a[3], b[3], v[3], w;
+        memcpy(a, m->qa + 3 * (size_t)j, sizeof a);
+        memcpy(b, m->qb + 3 * (size_t)j, sizeof b);
+        a[0] /= beta;
+        b[0] /= beta;
+        horseshoe(p, a, b, v);
+        w = n[0] * v[0] + n[1] * v[1] + n[2] * v[2];
+        if (sym != 0) { /* image about y = 0, its ends swapped */
+            double ai[3], bi[3], vi[3];
+            for (d = 0; d < 3; ++d) {
+                ai[d] = b[d];
+                bi[d] = a[d];
+            }
+            ai[1] = -ai[1];
+            bi[1] = -bi[1];
+            horseshoe(p, ai, bi, vi);
+            w += (double)sym * (n[0] * vi[0] + n[1] * vi[1] + n[2] * vi[2]);
+        }
+        row[j] = w;
+    }
+}
+
 aef_status_t aef_vlm_aic(const aef_aero_mesh_t *m, double mach, int sym, double *aic)
 {
-    double beta;
-    unsigned i, j, d;
+    unsigned i;
     if (m == NULL || aic == NULL) {
         return AEF_ERR_NULL;
     }
     if (!(mach >= 0.0 && mach < 1.0) || sym < -1 || sym > 1) {
         return AEF_ERR_RANGE;
     }
-    beta = sqrt(1.0 - mach * mach);
     for (i = 0; i < m->nbox; ++i) {
-        double p[3];
-        const double *n = m->normal + 3 * (size_t)i;
-        memcpy(p, m->ctrl + 3 * (size_t)i, sizeof p);
-        p[0] /= beta; /* Prandtl-Glauert stretch */
-        for (j = 0; j < m->nbox; ++j) {
-            double a[3], b[3], v[3], w;
-            memcpy(a, m->qa + 3 * (size_t)j, sizeof a);
-            memcpy(b, m->qb + 3 * (size_t)j, sizeof b);
-            a[0] /= beta;
-            b[0] /= beta;
-            horseshoe(p, a, b, v);
-            w = n[0] * v[0] + n[1] * v[1] + n[2] * v[2];
-            if (sym != 0) { /* image about y = 0, its ends swapped */
-                double ai[3], bi[3], vi[3];
-                for (d = 0; d < 3; ++d) {
-                    ai[d] = b[d];
-                    bi[d] = a[d];
-                }
-                ai[1] = -ai[1];
-                bi[1] = -bi[1];
-                horseshoe(p, ai, bi, vi);
-                w += (double)sym * (n[0] * vi[0] + n[1] * vi[1] + n[2] * vi[2]);
-            }
-            aic[(size_t)i * m->nbox + j] = w;
-        }
+        aef_vlm_aic_row(m, mach, sym, i, aic + (size_t)i * m->nbox);
     }
     return AEF_OK;
 }

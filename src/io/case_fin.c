@@ -175,7 +175,7 @@ static int handler(void *user, const char *section, const char *name,
             snprintf(c->msg, sizeof c->msg, "[case] %s: unknown key", name);
             return 0;
         }
-        snprintf(c->name, sizeof c->name, "%s", value);
+        snprintf(c->name, sizeof c->name, "%.63s", value);
         return 1;
     }
     if (strcmp(section, "aero") == 0) {

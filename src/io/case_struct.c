@@ -207,7 +207,8 @@ static int is_kind(const char *section, const char *kind, const char **name)
 static int material(reader_t *r, const char *name, aef_fem_material_t *m)
 {
     char sec[80];
-    snprintf(sec, sizeof sec, "material.%s", name);
+    /* sections are under 64 characters: a longer name matches none, cut or not */
+    snprintf(sec, sizeof sec, "material.%.70s", name);
     if (find(r, sec, "E") != NULL) {
         double E = num(r, sec, "E", AEF_UNIT_PRESSURE, 1, 0.0, 1);
         double nu = num(r, sec, "nu", AEF_UNIT_NONE, 1, 0.0, 0);
@@ -480,11 +481,11 @@ aef_status_t aef_case_struct_load(const char *path, aef_case_struct_t *c,
         return AEF_ERR_NOMEM;
     }
     memset(c, 0, sizeof *c);
-    snprintf(c->name, sizeof c->name, "%s", path);
+    snprintf(c->name, sizeof c->name, "%.63s", path);
     {
         const char *nm = find(&r, "case", "name");
         if (nm != NULL) {
-            snprintf(c->name, sizeof c->name, "%s", nm);
+            snprintf(c->name, sizeof c->name, "%.63s", nm);
         }
     }
     c->n_modes = (unsigned)num(&r, "modes", "count", AEF_UNIT_NONE, 0, 6.0, 1);

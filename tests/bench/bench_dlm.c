@@ -93,7 +93,7 @@ int main(void)
                 tpar = t1 - t0;
             }
             printf("  %6u %-12s %10.3f %10.3f %12.3g %10.3f %12.3f\n", m.nbox, name[s], t1 - t0,
-                   t2 - t1, (double)m.nbox * m.nbox * aef_dlm_samples(o.scheme) / (t1 - t0),
+                   t2 - t1, aef_dlm_kernel_count(&m, &o) / (t1 - t0),
                    t3 - t2, t1 - t0 + t3 - t2);
             if (s == 1) {
                 printf("  %6s quartic / parabolic kernel time: %.2f (target <= 2)\n", "",
