@@ -10,6 +10,7 @@
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "aefin/dlm.h"
 #include "aefin/dlm_kernel.h"
@@ -157,6 +158,136 @@ static void test_two_dimensional_limit(void **state)
         aef_assert_close(phase_deg(ep), phase_deg(th_plunge), 0.0, 1.0);
         aef_assert_close(cabs(et), cabs(th_pitch), 0.015, 0.0);
         aef_assert_close(phase_deg(et), phase_deg(th_pitch), 0.0, 1.0);
+    }
+}
+
+/*
+ * Midspan section coefficients of half rectangular wings (chord 1, b 0.5,
+ * symmetry plane at y = 0) at the reduced frequencies k[0..2], quartic
+ * scheme with Desmarais' fit, nc chordwise boxes: out[a][q][c] for the
+ * aspect ratios ars[a] and c = lift in plunge (h/b = 1, down), lift in
+ * pitch (1 rad nose up about midchord), moment in plunge, moment in pitch
+ * (nose up, about midchord, on the chord squared). The strip at the
+ * symmetry plane is square (width 1/nc); strips grow by 1.3 outboard up
+ * to a width of 1, a third of the wavelength 2 pi b / k at k = 1 (the
+ * quartic wants under a half).
+ */
+static void sections(unsigned nc, const double *ks, const double *ars, unsigned nar,
+                     double complex out[][3][4])
+{
+    const double b = 0.5;
+    unsigned a, i, q;
+    for (a = 0; a < nar; ++a) {
+        const double half = 0.5 * ars[a];
+        double div[400], y = 0.0, w = 1.0 / nc;
+        unsigned ns = 0;
+        aef_aero_panel_t p = {{-0.5, 0.0, 0.0}, 1.0, {-0.5, 0.0, 0.0}, 1.0, 0, 0, NULL, NULL};
+        aef_aero_mesh_t m;
+        aef_dlm_opts_t o;
+        double complex *D[3], *rhs;
+        lapack_int *piv;
+        div[0] = 0.0;
+        while (y < half) {
+            if (y + 1.5 * w > half) {
+                w = half - y; /* the last strip takes the rest */
+            }
+            y += w;
+            div[++ns] = y / half;
+            w = fmin(1.3 * w, 1.0);
+            assert_true(ns < 399);
+        }
+        div[ns] = 1.0;
+        p.p4[1] = half;
+        p.nchord = nc;
+        p.nspan = ns;
+        p.span_div = div;
+        assert_int_equal(aef_aero_mesh_build(&p, 1, &m), AEF_OK);
+        for (q = 0; q < 3; ++q) {
+            D[q] = malloc((size_t)m.nbox * m.nbox * sizeof *D[q]);
+            assert_non_null(D[q]);
+        }
+        rhs = malloc(2 * (size_t)m.nbox * sizeof *rhs);
+        piv = malloc(m.nbox * sizeof *piv);
+        assert_non_null(rhs);
+        assert_non_null(piv);
+        aef_dlm_opts_default(&o, AEF_DLM_QUARTIC);
+        o.b_ref = b;
+        o.symmetry = 1;
+        assert_int_equal(aef_dlm_matrices(&m, &o, 3, ks, D), AEF_OK);
+        for (q = 0; q < 3; ++q) {
+            const double k = ks[q];
+            for (i = 0; i < m.nbox; ++i) {
+                const double x = m.ctrl[3 * i];
+                rhs[2 * i] = CI * (k / b) * (-b);           /* plunge: z = -b */
+                rhs[2 * i + 1] = -1.0 + CI * (k / b) * (-x); /* pitch: z = -x */
+            }
+            assert_int_equal(LAPACKE_zgesv(LAPACK_ROW_MAJOR, (lapack_int)m.nbox, 2,
+                                           (lapack_complex_double *)D[q], (lapack_int)m.nbox,
+                                           piv, (lapack_complex_double *)rhs, 2),
+                             0);
+            memset(out[a][q], 0, sizeof out[a][q]);
+            for (i = 0; i < nc; ++i) { /* the strip at the symmetry plane */
+                const double xd = 0.5 * (m.qa[3 * i] + m.qb[3 * i]);
+                out[a][q][0] += rhs[2 * i] * m.chord[i];
+                out[a][q][1] += rhs[2 * i + 1] * m.chord[i];
+                out[a][q][2] -= rhs[2 * i] * m.chord[i] * xd;
+                out[a][q][3] -= rhs[2 * i + 1] * m.chord[i] * xd;
+            }
+        }
+        for (q = 0; q < 3; ++q) {
+            free(D[q]);
+        }
+        free(rhs);
+        free(piv);
+        aef_aero_mesh_free(&m);
+    }
+}
+
+static void test_two_dimensional_limit_moments(void **state)
+{
+    /* lift and moment, pitch and plunge, of the section at the symmetry
+     * plane for AR 20, 40, 80, extrapolated linearly in 1/AR (40 and 80),
+     * on meshes of 6, 12 and 24 chordwise boxes (square boxes at the
+     * section). The error falls as 1/nc (the ratio of successive
+     * differences is printed and checked to be about 2, the condition for
+     * the step), so one Richardson step from 12 and 24 gives the converged
+     * value, compared with Theodorsen within the issue's 1.5 % and 1 degree */
+    static const double ks[3] = {0.1, 0.5, 1.0}, ars[3] = {20.0, 40.0, 80.0};
+    static const unsigned ncs[3] = {6, 12, 24};
+    static const char *name[4] = {"lift, plunge", "lift, pitch", "moment, plunge",
+                                  "moment, pitch"};
+    double complex v[3][3][3][4], e[3][3][4]; /* [nc][ar][k][c], extrapolated [nc][k][c] */
+    unsigned n, q, c;
+    (void)state;
+    for (n = 0; n < 3; ++n) {
+        sections(ncs[n], ks, ars, 3, v[n]);
+        for (q = 0; q < 3; ++q) {
+            for (c = 0; c < 4; ++c) {
+                e[n][q][c] = 2.0 * v[n][2][q][c] - v[n][1][q][c];
+            }
+        }
+    }
+    for (q = 0; q < 3; ++q) {
+        const double k = ks[q];
+        const double complex C = theodorsen(k);
+        const double complex th[4] = {-pi * k * k + 2.0 * pi * CI * k * C,
+                                      pi * CI * k + 2.0 * pi * C * (1.0 + 0.5 * CI * k),
+                                      0.5 * pi * CI * k * C,
+                                      0.5 * pi * (-0.5 * CI * k + k * k / 8.0 +
+                                                  C * (1.0 + 0.5 * CI * k))};
+        for (c = 0; c < 4; ++c) {
+            const double complex r = 2.0 * e[2][q][c] - e[1][q][c];
+            const double ratio = cabs(e[1][q][c] - e[0][q][c]) / cabs(e[2][q][c] - e[1][q][c]);
+            print_message("k %.1f %-14s: nc 6/12/24 |%.4f| |%.4f| |%.4f| (ratio %.2f) -> %.4f at "
+                          "%7.2f deg; Theodorsen %.4f at %7.2f deg\n",
+                          k, name[c], cabs(e[0][q][c]), cabs(e[1][q][c]), cabs(e[2][q][c]), ratio,
+                          cabs(r), phase_deg(r), cabs(th[c]), phase_deg(th[c]));
+            /* first order gives 2 (measured 2.2 to 2.6: a little faster,
+             * so the step over-corrects by under 0.5 %) */
+            assert_true(ratio > 1.5 && ratio < 3.0);
+            aef_assert_close(cabs(r), cabs(th[c]), 0.015, 0.0);
+            aef_assert_close(phase_deg(r), phase_deg(th[c]), 0.0, 1.0);
+        }
     }
 }
 
@@ -503,6 +634,7 @@ int main(void)
         cmocka_unit_test(test_theodorsen_function),
         cmocka_unit_test(test_continuity_k_to_zero),
         cmocka_unit_test(test_two_dimensional_limit),
+        cmocka_unit_test(test_two_dimensional_limit_moments),
         cmocka_unit_test(test_half_equals_full),
         cmocka_unit_test(test_nonplanar_steady_kernel),
         cmocka_unit_test(test_nonplanar_increment),
