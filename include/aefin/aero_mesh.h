@@ -46,6 +46,7 @@ typedef struct aef_aero_mesh {
     int *outboard;   /* nbox: the next box along the chord row of the same
                         panel (its quarter-chord line starts where this one
                         ends), or -1 at the panel's outboard edge */
+    int *inboard;    /* nbox: the previous one, or -1 at the inboard edge */
 } aef_aero_mesh_t;
 
 /* Build the boxes of npanel panels. AEF_ERR_RANGE for a chord <= 0, zero

@@ -16,6 +16,7 @@ void aef_aero_mesh_free(aef_aero_mesh_t *m)
         free(m->area);
         free(m->chord);
         free(m->outboard);
+        free(m->inboard);
         memset(m, 0, sizeof *m);
     }
 }
@@ -88,8 +89,9 @@ aef_status_t aef_aero_mesh_build(const aef_aero_panel_t *panels, unsigned npanel
     m->area = malloc(n * sizeof *m->area);
     m->chord = malloc(n * sizeof *m->chord);
     m->outboard = malloc(n * sizeof *m->outboard);
+    m->inboard = malloc(n * sizeof *m->inboard);
     if (!m->corner || !m->qa || !m->qb || !m->ctrl || !m->normal || !m->area || !m->chord ||
-        !m->outboard) {
+        !m->outboard || !m->inboard) {
         aef_aero_mesh_free(m);
         return AEF_ERR_NOMEM;
     }
@@ -114,6 +116,7 @@ aef_status_t aef_aero_mesh_build(const aef_aero_panel_t *panels, unsigned npanel
                 at(p, s1, 0.5 * (t0 + t1), mid_out);
                 m->chord[b] = mid_out[0] - mid_in[0];
                 m->outboard[b] = j + 1 < p->nspan ? (int)(b + p->nchord) : -1;
+                m->inboard[b] = j > 0 ? (int)(b - p->nchord) : -1;
                 /* normal: x-hat cross the quarter-chord direction (so a
                  * flat wing with y outboard has +z) */
                 for (d = 0; d < 3; ++d) {

@@ -179,7 +179,6 @@ typedef struct pass {
     const aef_aero_mesh_t *mesh;
     const aef_dlm_opts_t *o;
     const line_t *lines;   /* nbox x nimg */
-    const char *start;     /* nbox: 1 where a chord row of a panel begins */
     unsigned nimg, ns, nkc;
     const double *w;       /* nkc: omega/U */
     const double complex *er, *es; /* nbox x nkc: e^{-i w x_ctrl}; nbox x ns x nkc:
@@ -211,7 +210,7 @@ static void pass_row(const pass_t *ps, unsigned i, double *steady)
         oscillating |= ps->w[q] > 0.0;
     }
     for (j = 0; j < m->nbox && oscillating; ++j) {
-        if (!ps->start[j]) {
+        if (m->inboard[j] >= 0) { /* chains start at the inboard edge */
             continue;
         }
         for (img = 0; img < ps->nimg; ++img) {
@@ -244,7 +243,6 @@ aef_status_t aef_dlm_matrices(const aef_aero_mesh_t *mesh, const aef_dlm_opts_t 
     double w[KCHUNK], sv[5];
     double complex *er = NULL, *es = NULL;
     line_t *lines = NULL;
-    char *start = NULL;
     unsigned q, q0, nimg, ns;
     long i;
     pass_t ps;
@@ -266,26 +264,20 @@ aef_status_t aef_dlm_matrices(const aef_aero_mesh_t *mesh, const aef_dlm_opts_t 
     nimg = o->symmetry != 0 ? 2u : 1u;
     ns = aef_dlm_line_nodes(degree_of(o->scheme), sv);
     lines = malloc((size_t)mesh->nbox * nimg * sizeof *lines);
-    start = malloc(mesh->nbox);
     er = malloc((size_t)mesh->nbox * KCHUNK * sizeof *er);
     es = malloc((size_t)mesh->nbox * ns * KCHUNK * sizeof *es);
-    if (lines == NULL || start == NULL || er == NULL || es == NULL) {
+    if (lines == NULL || er == NULL || es == NULL) {
         goto out;
     }
-    memset(start, 1, mesh->nbox);
     for (i = 0; i < (long)mesh->nbox; ++i) {
         unsigned img;
         for (img = 0; img < nimg; ++img) {
             line_of(mesh, (unsigned)i, (int)img, &lines[(size_t)i * nimg + img]);
         }
-        if (mesh->outboard[i] >= 0) {
-            start[mesh->outboard[i]] = 0;
-        }
     }
     ps.mesh = mesh;
     ps.o = o;
     ps.lines = lines;
-    ps.start = start;
     ps.nimg = nimg;
     ps.ns = ns;
     ps.w = w;
@@ -343,7 +335,6 @@ aef_status_t aef_dlm_matrices(const aef_aero_mesh_t *mesh, const aef_dlm_opts_t 
     st = AEF_OK;
 out:
     free(lines);
-    free(start);
     free(er);
     free(es);
     return st;

@@ -133,8 +133,16 @@ static void i12(const aef_dlm_kernel_geom_t *g, double k1, double complex ph, in
     if (g->u1 >= 0.0) {
         *i1 = ph * r1;
         *i2 = ph * r2;
+    } else if (!want_2) {
+        /* I(u) = 2 Re I(0) - conj I(-u), conj I(-u) = e^{-iku} conj(r(-u));
+         * Re I1(0) = 1 + k Im S_I(0) = 1 - k^2 sum a_n d_n */
+        double s = 0.0;
+        for (n = 0; n < nt; ++n) {
+            s += a[n] * d[n];
+        }
+        *i1 = 2.0 * (1.0 - k1 * k1 * s) - ph * conj(r1);
+        *i2 = 0.0;
     } else {
-        /* I(u) = 2 Re I(0) - conj I(-u), conj I(-u) = e^{-iku} conj(r(-u)) */
         double complex z1, z2;
         i12_reduced(nt, a, p, d, ones, 0.0, 1.0, 1.0, 1.0, k1, want_2, &z1, &z2);
         *i1 = 2.0 * creal(z1) - ph * conj(r1);
@@ -170,9 +178,13 @@ void aef_dlm_kernel_geom(aef_dlm_fit_t fit, double mach, double x0, double r1, i
     g->R = sqrt(x0 * x0 + beta2 * r1 * r1);
     set_u1(g, (mach * g->R - x0) / (beta2 * r1));
     g->mr = mach * r1 / g->R;
-    g->c2 = beta2 * r1 * r1 / (g->R * g->R);
     g->k10 = -1.0 - x0 / g->R;
-    g->k20 = nonplanar ? 2.0 + x0 / g->R * (2.0 + g->c2) : 0.0;
+    if (nonplanar) {
+        g->c2 = beta2 * r1 * r1 / (g->R * g->R);
+        g->k20 = 2.0 + x0 / g->R * (2.0 + g->c2);
+    } else {
+        g->c2 = g->k20 = 0.0;
+    }
 }
 
 void aef_dlm_kernel_at(const aef_dlm_kernel_geom_t *g, double w, double complex ex,

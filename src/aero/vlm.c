@@ -56,47 +56,91 @@ static void trailing(const double *p, const double *a, double *v)
     v[2] = k * r[1];
 }
 
-/* Horseshoe a -> b with legs to +infinity: (inf -> a) + (a -> b) + (b -> inf). */
-static void horseshoe(const double *p, const double *a, const double *b, double *v)
+/* The normal velocity at p (normal n) of the horseshoe a -> b with legs to
+ * +infinity, (inf -> a) + (a -> b) + (b -> inf); va is the velocity of
+ * the leg from a, vb is set to the one from b (shared with a horseshoe
+ * starting at b). */
+static double horseshoe_wash(const double *p, const double *n, const double *a, const double *b,
+                             const double *va, double *vb)
 {
-    double va[3], vb[3], vs[3];
-    unsigned d;
+    double vs[3];
     segment(p, a, b, vs);
-    trailing(p, a, va);
     trailing(p, b, vb);
-    for (d = 0; d < 3; ++d) {
-        v[d] = vs[d] + vb[d] - va[d];
+    return n[0] * (vs[0] + vb[0] - va[0]) + n[1] * (vs[1] + vb[1] - va[1]) +
+           n[2] * (vs[2] + vb[2] - va[2]);
+}
+
+/* The quarter-chord ends of box j, stretched, for the image when img. */
+static void ends(const aef_aero_mesh_t *m, unsigned j, double beta, int img, double *a,
+                 double *b)
+{
+    const double *qa = m->qa + 3 * (size_t)j, *qb = m->qb + 3 * (size_t)j;
+    if (img) { /* the image about y = 0, its ends swapped */
+        a[0] = qb[0] / beta;
+        a[1] = -qb[1];
+        a[2] = qb[2];
+        b[0] = qa[0] / beta;
+        b[1] = -qa[1];
+        b[2] = qa[2];
+    } else {
+        a[0] = qa[0] / beta;
+        a[1] = qa[1];
+        a[2] = qa[2];
+        b[0] = qb[0] / beta;
+        b[1] = qb[1];
+        b[2] = qb[2];
     }
 }
 
 void aef_vlm_aic_row(const aef_aero_mesh_t *m, double mach, int sym, unsigned i, double *row)
 {
+    /* Along a chord row of a panel, box j's line ends where the next
+     * one's starts: the trailing leg there is computed once for both (for
+     * the image, mirrored, it is where the next one's ends). */
     const double beta = sqrt(1.0 - mach * mach);
     const double *n = m->normal + 3 * (size_t)i;
+    const unsigned nimg = sym != 0 ? 2u : 1u;
     double p[3];
-    unsigned j, d;
+    unsigned j0, img;
     memcpy(p, m->ctrl + 3 * (size_t)i, sizeof p);
     p[0] /= beta; /* Prandtl-Glauert stretch */
-    for (j = 0; j < m->nbox; ++j) {
-        double a[3], b[3], v[3], w;
-        memcpy(a, m->qa + 3 * (size_t)j, sizeof a);
-        memcpy(b, m->qb + 3 * (size_t)j, sizeof b);
-        a[0] /= beta;
-        b[0] /= beta;
-        horseshoe(p, a, b, v);
-        w = n[0] * v[0] + n[1] * v[1] + n[2] * v[2];
-        if (sym != 0) { /* image about y = 0, its ends swapped */
-            double ai[3], bi[3], vi[3];
-            for (d = 0; d < 3; ++d) {
-                ai[d] = b[d];
-                bi[d] = a[d];
-            }
-            ai[1] = -ai[1];
-            bi[1] = -bi[1];
-            horseshoe(p, ai, bi, vi);
-            w += (double)sym * (n[0] * vi[0] + n[1] * vi[1] + n[2] * vi[2]);
+    for (j0 = 0; j0 < m->nbox; ++j0) {
+        row[j0] = 0.0;
+    }
+    for (j0 = 0; j0 < m->nbox; ++j0) {
+        if (m->inboard[j0] >= 0) {
+            continue;
         }
-        row[j] = w;
+        for (img = 0; img < nimg; ++img) {
+            const double f = img ? (double)sym : 1.0;
+            double a[3], b[3], v0[3], v1[3];
+            int j;
+            if (img) { /* the image runs outboard to inboard: from its first box's b */
+                ends(m, j0, beta, 1, a, b);
+                trailing(p, b, v0);
+                for (j = (int)j0; j >= 0; j = m->outboard[j]) {
+                    /* leg at b known (v0): swap the roles, a is new */
+                    double vs[3];
+                    unsigned d;
+                    ends(m, (unsigned)j, beta, 1, a, b);
+                    segment(p, a, b, vs);
+                    trailing(p, a, v1);
+                    for (d = 0; d < 3; ++d) {
+                        vs[d] += v0[d] - v1[d];
+                    }
+                    row[j] += f * (n[0] * vs[0] + n[1] * vs[1] + n[2] * vs[2]);
+                    memcpy(v0, v1, sizeof v0);
+                }
+            } else {
+                ends(m, j0, beta, 0, a, b);
+                trailing(p, a, v0);
+                for (j = (int)j0; j >= 0; j = m->outboard[j]) {
+                    ends(m, (unsigned)j, beta, 0, a, b);
+                    row[j] += horseshoe_wash(p, n, a, b, v0, v1);
+                    memcpy(v0, v1, sizeof v0);
+                }
+            }
+        }
     }
 }
 

@@ -182,11 +182,30 @@ static void test_steady_limit(void **state)
     }
 }
 
+static void test_planar_path(void **state)
+{
+    /* without K2 the kernel takes a shorter path for I1 (u1 < 0: downstream
+     * points); it must give the K1 of the full path, to rounding */
+    static const double pts[4][2] = {{0.7, 0.3}, {3.0, 0.02}, {-0.4, 0.9}, {0.05, 2.0}};
+    unsigned p, f;
+    (void)state;
+    for (f = 0; f < 2; ++f) {
+        for (p = 0; p < 4; ++p) {
+            aef_dlm_kernel_terms_t a, b;
+            aef_dlm_kernel((aef_dlm_fit_t)f, 0.6, 2.5, pts[p][0], pts[p][1], 0, &a);
+            aef_dlm_kernel((aef_dlm_fit_t)f, 0.6, 2.5, pts[p][0], pts[p][1], 1, &b);
+            assert_true(cabs(a.k1e - b.k1e) <= 1e-14 * cabs(b.k1e) && a.k10 == b.k10);
+            assert_true(a.k2e == 0.0 && a.k20 == 0.0);
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_integrals),
         cmocka_unit_test(test_steady_limit),
+        cmocka_unit_test(test_planar_path),
     };
     return cmocka_run_group_tests_name("dlm_kernel", tests, NULL, NULL);
 }
