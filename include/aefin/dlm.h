@@ -89,6 +89,16 @@ aef_status_t aef_dlm_matrices(const aef_aero_mesh_t *mesh, const aef_dlm_opts_t 
 aef_status_t aef_dlm_matrix(const aef_aero_mesh_t *mesh, const aef_dlm_opts_t *o, double k,
                             double complex *D);
 
+/*
+ * aef_dlm_lu_solve: solve D X = B for n x n D as aef_dlm_matrices leaves
+ * it (row-major; overwritten by its factors) and nrhs right-hand sides B
+ * stored one after the other (B[r n + i]; overwritten by X). Row-major D
+ * is factored as the column-major matrix D^T it is in memory, and the
+ * transposed system solved, so nothing is copied or transposed.
+ * AEF_ERR_SINGULAR, AEF_ERR_NOMEM.
+ */
+aef_status_t aef_dlm_lu_solve(unsigned n, double complex *D, unsigned nrhs, double complex *B);
+
 /* aef_dlm_solve: dCp (nbox) with D dCp = w/U (nbox). AEF_ERR_SINGULAR. */
 aef_status_t aef_dlm_solve(const aef_aero_mesh_t *mesh, const aef_dlm_opts_t *o, double k,
                            const double complex *w_over_u, double complex *dcp);

@@ -347,31 +347,40 @@ aef_status_t aef_dlm_matrix(const aef_aero_mesh_t *mesh, const aef_dlm_opts_t *o
     return aef_dlm_matrices(mesh, o, 1, &k, d);
 }
 
+aef_status_t aef_dlm_lu_solve(unsigned n, double complex *D, unsigned nrhs, double complex *B)
+{
+    lapack_int *piv = malloc((n > 0 ? n : 1) * sizeof *piv), info;
+    if (piv == NULL) {
+        return AEF_ERR_NOMEM;
+    }
+    info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n,
+                          (lapack_complex_double *)D, (lapack_int)n, piv);
+    if (info == 0) {
+        info = LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'T', (lapack_int)n, (lapack_int)nrhs,
+                              (const lapack_complex_double *)D, (lapack_int)n, piv,
+                              (lapack_complex_double *)B, (lapack_int)n);
+    }
+    free(piv);
+    return info == 0 ? AEF_OK : AEF_ERR_SINGULAR;
+}
+
 aef_status_t aef_dlm_solve(const aef_aero_mesh_t *m, const aef_dlm_opts_t *o, double k,
                            const double complex *w, double complex *dcp)
 {
     double complex *D;
-    lapack_int *piv, info;
     aef_status_t st;
     if (m == NULL || o == NULL || w == NULL || dcp == NULL) {
         return AEF_ERR_NULL;
     }
     D = malloc((size_t)m->nbox * m->nbox * sizeof *D);
-    piv = malloc(m->nbox * sizeof *piv);
-    if (D == NULL || piv == NULL) {
-        free(D);
-        free(piv);
+    if (D == NULL) {
         return AEF_ERR_NOMEM;
     }
     st = aef_dlm_matrix(m, o, k, D);
     if (st == AEF_OK) {
         memcpy(dcp, w, m->nbox * sizeof *dcp);
-        info = LAPACKE_zgesv(LAPACK_ROW_MAJOR, (lapack_int)m->nbox, 1,
-                             (lapack_complex_double *)D, (lapack_int)m->nbox, piv,
-                             (lapack_complex_double *)dcp, 1);
-        st = info == 0 ? AEF_OK : AEF_ERR_SINGULAR;
+        st = aef_dlm_lu_solve(m->nbox, D, 1, dcp);
     }
     free(D);
-    free(piv);
     return st;
 }

@@ -1,7 +1,6 @@
 /* aefin offline: generalized aerodynamic forces (aefin/gaf.h). */
 #include "aefin/gaf.h"
 
-#include <lapacke.h>
 #include <stdlib.h>
 
 aef_status_t aef_gaf_compute(const aef_aero_mesh_t *m, const aef_dlm_opts_t *o, unsigned nk,
@@ -12,7 +11,6 @@ aef_status_t aef_gaf_compute(const aef_aero_mesh_t *m, const aef_dlm_opts_t *o, 
     const size_t n = m != NULL ? m->nbox : 0, one = n * n * sizeof(double complex);
     unsigned batch, q0, q, i, j;
     double complex **D = NULL, *rhs = NULL;
-    lapack_int *piv = NULL;
     aef_status_t st = AEF_OK;
     if (m == NULL || o == NULL || k == NULL || hd == NULL || hc == NULL || dhc == NULL ||
         Q == NULL) {
@@ -27,8 +25,7 @@ aef_status_t aef_gaf_compute(const aef_aero_mesh_t *m, const aef_dlm_opts_t *o, 
     }
     D = calloc(batch, sizeof *D);
     rhs = malloc(n * nm * sizeof *rhs);
-    piv = malloc(n * sizeof *piv);
-    if (D == NULL || rhs == NULL || piv == NULL) {
+    if (D == NULL || rhs == NULL) {
         st = AEF_ERR_NOMEM;
     }
     for (q = 0; q < batch && st == AEF_OK; ++q) {
@@ -42,18 +39,12 @@ aef_status_t aef_gaf_compute(const aef_aero_mesh_t *m, const aef_dlm_opts_t *o, 
         st = aef_dlm_matrices(m, o, nb, k + q0, D);
         for (q = 0; q < nb && st == AEF_OK; ++q) {
             const double w = k[q0 + q] / o->b_ref;
-            lapack_int info;
-            for (i = 0; i < n; ++i) { /* column-wise right-hand sides, row-major n x nm */
-                for (j = 0; j < nm; ++j) {
-                    const size_t jb = (size_t)j * n + i;
-                    rhs[i * nm + j] = dhc[jb] + (double complex)I * w * hc[jb];
-                }
+            size_t jb;
+            for (jb = 0; jb < n * nm; ++jb) { /* mode j's normalwash at rhs[j n + i] */
+                rhs[jb] = dhc[jb] + (double complex)I * w * hc[jb];
             }
-            info = LAPACKE_zgesv(LAPACK_ROW_MAJOR, (lapack_int)n, (lapack_int)nm,
-                                 (lapack_complex_double *)D[q], (lapack_int)n, piv,
-                                 (lapack_complex_double *)rhs, (lapack_int)nm);
-            if (info != 0) {
-                st = info > 0 ? AEF_ERR_SINGULAR : AEF_ERR_RANGE;
+            st = aef_dlm_lu_solve((unsigned)n, D[q], nm, rhs);
+            if (st != AEF_OK) {
                 break;
             }
             for (i = 0; i < nm; ++i) {
@@ -61,7 +52,7 @@ aef_status_t aef_gaf_compute(const aef_aero_mesh_t *m, const aef_dlm_opts_t *o, 
                     double complex s = 0.0;
                     size_t b;
                     for (b = 0; b < n; ++b) {
-                        s += hd[(size_t)i * n + b] * rhs[b * nm + j] * m->area[b];
+                        s += hd[(size_t)i * n + b] * rhs[(size_t)j * n + b] * m->area[b];
                     }
                     Q[((size_t)(q0 + q) * nm + i) * nm + j] = s;
                 }
@@ -78,6 +69,5 @@ aef_status_t aef_gaf_compute(const aef_aero_mesh_t *m, const aef_dlm_opts_t *o, 
     }
     free(D);
     free(rhs);
-    free(piv);
     return st;
 }

@@ -105,12 +105,14 @@ int main(void)
             set_threads(nt);
             aef_dlm_matrix(&m, &o, k, D[1]);
             t2 = now_s();
+            /* the factorization as aef_dlm_lu_solve makes it (row-major D
+             * factored as the column-major D^T, no copies) */
             blas_threads(1);
-            LAPACKE_zgetrf(LAPACK_ROW_MAJOR, (lapack_int)m.nbox, (lapack_int)m.nbox,
+            LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)m.nbox, (lapack_int)m.nbox,
                            (lapack_complex_double *)D[0], (lapack_int)m.nbox, piv);
             t3 = now_s();
             blas_threads(nt);
-            LAPACKE_zgetrf(LAPACK_ROW_MAJOR, (lapack_int)m.nbox, (lapack_int)m.nbox,
+            LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)m.nbox, (lapack_int)m.nbox,
                            (lapack_complex_double *)D[1], (lapack_int)m.nbox, piv);
             t4 = now_s();
             blas_threads(1);

@@ -584,6 +584,43 @@ static void test_near_coplanar(void **state)
     assert_true(dev[2] < 1e-3);
 }
 
+static void test_lu_solve(void **state)
+{
+    /* aef_dlm_lu_solve factors the row-major D as its transpose: check
+     * D X = B by the residual, two right-hand sides */
+    const aef_aero_panel_t p = {{0.0, 0.0, 0.0}, 1.0, {0.3, 1.0, 0.1}, 0.6, 3, 4, NULL, NULL};
+    aef_aero_mesh_t m;
+    aef_dlm_opts_t o;
+    double complex D[144], F[144], B[24], X[24];
+    double worst = 0.0, big = 0.0;
+    unsigned i, j, r;
+    (void)state;
+    assert_int_equal(aef_aero_mesh_build(&p, 1, &m), AEF_OK);
+    aef_dlm_opts_default(&o, AEF_DLM_QUARTIC);
+    o.mach = 0.5;
+    assert_int_equal(aef_dlm_matrix(&m, &o, 0.7, D), AEF_OK);
+    memcpy(F, D, sizeof D);
+    for (i = 0; i < 24; ++i) {
+        B[i] = X[i] = cos(0.3 * i) + CI * sin(0.7 * i);
+    }
+    assert_int_equal(aef_dlm_lu_solve(12, F, 2, X), AEF_OK);
+    for (r = 0; r < 2; ++r) {
+        for (i = 0; i < 12; ++i) {
+            double complex s = 0.0;
+            for (j = 0; j < 12; ++j) {
+                s += D[12 * i + j] * X[12 * r + j];
+            }
+            worst = fmax(worst, cabs(s - B[12 * r + i]));
+            big = fmax(big, cabs(B[12 * r + i]));
+        }
+    }
+    /* a backward-stable solve of a well-conditioned 12 x 12 system */
+    assert_true(worst < 1e-12 * big);
+    memset(F, 0, sizeof F);
+    assert_int_equal(aef_dlm_lu_solve(12, F, 2, X), AEF_ERR_SINGULAR);
+    aef_aero_mesh_free(&m);
+}
+
 static void test_rotation_invariance(void **state)
 {
     /* the nonplanar mesh rolled 35 degrees about x: the same solution */
@@ -640,6 +677,7 @@ int main(void)
         cmocka_unit_test(test_nonplanar_increment),
         cmocka_unit_test(test_near_coplanar),
         cmocka_unit_test(test_rotation_invariance),
+        cmocka_unit_test(test_lu_solve),
     };
     return cmocka_run_group_tests_name("dlm", tests, NULL, NULL);
 }
