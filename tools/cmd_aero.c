@@ -2,13 +2,17 @@
  * `aefin aero`: unsteady aerodynamics of a fin case and the generalized
  * aerodynamic forces of its modes.
  *
- *   aefin aero CASE.ini [--modes FILE] [-o DIR] [--scheme S] [--mem MB]
+ *   aefin aero CASE.ini [--modes FILE | --box-modes FILE.csv] [-o DIR]
+ *                       [--scheme S] [--mem MB]
  *
  * Reads the case's [planform] and [aero] (aefin/case_fin.h) and a modes
  * file (aefin/modes_file.h, written by aefin modes: fm_basis.bin), splines
  * the modes' normal displacement u_z to the boxes of the lower and the
  * folding fin (aefin/box_modes.h) and computes Q(ik) at the case's reduced
- * frequencies (aefin/gaf.h) by its scheme (aefin/dlm.h).
+ * frequencies (aefin/gaf.h) by its scheme (aefin/dlm.h). With --box-modes
+ * the modes are given at the boxes instead, in the columns hd1, hc1,
+ * dhdx1, hd2, ... of a CSV with one row per box (boxes.csv's form; its
+ * xd, yd, zd columns, when present, must match the case's boxes).
  *
  * Writes into DIR (default out/aero): gaf.bin and gaf.csv
  * (aefin/gaf_file.h), boxes.csv (the boxes: doublet and control points,
@@ -35,12 +39,127 @@ static const char cmd[] = "aero";
 static void aero_usage(FILE *fp)
 {
     fprintf(fp,
-            "usage: aefin aero CASE.ini [--modes FILE] [-o DIR] [--scheme S] [--mem MB]\n"
+            "usage: aefin aero CASE.ini [--modes FILE | --box-modes FILE.csv] [-o DIR]\n"
+            "                  [--scheme S] [--mem MB]\n"
             "  --modes FILE  modes file from aefin modes (default out/modes/fm_basis.bin)\n"
+            "  --box-modes F modes at the boxes: CSV with columns hd1,hc1,dhdx1,hd2,...\n"
+            "                (m, m, -; boxes.csv of an earlier run has this form)\n"
             "  -o DIR        output directory (default out/aero; created)\n"
             "  --scheme S    dhm, parabolic or quartic (default: the case's [aero] scheme)\n"
             "  --mem MB      memory for the kernel matrices of a batch of reduced\n"
             "                frequencies (default 512)\n");
+}
+
+/* Modes at the boxes from a CSV (see the file's comment): *nm and the
+ * arrays (nm x nbox each, malloc'ed) on success; 0, or 1 with a message. */
+static int load_box_modes(const char *path, const aef_aero_mesh_t *mesh, double tol,
+                          unsigned *nm, double **hd, double **hc, double **dhc)
+{
+    aef_csv_table_t t;
+    char err[512], name[32];
+    unsigned j, b;
+    long cx;
+    if (aef_csv_read(path, &t, err, sizeof err) != AEF_OK) {
+        aef_cli_error(cmd, "%s", err);
+        return 1;
+    }
+    for (j = 0;; ++j) {
+        snprintf(name, sizeof name, "hd%u", j + 1);
+        if (aef_csv_column(&t, name) < 0) {
+            break;
+        }
+    }
+    if (j == 0 || t.nrow != mesh->nbox) {
+        aef_cli_error(cmd, "%s: want columns hd1, hc1, dhdx1, ... and %u rows (one per box), "
+                           "found %s and %zu rows",
+                      path, mesh->nbox, j == 0 ? "no hd1" : "the columns", t.nrow);
+        aef_csv_table_free(&t);
+        return 1;
+    }
+    *nm = j;
+    *hd = malloc((size_t)j * mesh->nbox * sizeof **hd);
+    *hc = malloc((size_t)j * mesh->nbox * sizeof **hc);
+    *dhc = malloc((size_t)j * mesh->nbox * sizeof **dhc);
+    if (*hd == NULL || *hc == NULL || *dhc == NULL) {
+        aef_cli_error(cmd, "%s", aef_status_str(AEF_ERR_NOMEM));
+        aef_csv_table_free(&t);
+        return 1;
+    }
+    for (j = 0; j < *nm; ++j) {
+        long col[3];
+        static const char *const fmt[3] = {"hd%u", "hc%u", "dhdx%u"};
+        double *dst[3];
+        unsigned c;
+        dst[0] = *hd;
+        dst[1] = *hc;
+        dst[2] = *dhc;
+        for (c = 0; c < 3; ++c) {
+            snprintf(name, sizeof name, fmt[c], j + 1);
+            col[c] = aef_csv_column(&t, name);
+            if (col[c] < 0) {
+                aef_cli_error(cmd, "%s: column %s missing", path, name);
+                aef_csv_table_free(&t);
+                return 1;
+            }
+            for (b = 0; b < mesh->nbox; ++b) {
+                dst[c][(size_t)j * mesh->nbox + b] = t.v[(size_t)b * t.ncol + (size_t)col[c]];
+            }
+        }
+    }
+    cx = aef_csv_column(&t, "xd");
+    if (cx >= 0 && aef_csv_column(&t, "yd") == cx + 1 && aef_csv_column(&t, "zd") == cx + 2) {
+        for (b = 0; b < mesh->nbox; ++b) {
+            unsigned d;
+            for (d = 0; d < 3; ++d) {
+                const double want = 0.5 * (mesh->qa[3 * b + d] + mesh->qb[3 * b + d]);
+                if (fabs(t.v[(size_t)b * t.ncol + (size_t)cx + d] - want) > tol) {
+                    aef_cli_error(cmd, "%s: box %u is not at the case's box %u (another mesh?)",
+                                  path, b + 1, b + 1);
+                    aef_csv_table_free(&t);
+                    return 1;
+                }
+            }
+        }
+    }
+    aef_csv_table_free(&t);
+    return 0;
+}
+
+/* Modes at the boxes from a modes file: its normal displacement u_z
+ * splined per panel; 0, or 1 with a message. */
+static int spline_modes(const char *path, const aef_aero_panel_t *panels,
+                        const aef_aero_mesh_t *mesh, double tol, unsigned *nm, double **hd,
+                        double **hc, double **dhc)
+{
+    aef_modes_file_t mf;
+    double *w;
+    unsigned i, j;
+    aef_status_t st = aef_modes_read(path, &mf);
+    if (st != AEF_OK) {
+        aef_cli_error(cmd, "%s: %s (run aefin modes first)", path, aef_status_str(st));
+        return 1;
+    }
+    *nm = mf.nm;
+    w = malloc((size_t)mf.nm * mf.nnode * sizeof *w);
+    *hd = malloc((size_t)mf.nm * mesh->nbox * sizeof **hd);
+    *hc = malloc((size_t)mf.nm * mesh->nbox * sizeof **hc);
+    *dhc = malloc((size_t)mf.nm * mesh->nbox * sizeof **dhc);
+    if (w == NULL || *hd == NULL || *hc == NULL || *dhc == NULL) {
+        st = AEF_ERR_NOMEM;
+    } else {
+        for (j = 0; j < mf.nm; ++j) { /* u_z: the normal of the fin's plane */
+            for (i = 0; i < mf.nnode; ++i) {
+                w[(size_t)j * mf.nnode + i] = mf.shape[(size_t)j * 6 * mf.nnode + 6 * (size_t)i + 2];
+            }
+        }
+        st = aef_box_modes_ips(panels, 2, mesh, mf.nnode, mf.xyz, mf.nm, w, tol, *hd, *hc, *dhc);
+    }
+    if (st != AEF_OK) {
+        aef_cli_error(cmd, "spline from %s to the boxes: %s", path, aef_status_str(st));
+    }
+    free(w);
+    aef_modes_file_free(&mf);
+    return st != AEF_OK;
 }
 
 static void progress(void *user, unsigned q, unsigned nk, double k)
@@ -151,18 +270,17 @@ static aef_status_t write_plot(const char *dir, unsigned nm)
 int aef_cmd_aero(int argc, char **argv)
 {
     const char *case_path = NULL, *modes_path = "out/modes/fm_basis.bin", *dir = "out/aero";
-    const char *scheme = NULL;
+    const char *scheme = NULL, *box_modes = NULL;
     double mem_mb = 512.0;
     aef_case_fin_t cs;
     aef_aero_panel_t panels[2];
     aef_aero_mesh_t mesh;
-    aef_modes_file_t mf;
-    double *w = NULL, *hd = NULL, *hc = NULL, *dhc = NULL;
+    double *hd = NULL, *hc = NULL, *dhc = NULL;
     double complex *Q = NULL;
     char err[512];
     aef_status_t st;
-    unsigned nm, i, j;
-    int a, rc = 1, plotted;
+    unsigned nm = 0;
+    int a, rc = 1, plotted, modes_given = 0;
     for (a = 1; a < argc; ++a) {
         if (strcmp(argv[a], "-h") == 0 || strcmp(argv[a], "--help") == 0) {
             aero_usage(stdout);
@@ -171,6 +289,9 @@ int aef_cmd_aero(int argc, char **argv)
             dir = argv[++a];
         } else if (strcmp(argv[a], "--modes") == 0 && a + 1 < argc) {
             modes_path = argv[++a];
+            modes_given = 1;
+        } else if (strcmp(argv[a], "--box-modes") == 0 && a + 1 < argc) {
+            box_modes = argv[++a];
         } else if (strcmp(argv[a], "--scheme") == 0 && a + 1 < argc) {
             scheme = argv[++a];
         } else if (strcmp(argv[a], "--mem") == 0 && a + 1 < argc) {
@@ -185,7 +306,10 @@ int aef_cmd_aero(int argc, char **argv)
             case_path = argv[a];
         }
     }
-    if (case_path == NULL) {
+    if (case_path == NULL || (modes_given && box_modes != NULL)) {
+        if (case_path != NULL) {
+            aef_cli_error(cmd, "--modes and --box-modes exclude each other");
+        }
         aero_usage(stderr);
         return 2;
     }
@@ -213,37 +337,21 @@ int aef_cmd_aero(int argc, char **argv)
         cs.aero.dlm.b_ref = b;
         cs.aero.dlm.symmetry = sym;
     }
-    st = aef_modes_read(modes_path, &mf);
-    if (st != AEF_OK) {
-        aef_cli_error(cmd, "%s: %s (run aefin modes first)", modes_path, aef_status_str(st));
-        return 1;
-    }
     aef_fin_panels(&cs.fin, cs.aero.nchord, cs.aero.nspan_lower, cs.aero.nspan_upper, panels);
     st = aef_aero_mesh_build(panels, 2, &mesh);
     if (st != AEF_OK) {
         aef_cli_error(cmd, "aerodynamic mesh: %s", aef_status_str(st));
-        aef_modes_file_free(&mf);
         return 1;
     }
-    nm = mf.nm;
-    w = malloc((size_t)nm * mf.nnode * sizeof *w);
-    hd = malloc((size_t)nm * mesh.nbox * sizeof *hd);
-    hc = malloc((size_t)nm * mesh.nbox * sizeof *hc);
-    dhc = malloc((size_t)nm * mesh.nbox * sizeof *dhc);
-    Q = malloc((size_t)cs.aero.nk * nm * nm * sizeof *Q);
-    if (w == NULL || hd == NULL || hc == NULL || dhc == NULL || Q == NULL) {
-        aef_cli_error(cmd, "%s", aef_status_str(AEF_ERR_NOMEM));
+    if (box_modes != NULL ? load_box_modes(box_modes, &mesh, 1e-9 * cs.fin.root_chord, &nm, &hd,
+                                           &hc, &dhc)
+                          : spline_modes(modes_path, panels, &mesh, 1e-6 * cs.fin.root_chord,
+                                         &nm, &hd, &hc, &dhc)) {
         goto out;
     }
-    for (j = 0; j < nm; ++j) { /* u_z: the normal of the fin's plane */
-        for (i = 0; i < mf.nnode; ++i) {
-            w[(size_t)j * mf.nnode + i] = mf.shape[(size_t)j * 6 * mf.nnode + 6 * (size_t)i + 2];
-        }
-    }
-    st = aef_box_modes_ips(panels, 2, &mesh, mf.nnode, mf.xyz, nm, w, 1e-6 * cs.fin.root_chord,
-                           hd, hc, dhc);
-    if (st != AEF_OK) {
-        aef_cli_error(cmd, "spline from %s to the boxes: %s", modes_path, aef_status_str(st));
+    Q = malloc((size_t)cs.aero.nk * nm * nm * sizeof *Q);
+    if (Q == NULL) {
+        aef_cli_error(cmd, "%s", aef_status_str(AEF_ERR_NOMEM));
         goto out;
     }
     aef_cli_progress(cmd, "%u boxes (%u x (%u + %u)), %u modes, %u reduced frequencies, "
@@ -294,12 +402,10 @@ int aef_cmd_aero(int argc, char **argv)
                      plotted ? ", gaf.png" : "");
     rc = 0;
 out:
-    free(w);
     free(hd);
     free(hc);
     free(dhc);
     free(Q);
     aef_aero_mesh_free(&mesh);
-    aef_modes_file_free(&mf);
     return rc;
 }

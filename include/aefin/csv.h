@@ -46,4 +46,26 @@ aef_status_t aef_csv_close(aef_csv_t *csv);
 /* aef_csv_abort: discard the file. */
 void aef_csv_abort(aef_csv_t *csv);
 
+/*
+ * Reading: a table of numbers in this form (comment lines anywhere,
+ * skipped; the first other line names the columns; every further line
+ * holds one number per column). Memory: the table owns names and v until
+ * aef_csv_table_free.
+ */
+typedef struct aef_csv_table {
+    size_t ncol, nrow;
+    char **names; /* ncol */
+    double *v;    /* nrow x ncol, row-major */
+} aef_csv_table_t;
+
+/* AEF_ERR_IO (cannot read), AEF_ERR_PARSE ("FILE:LINE: reason" in err:
+ * no header, a row of the wrong length, a field that is not a number),
+ * AEF_ERR_NOMEM. */
+aef_status_t aef_csv_read(const char *path, aef_csv_table_t *t, char *err, size_t err_len);
+
+/* The index of the column called name, or -1. */
+long aef_csv_column(const aef_csv_table_t *t, const char *name);
+
+void aef_csv_table_free(aef_csv_table_t *t);
+
 #endif /* AEFIN_CSV_H */

@@ -1,6 +1,8 @@
 /* aefin offline: CSV result files (see aefin/csv.h). */
 #include "aefin/csv.h"
 
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "aefin/rt/version.h"
@@ -86,4 +88,136 @@ void aef_csv_abort(aef_csv_t *csv)
     if (csv != NULL) {
         aef_afile_abort(&csv->file);
     }
+}
+
+void aef_csv_table_free(aef_csv_table_t *t)
+{
+    size_t i;
+    if (t == NULL) {
+        return;
+    }
+    for (i = 0; t->names != NULL && i < t->ncol; ++i) {
+        free(t->names[i]);
+    }
+    free(t->names);
+    free(t->v);
+    memset(t, 0, sizeof *t);
+}
+
+long aef_csv_column(const aef_csv_table_t *t, const char *name)
+{
+    size_t i;
+    for (i = 0; i < t->ncol; ++i) {
+        if (strcmp(t->names[i], name) == 0) {
+            return (long)i;
+        }
+    }
+    return -1;
+}
+
+/* The header line's names (line without its newline). */
+static aef_status_t read_header(char *line, aef_csv_table_t *t)
+{
+    char *p = line, *comma;
+    size_t n = 1, i;
+    for (comma = line; *comma != '\0'; ++comma) {
+        n += *comma == ',';
+    }
+    t->names = calloc(n, sizeof *t->names);
+    if (t->names == NULL) {
+        return AEF_ERR_NOMEM;
+    }
+    t->ncol = n;
+    for (i = 0; i < n; ++i) {
+        size_t len;
+        comma = strchr(p, ',');
+        len = comma != NULL ? (size_t)(comma - p) : strlen(p);
+        t->names[i] = malloc(len + 1);
+        if (t->names[i] == NULL) {
+            return AEF_ERR_NOMEM;
+        }
+        memcpy(t->names[i], p, len);
+        t->names[i][len] = '\0';
+        p = comma != NULL ? comma + 1 : p + len;
+    }
+    return AEF_OK;
+}
+
+/* One data line into row (ncol numbers); 0 if malformed. */
+static int read_row(const char *line, size_t ncol, double *row)
+{
+    const char *p = line;
+    size_t i;
+    for (i = 0; i < ncol; ++i) {
+        char *end;
+        row[i] = strtod(p, &end);
+        if (end == p || (*end != (i + 1 < ncol ? ',' : '\0'))) {
+            return 0;
+        }
+        p = end + 1;
+    }
+    return 1;
+}
+
+aef_status_t aef_csv_read(const char *path, aef_csv_table_t *t, char *err, size_t err_len)
+{
+    FILE *fp;
+    char *line = NULL;
+    size_t cap = 0, rows_cap = 0;
+    ssize_t len;
+    long lineno = 0;
+    aef_status_t st = AEF_OK;
+    if (path == NULL || t == NULL || err == NULL) {
+        return AEF_ERR_NULL;
+    }
+    memset(t, 0, sizeof *t);
+    fp = fopen(path, "r");
+    if (fp == NULL) {
+        snprintf(err, err_len, "%s: cannot read the file", path);
+        return AEF_ERR_IO;
+    }
+    while (st == AEF_OK && (len = getline(&line, &cap, fp)) >= 0) {
+        ++lineno;
+        while (len > 0 && (line[len - 1] == '\n' || line[len - 1] == '\r')) {
+            line[--len] = '\0';
+        }
+        if (line[0] == '#' || len == 0) {
+            continue;
+        }
+        if (t->names == NULL) {
+            st = read_header(line, t);
+            continue;
+        }
+        if (t->nrow == rows_cap) {
+            double *v;
+            rows_cap = rows_cap ? 2 * rows_cap : 64;
+            v = realloc(t->v, rows_cap * t->ncol * sizeof *v);
+            if (v == NULL) {
+                st = AEF_ERR_NOMEM;
+                break;
+            }
+            t->v = v;
+        }
+        if (!read_row(line, t->ncol, t->v + t->nrow * t->ncol)) {
+            snprintf(err, err_len, "%s:%ld: want %zu numbers separated by commas", path,
+                     lineno, t->ncol);
+            st = AEF_ERR_PARSE;
+            break;
+        }
+        ++t->nrow;
+    }
+    if (st == AEF_OK && ferror(fp)) {
+        snprintf(err, err_len, "%s: read error", path);
+        st = AEF_ERR_IO;
+    }
+    if (st == AEF_OK && t->names == NULL) {
+        snprintf(err, err_len, "%s: no header line", path);
+        st = AEF_ERR_PARSE;
+    }
+    free(line);
+    fclose(fp);
+    if (st != AEF_OK) {
+        aef_csv_table_free(t);
+    }
+    return st;
 }

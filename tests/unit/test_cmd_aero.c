@@ -49,6 +49,41 @@ static void test_bundled_case(void **state)
         assert_true(cimag(g.Q[(5 * 8 + i) * 8 + i]) < 0.0);
     }
     aef_gaf_file_free(&g);
+    /* the modes given at the boxes (boxes.csv of this run) give the same
+     * GAFs, bit for bit */
+    snprintf(args, sizeof args, "aero data/fin/fin.ini --box-modes %s/aero/boxes.csv -o %s/again",
+             dir, dir);
+    assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 0);
+    {
+        char a[160], b[160], cmp[400];
+        snprintf(a, sizeof a, "%s/aero/gaf.bin", dir);
+        snprintf(b, sizeof b, "%s/again/gaf.bin", dir);
+        snprintf(cmp, sizeof cmp, "cmp -s %s %s", a, b);
+        assert_int_equal(system(cmp), 0);
+    }
+    /* the same number of boxes elsewhere (3 + 5 strips made 4 + 4): refused */
+    {
+        char cpy[400];
+        FILE *fp;
+        snprintf(cpy, sizeof cpy, "cp data/fin/fin.ini %s/moved.ini", dir);
+        assert_int_equal(system(cpy), 0);
+        snprintf(cpy, sizeof cpy, "%s/moved.ini", dir);
+        fp = fopen(cpy, "a");
+        assert_non_null(fp);
+        fputs("[aero]\nnspan_lower = 4\nnspan_upper = 4\n", fp);
+        fclose(fp);
+        snprintf(args, sizeof args, "aero %s/moved.ini --box-modes %s/aero/boxes.csv -o %s/x",
+                 dir, dir, dir);
+        assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 1);
+        assert_non_null(strstr(out, "is not at the case's box"));
+        snprintf(args, sizeof args, "aero data/fin/fin.ini --box-modes %s/aero/gaf.csv -o %s/x",
+                 dir, dir);
+        assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 1);
+        assert_non_null(strstr(out, "want columns hd1"));
+        snprintf(args, sizeof args,
+                 "aero data/fin/fin.ini --modes m.bin --box-modes %s/aero/boxes.csv", dir);
+        assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 2);
+    }
     snprintf(args, sizeof args, "rm -r %s", dir);
     assert_int_equal(system(args), 0);
 }

@@ -1,5 +1,5 @@
-/* Tests of the CSV writer (src/io/csv.c): format, exact round trip,
- * determinism, and rejection of malformed names. */
+/* Tests of the CSV writer and reader (src/io/csv.c): format, exact round
+ * trip, determinism, rejection of malformed names and rows. */
 #include "aef_test.h"
 
 #include <float.h>
@@ -111,12 +111,56 @@ static void test_rejects_bad_cells(void **state)
     assert_int_equal(access("/tmp/never", F_OK), -1);
 }
 
+static void test_reader(void **state)
+{
+    char path[] = "/tmp/aef_csv_XXXXXX", err[256];
+    aef_csv_table_t t;
+    FILE *fp;
+    size_t i;
+    int fd = mkstemp(path);
+    (void)state;
+    assert_true(fd >= 0);
+    close(fd);
+    write_file(path);
+    assert_int_equal(aef_csv_read(path, &t, err, sizeof err), AEF_OK);
+    assert_int_equal(t.ncol, 3);
+    assert_int_equal(t.nrow, 3);
+    assert_int_equal(aef_csv_column(&t, "z"), 2);
+    assert_int_equal(aef_csv_column(&t, "w"), -1);
+    for (i = 0; i < 3; ++i) { /* what the writer wrote, bit for bit */
+        assert_memory_equal(t.v + 3 * i, values[i], sizeof values[i]);
+    }
+    aef_csv_table_free(&t);
+    /* a short row, a word, no header */
+    fp = fopen(path, "a");
+    assert_non_null(fp);
+    fputs("1,2\n", fp);
+    fclose(fp);
+    assert_int_equal(aef_csv_read(path, &t, err, sizeof err), AEF_ERR_PARSE);
+    assert_non_null(strstr(err, ":8: want 3 numbers"));
+    fp = fopen(path, "w");
+    assert_non_null(fp);
+    fputs("a,b\n1,x\n", fp);
+    fclose(fp);
+    assert_int_equal(aef_csv_read(path, &t, err, sizeof err), AEF_ERR_PARSE);
+    assert_non_null(strstr(err, ":2:"));
+    fp = fopen(path, "w");
+    assert_non_null(fp);
+    fputs("# only a comment\n", fp);
+    fclose(fp);
+    assert_int_equal(aef_csv_read(path, &t, err, sizeof err), AEF_ERR_PARSE);
+    assert_non_null(strstr(err, "no header"));
+    unlink(path);
+    assert_int_equal(aef_csv_read(path, &t, err, sizeof err), AEF_ERR_IO);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_format_and_round_trip),
         cmocka_unit_test(test_deterministic),
         cmocka_unit_test(test_rejects_bad_cells),
+        cmocka_unit_test(test_reader),
     };
     return cmocka_run_group_tests_name("csv", tests, NULL, NULL);
 }

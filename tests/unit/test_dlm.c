@@ -246,7 +246,8 @@ static void sections(unsigned nc, const double *ks, const double *ars, unsigned 
 static void test_two_dimensional_limit_moments(void **state)
 {
     /* lift and moment, pitch and plunge, of the section at the symmetry
-     * plane for AR 20, 40, 80, extrapolated linearly in 1/AR (40 and 80),
+     * plane for AR 20, 40, 80, extrapolated to 1/AR = 0 by the parabola
+     * through the three,
      * on meshes of 6, 12 and 24 chordwise boxes (square boxes at the
      * section). The error falls as 1/nc (the ratio of successive
      * differences is printed and checked to be about 2, the condition for
@@ -263,7 +264,8 @@ static void test_two_dimensional_limit_moments(void **state)
         sections(ncs[n], ks, ars, 3, v[n]);
         for (q = 0; q < 3; ++q) {
             for (c = 0; c < 4; ++c) {
-                e[n][q][c] = 2.0 * v[n][2][q][c] - v[n][1][q][c];
+                /* quadratic in 1/AR through 20, 40, 80, at 0 */
+                e[n][q][c] = (8.0 * v[n][2][q][c] - 6.0 * v[n][1][q][c] + v[n][0][q][c]) / 3.0;
             }
         }
     }
