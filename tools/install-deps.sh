@@ -13,6 +13,7 @@ liblapacke-dev libopenblas-dev
 libsundials-dev
 libcmocka-dev
 libinih-dev
+libfftw3-dev
 gnuplot-nox
 gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
 binutils"
