@@ -201,7 +201,7 @@ $(BUILD)/tests/test_symbols.args: $(RT_OBJ) $(ARM_LIBS) $(BUILD)/obj/tests/unit/
 	   for o in $(RT_OBJ); do echo "$(NM) $$o"; done; \
 	   for o in $(ARM_OBJ_m7) $(ARM_OBJ_m4f); do echo "$(ARM_NM) $$o"; done; } > $@
 
-$(BUILD)/tests/test_cmd_df.args $(BUILD)/tests/test_cmd_modes.args $(BUILD)/tests/test_cmd_aero.args: $(AEFIN)
+$(BUILD)/tests/test_cmd_df.args $(BUILD)/tests/test_cmd_modes.args $(BUILD)/tests/test_cmd_aero.args $(BUILD)/tests/test_cmd_actuator.args: $(AEFIN)
 	@mkdir -p $(@D)
 	@echo "$(AEFIN)" > $@
 
@@ -211,7 +211,7 @@ deps-check:
 	  echo "make: run tools/install-deps.sh (as root) to install them" >&2; exit 1; }
 
 TEST_ARGS = $(BUILD)/tests/test_cmd_df.args $(BUILD)/tests/test_cmd_modes.args \
-            $(BUILD)/tests/test_cmd_aero.args \
+            $(BUILD)/tests/test_cmd_aero.args $(BUILD)/tests/test_cmd_actuator.args \
             $(BUILD)/tests/test_model.args
 test: deps-check all $(TESTS) $(BUILD)/tests/test_symbols.args $(TEST_ARGS)
 	@MAKE="$(MAKE)" tests/run-tests.sh $(TESTS) tests/install/run.sh
@@ -237,6 +237,7 @@ sanitize-run: deps-check $(SAN_TESTS) $(TEST_ARGS)
 demo: deps-check $(AEFIN)
 	$(AEFIN) modes data/fin/fin.ini -o out/fin/modes --k-theta 4.9e3,8.2e3,14e3
 	$(AEFIN) aero data/fin/fin.ini --modes out/fin/modes/fm_basis.bin -o out/fin/aero
+	$(AEFIN) actuator data/fin/fin.ini -o out/fin/actuator
 	$(AEFIN) df -o out/fin/df
 
 # Instructions per step of the integrator under callgrind (counted inside

@@ -19,6 +19,8 @@ static const subcommand_t subcommands[] = {
      "structural modes of a fin case, direct and fictitious-mass basis"},
     {"aero", aef_cmd_aero,
      "unsteady aerodynamics (DLM/DHM) and generalized aerodynamic forces"},
+    {"actuator", aef_cmd_actuator,
+     "actuator dynamic stiffness from sine-sweep tests, drive-train identification"},
 };
 
 static void usage(FILE *fp)

@@ -4,7 +4,8 @@
  *
  * Unknowns: any subset of the parameters of aefin/drive_train.h (the mask,
  * bit i for field i in the order Jm, Cm, Km, J1, N1, k1, c1, J2, N2, k,
- * delta, JL, CL, KL; the reductions and delta are normally known), each
+ * delta (named "freeplay"), JL, CL, KL; the reductions and the freeplay
+ * are normally known), each
  * within bounds lo < p < hi (> 0), fitted as theta = ln p. Residuals, for
  * every bin with coherence gamma^2 in the band, weighted by gamma^2:
  *   gamma^2 (ln |K_model| - ln |K_meas|)  and  gamma^2 arg(K_model / K_meas)

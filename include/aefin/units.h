@@ -13,6 +13,11 @@
  *   STIFF      N/m, N/mm, kN/m                 (linear springs)
  *   AREA       m^2, mm^2
  *   AREA_MOM   m^4, mm^4                       (second moments, torsion)
+ *   ROT_DAMP   N*m*s/rad, N*mm*s/rad           (rotational dampers)
+ *   FORCE      N, kN, kgf                      (kgf = 9.80665 N)
+ *   ANGLE      rad, mrad, deg
+ *   FREQ       Hz, kHz
+ *   TIME       s, ms
  *   NONE       no unit allowed
  */
 #ifndef AEFIN_UNITS_H
@@ -32,7 +37,12 @@ typedef enum aef_unit_kind {
     AEF_UNIT_MASS,
     AEF_UNIT_STIFF,
     AEF_UNIT_AREA,
-    AEF_UNIT_AREA_MOM
+    AEF_UNIT_AREA_MOM,
+    AEF_UNIT_ROT_DAMP,
+    AEF_UNIT_FORCE,
+    AEF_UNIT_ANGLE,
+    AEF_UNIT_FREQ,
+    AEF_UNIT_TIME
 } aef_unit_kind_t;
 
 /* The SI unit of a kind, for messages ("m", "Pa", ...; "" for NONE). */

@@ -10,7 +10,7 @@
 static const double two_pi = 6.28318530717958647692;
 
 static const char *const names[AEF_DT_NPARAM] = {"Jm", "Cm", "Km", "J1", "N1", "k1", "c1",
-                                                 "J2", "N2", "k",  "delta", "JL", "CL", "KL"};
+                                                 "J2", "N2", "k",  "freeplay", "JL", "CL", "KL"};
 
 const char *aef_dt_param_name(unsigned i)
 {

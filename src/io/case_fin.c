@@ -170,6 +170,10 @@ static int handler(void *user, const char *section, const char *name,
     size_t i;
     char why[160];
     double v;
+    if (strcmp(section, "actuator") == 0 || strcmp(section, "sweep") == 0 ||
+        strcmp(section, "identify") == 0) {
+        return 1; /* the actuator's (aefin/case_actuator.h) */
+    }
     if (strcmp(section, "case") == 0) {
         if (strcmp(name, "name") != 0) {
             snprintf(c->msg, sizeof c->msg, "[case] %s: unknown key", name);
@@ -298,22 +302,15 @@ aef_status_t aef_case_fin_load(const char *path, aef_case_fin_t *out, char *err,
     }
     c->scheme = c->fit = c->symmetry = -2;
     rc = ini_parse(path, handler, c);
-    if (rc < 0) {
-        snprintf(err, err_len, "%s: cannot read the file", path);
+    st = aef_ini_outcome(path, rc, c->msg, err, err_len);
+    if (st != AEF_OK) {
         free(c);
-        return AEF_ERR_IO;
-    }
-    if (rc > 0) {
-        snprintf(err, err_len, "%s:%d: %s", path, rc,
-                 c->msg[0] != '\0' ? c->msg : "malformed line");
-        free(c);
-        return AEF_ERR_PARSE;
+        return st;
     }
     for (i = 0; i < NKEYS; ++i) {
         if (keys[i].required && !c->given[i]) {
-            const char *u = aef_unit_si(keys[i].kind);
-            snprintf(err, err_len, "%s: [%s] %s: missing%s%s%s", path, keys[i].section,
-                     keys[i].name, u[0] ? " (" : "", u, u[0] ? ")" : "");
+            aef_ini_missing(path, keys[i].section, keys[i].name, aef_unit_si(keys[i].kind), err,
+                            err_len);
             free(c);
             return AEF_ERR_PARSE;
         }

@@ -97,9 +97,7 @@ static unsigned vec(reader_t *r, const char *section, const char *key,
     double factor = 1.0;
     if (v == NULL) {
         if (required) {
-            const char *u = aef_unit_si(kind);
-            snprintf(why, sizeof why, "missing%s%s%s", u[0] ? " (" : "", u, u[0] ? ")" : "");
-            snprintf(r->err, r->err_len, "%s: [%s] %s: %s", r->path, section, key, why);
+            aef_ini_missing(r->path, section, key, aef_unit_si(kind), r->err, r->err_len);
             r->failed = r->failed ? r->failed : 1;
         }
         return 0;
@@ -459,16 +457,13 @@ aef_status_t aef_case_struct_load(const char *path, aef_case_struct_t *c,
     }
     memset(fem, 0, sizeof *fem);
     rc = ini_parse(path, collect, &f);
-    if (rc < 0) {
-        snprintf(err, err_len, "%s: cannot read the file", path);
-        free(f.e);
-        return AEF_ERR_IO;
-    }
-    if (rc > 0) {
-        snprintf(err, err_len, "%s:%d: %s", path, rc,
-                 f.bad ? "key given twice in its section" : "malformed line");
-        free(f.e);
-        return AEF_ERR_PARSE;
+    {
+        const aef_status_t pst =
+            aef_ini_outcome(path, rc, f.bad ? "key given twice in its section" : "", err, err_len);
+        if (pst != AEF_OK) {
+            free(f.e);
+            return pst;
+        }
     }
     r.path = path;
     r.f = &f;

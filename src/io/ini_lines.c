@@ -38,3 +38,23 @@ int aef_ini_line_of(const char *path, const char *section, const char *key)
     fclose(fp);
     return 0;
 }
+
+aef_status_t aef_ini_outcome(const char *path, int rc, const char *msg, char *err, size_t len)
+{
+    if (rc < 0) {
+        snprintf(err, len, "%s: cannot read the file", path);
+        return AEF_ERR_IO;
+    }
+    if (rc > 0) {
+        snprintf(err, len, "%s:%d: %s", path, rc, msg[0] != '\0' ? msg : "malformed line");
+        return AEF_ERR_PARSE;
+    }
+    return AEF_OK;
+}
+
+void aef_ini_missing(const char *path, const char *section, const char *key, const char *unit,
+                     char *err, size_t len)
+{
+    snprintf(err, len, "%s: [%s] %s: missing%s%s%s", path, section, key, unit[0] ? " (" : "",
+             unit, unit[0] ? ")" : "");
+}

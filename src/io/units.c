@@ -39,6 +39,18 @@ static const unit_entry_t units[] = {
     {AEF_UNIT_AREA, "mm^2", 1e-6},
     {AEF_UNIT_AREA_MOM, "m^4", 1.0},
     {AEF_UNIT_AREA_MOM, "mm^4", 1e-12},
+    {AEF_UNIT_ROT_DAMP, "N*m*s/rad", 1.0},
+    {AEF_UNIT_ROT_DAMP, "N*mm*s/rad", 1e-3},
+    {AEF_UNIT_FORCE, "N", 1.0},
+    {AEF_UNIT_FORCE, "kN", 1e3},
+    {AEF_UNIT_FORCE, "kgf", 9.80665},
+    {AEF_UNIT_ANGLE, "rad", 1.0},
+    {AEF_UNIT_ANGLE, "mrad", 1e-3},
+    {AEF_UNIT_ANGLE, "deg", 0.017453292519943295},
+    {AEF_UNIT_FREQ, "Hz", 1.0},
+    {AEF_UNIT_FREQ, "kHz", 1e3},
+    {AEF_UNIT_TIME, "s", 1.0},
+    {AEF_UNIT_TIME, "ms", 1e-3},
 };
 
 const char *aef_unit_si(aef_unit_kind_t kind)

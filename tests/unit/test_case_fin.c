@@ -1,5 +1,6 @@
 /* Tests of the fin case file reader (src/io/case_fin.c, src/io/units.c). */
 #include "aef_test.h"
+#include "case_variant.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -11,34 +12,9 @@
 
 static char path[64];
 
-/* Write data/fin/fin.ini with one line replaced (or appended if `from` is
- * NULL) to a temporary file; returns its path. */
 static const char *variant(const char *from, const char *to)
 {
-    FILE *in = fopen("data/fin/fin.ini", "r"), *out;
-    char line[512];
-    int fd;
-    assert_non_null(in);
-    strcpy(path, "/tmp/aef_case_XXXXXX");
-    fd = mkstemp(path);
-    assert_true(fd >= 0);
-    out = fdopen(fd, "w");
-    assert_non_null(out);
-    while (fgets(line, sizeof line, in) != NULL) {
-        if (from != NULL && strncmp(line, from, strlen(from)) == 0) {
-            if (to != NULL) {
-                fprintf(out, "%s\n", to);
-            }
-        } else {
-            fputs(line, out);
-        }
-    }
-    if (from == NULL && to != NULL) {
-        fprintf(out, "%s\n", to);
-    }
-    fclose(in);
-    fclose(out);
-    return path;
+    return aef_test_case_variant(from, to, path);
 }
 
 static void test_bundled_case_is_the_default_fin(void **state)
