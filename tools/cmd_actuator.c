@@ -3,6 +3,7 @@
  * and the drive train identified from it.
  *
  *   aefin actuator CASE.ini [-o DIR] [--measured A.csv,B.csv,...]
+ *                           [--segment N] [--overlap X]
  *
  * Without --measured the tests of the case's [sweep] are simulated from
  * its [actuator] (aefin/sweep.h) and written as test_N.csv; with it, the
@@ -51,7 +52,11 @@ static const double two_pi = 6.28318530717958647692;
 static void act_usage(FILE *fp)
 {
     fprintf(fp, "usage: aefin actuator CASE.ini [-o DIR] [--measured A.csv,B.csv,...]\n"
+                "                 [--segment N] [--overlap X]\n"
                 "  -o DIR         output directory (default out/actuator; created)\n"
+                "  --segment N    Welch segment, samples (even; default about 0.8 of the\n"
+                "                 longest record, a power of two)\n"
+                "  --overlap X    segment overlap, 0 to 0.95 (default 0.5)\n"
                 "  --measured L   records to identify from (columns t, force, angle in s, N,\n"
                 "                 rad; the lever arm is the case's) instead of simulating\n"
                 "                 the case's [sweep] tests\n");
@@ -353,6 +358,8 @@ static int plots(const char *dir, unsigned nt)
 int aef_cmd_actuator(int argc, char **argv)
 {
     const char *case_path = NULL, *dir = "out/actuator", *measured = NULL;
+    long segment = 0;
+    double overlap = 0.5;
     aef_case_actuator_t ca;
     aef_case_fin_t cf;
     rec_t recs[MAXT];
@@ -373,6 +380,18 @@ int aef_cmd_actuator(int argc, char **argv)
             dir = argv[++a];
         } else if (strcmp(argv[a], "--measured") == 0 && a + 1 < argc) {
             measured = argv[++a];
+        } else if (strcmp(argv[a], "--segment") == 0 && a + 1 < argc) {
+            if (aef_cli_int(cmd, "--segment", argv[++a], 8, 1L << 26, &segment) != 0) {
+                return 2;
+            }
+            if (segment % 2 != 0) {
+                aef_cli_error(cmd, "--segment: must be even");
+                return 2;
+            }
+        } else if (strcmp(argv[a], "--overlap") == 0 && a + 1 < argc) {
+            if (aef_cli_double(cmd, "--overlap", argv[++a], 0.0, 0.95, &overlap) != 0) {
+                return 2;
+            }
         } else if (argv[a][0] == '-' || case_path != NULL) {
             aef_cli_error(cmd, "unexpected argument '%s'", argv[a]);
             act_usage(stderr);
@@ -456,14 +475,14 @@ int aef_cmd_actuator(int argc, char **argv)
     }
     /* 2. H1, each test and all */
     for (t = 0; t < nt; ++t) {
-        const size_t nseg = aef_h1_default_nseg(recs[0].fs, dur);
+        const size_t nseg = segment > 0 ? (size_t)segment : aef_h1_default_nseg(recs[0].fs, dur);
         if (recs[t].fs != recs[0].fs) {
             aef_cli_error(cmd, "test %u: sampled at %g Hz, test 1 at %g Hz", t + 1, recs[t].fs,
                           recs[0].fs);
             goto out;
         }
-        if ((t == 0 && aef_h1_init(&avg, recs[0].fs, nseg) != AEF_OK) ||
-            aef_h1_init(&h[t], recs[0].fs, nseg) != AEF_OK ||
+        if ((t == 0 && aef_h1_init(&avg, recs[0].fs, nseg, overlap) != AEF_OK) ||
+            aef_h1_init(&h[t], recs[0].fs, nseg, overlap) != AEF_OK ||
             aef_h1_add(&h[t], recs[t].torque, recs[t].angle, recs[t].n) != AEF_OK ||
             aef_h1_add(&avg, recs[t].torque, recs[t].angle, recs[t].n) != AEF_OK) {
             aef_cli_error(cmd, "spectra: %s", aef_status_str(AEF_ERR_NOMEM));

@@ -27,6 +27,7 @@
 typedef struct aef_h1 {
     double fs;           /* Hz */
     size_t nseg, nf;     /* segment length; bins nseg/2 + 1 at k fs / nseg */
+    double overlap;      /* of the segments, [0, 0.95] */
     unsigned ntests;
     double *stt, *syy;   /* nf: averaged auto-spectra, (N m)^2/Hz and rad^2/Hz */
     double complex *sty; /* nf: cross-spectrum, N m rad / Hz */
@@ -36,11 +37,12 @@ typedef struct aef_h1 {
  * at least 256. */
 size_t aef_h1_default_nseg(double fs, double duration);
 
-/* AEF_ERR_RANGE (fs <= 0, nseg odd or < 8), AEF_ERR_NOMEM. */
-aef_status_t aef_h1_init(aef_h1_t *h, double fs, size_t nseg);
+/* AEF_ERR_RANGE (fs <= 0, nseg odd or < 8, overlap outside [0, 0.95]),
+ * AEF_ERR_NOMEM. */
+aef_status_t aef_h1_init(aef_h1_t *h, double fs, size_t nseg, double overlap);
 
-/* Add one test: n >= 1 samples of torque (N m) and angle (rad), 50 %
- * overlap. AEF_ERR_NULL, AEF_ERR_NOMEM. */
+/* Add one test: n >= 1 samples of torque (N m) and angle (rad).
+ * AEF_ERR_NULL, AEF_ERR_NOMEM. */
 aef_status_t aef_h1_add(aef_h1_t *h, const double *torque, const double *angle, size_t n);
 
 /* Bin k (< nf): frequency (Hz), dynamic stiffness K (N m/rad) and

@@ -27,17 +27,18 @@ void aef_h1_free(aef_h1_t *h)
     }
 }
 
-aef_status_t aef_h1_init(aef_h1_t *h, double fs, size_t nseg)
+aef_status_t aef_h1_init(aef_h1_t *h, double fs, size_t nseg, double overlap)
 {
     size_t k;
     if (h == NULL) {
         return AEF_ERR_NULL;
     }
     memset(h, 0, sizeof *h);
-    if (!(fs > 0.0) || nseg < 8 || nseg % 2 != 0) {
+    if (!(fs > 0.0) || nseg < 8 || nseg % 2 != 0 || !(overlap >= 0.0 && overlap <= 0.95)) {
         return AEF_ERR_RANGE;
     }
     h->fs = fs;
+    h->overlap = overlap;
     h->nseg = nseg;
     h->nf = nseg / 2 + 1;
     h->stt = calloc(h->nf, sizeof *h->stt);
@@ -74,7 +75,7 @@ aef_status_t aef_h1_add(aef_h1_t *h, const double *torque, const double *angle, 
     if (x != NULL && y != NULL && stt != NULL && syy != NULL && sty != NULL) {
         memcpy(x + pad, torque, n * sizeof *x);
         memcpy(y + pad, angle, n * sizeof *y);
-        st = aef_welch(x, y, N, h->fs, h->nseg, 0.5, stt, syy, sty);
+        st = aef_welch(x, y, N, h->fs, h->nseg, h->overlap, stt, syy, sty);
     }
     if (st == AEF_OK) { /* running mean over the tests */
         const double w = 1.0 / (h->ntests + 1.0);

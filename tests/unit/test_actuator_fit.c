@@ -51,7 +51,7 @@ static aef_h1_t measured(void)
                                    {5.0, 500.0, 10.0, 0, 42.0 * 9.80665, 0.1, 2048.0, 0.4, 1e-5, 2}};
     aef_h1_t h = {0};
     unsigned t;
-    assert_int_equal(aef_h1_init(&h, 2048.0, aef_h1_default_nseg(2048.0, 10.0)), AEF_OK);
+    assert_int_equal(aef_h1_init(&h, 2048.0, aef_h1_default_nseg(2048.0, 10.0), 0.5), AEF_OK);
     for (t = 0; t < 2; ++t) {
         aef_sweep_record_t r;
         double *tq;

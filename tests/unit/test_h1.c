@@ -50,23 +50,24 @@ static void sweep_into(const aef_drive_train_t *p, const aef_sweep_spec_t *s, ae
         tq[i] = r.force[i] * s->arm;
     }
     if (h->ntests == 0 && h->stt == NULL) {
-        assert_int_equal(aef_h1_init(h, s->fs, aef_h1_default_nseg(s->fs, s->duration)), AEF_OK);
+        assert_int_equal(aef_h1_init(h, s->fs, aef_h1_default_nseg(s->fs, s->duration), 0.5), AEF_OK);
     }
     assert_int_equal(aef_h1_add(h, tq, r.angle, r.n), AEF_OK);
     free(tq);
     aef_sweep_record_free(&r);
 }
 
-static void test_linear_h1_is_the_frequency_response(void **state)
+/* The worst H1 error against the analytic response over the swept band
+ * where the coherence exceeds 0.99 (linear train, no noise). */
+static void h1_against_analytic(int log_sweep)
 {
-    /* no freeplay, no noise: the issue's 0.5 % and 0.5 degree where the
-     * coherence exceeds 0.99, and the coherence 1 to 1e-3 there */
+    /* the issue's 0.5 % and 0.5 degree where the coherence exceeds 0.99,
+     * and the coherence 1 to 1e-3 there */
     const aef_drive_train_t p = train(0.0);
-    const aef_sweep_spec_t s = {5.0, 500.0, 10.0, 0, 23.0 * kgf, 0.1, 2048.0, 0.0, 0.0, 1};
+    const aef_sweep_spec_t s = {5.0, 500.0, 10.0, log_sweep, 23.0 * kgf, 0.1, 2048.0, 0.0, 0.0, 1};
     aef_h1_t h = {0};
     double wm = 0.0, wp = 0.0, wc = 0.0;
     size_t k, used = 0;
-    (void)state;
     sweep_into(&p, &s, &h);
     for (k = 1; k < h.nf; ++k) {
         double f, coh;
@@ -81,14 +82,21 @@ static void test_linear_h1_is_the_frequency_response(void **state)
         wc = fmax(wc, 1.0 - coh);
         ++used;
     }
-    print_message("H1 vs analytic over %zu bins in 5-500 Hz (segments %zu): worst %.2e in "
-                  "magnitude, %.3f deg, coherence >= 1 - %.1e\n",
-                  used, h.nseg, wm, wp, wc);
+    print_message("%s sweep: H1 vs analytic over %zu bins in 5-500 Hz (segments %zu): worst "
+                  "%.2e in magnitude, %.3f deg, coherence >= 1 - %.1e\n",
+                  log_sweep ? "log" : "linear", used, h.nseg, wm, wp, wc);
     assert_true(used > 0.95 * (495.0 * (double)h.nseg / s.fs));
     assert_true(wm < 5e-3);
     assert_true(wp < 0.5);
     assert_true(wc < 1e-3);
     aef_h1_free(&h);
+}
+
+static void test_linear_h1_is_the_frequency_response(void **state)
+{
+    (void)state;
+    h1_against_analytic(0);
+    h1_against_analytic(1);
 }
 
 static void test_freeplay_softer_at_low_force(void **state)
