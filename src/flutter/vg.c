@@ -1,0 +1,304 @@
+/* aefin offline: the k-method (aefin/vg.h). */
+#include "aefin/vg.h"
+
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* The roots at k: lambda (n) and right eigenvectors (n x n, column j the
+ * j-th, column-major). */
+static aef_status_t roots_at(const aef_vg_problem_t *p, double k, double complex *lam,
+                             double complex *V, double complex *work)
+{
+    const unsigned n = p->n;
+    double complex *A = work, *B = work + (size_t)n * n, *Q = work + 2 * (size_t)n * n;
+    double complex *alpha = work + 3 * (size_t)n * n, *beta = alpha + n;
+    const double c = p->rho * p->b_ref * p->b_ref / (2.0 * k * k);
+    unsigned i, j;
+    lapack_int info;
+    aef_gaf_interp_at(p->Q, k, Q);
+    for (i = 0; i < n; ++i) { /* column-major for LAPACK */
+        for (j = 0; j < n; ++j) {
+            A[(size_t)j * n + i] = p->M[(size_t)i * n + j] + c * Q[(size_t)i * n + j];
+            B[(size_t)j * n + i] = p->K[(size_t)i * n + j];
+        }
+    }
+    info = LAPACKE_zggev(LAPACK_COL_MAJOR, 'N', 'V', (lapack_int)n, (lapack_complex_double *)A,
+                         (lapack_int)n, (lapack_complex_double *)B, (lapack_int)n,
+                         (lapack_complex_double *)alpha, (lapack_complex_double *)beta, NULL, 1,
+                         (lapack_complex_double *)V, (lapack_int)n);
+    if (info != 0) {
+        return AEF_ERR_SINGULAR;
+    }
+    for (j = 0; j < n; ++j) {
+        lam[j] = cabs(beta[j]) > 0.0 ? alpha[j] / beta[j] : (double complex)(double)INFINITY;
+    }
+    return AEF_OK;
+}
+
+static aef_vg_point_t point_of(double k, double complex lam, double b)
+{
+    aef_vg_point_t pt;
+    pt.k = k;
+    if (creal(lam) > 0.0 && isfinite(creal(lam))) {
+        pt.omega = 1.0 / sqrt(creal(lam));
+        pt.g = cimag(lam) / creal(lam);
+        pt.U = pt.omega * b / k;
+    } else {
+        pt.omega = pt.g = pt.U = (double)NAN;
+    }
+    return pt;
+}
+
+/* |a^H b|^2 / (|a|^2 |b|^2) */
+static double mac(unsigned n, const double complex *a, const double complex *b)
+{
+    double complex s = 0.0;
+    double na = 0.0, nb = 0.0;
+    unsigned i;
+    for (i = 0; i < n; ++i) {
+        s += conj(a[i]) * b[i];
+        na += creal(a[i] * conj(a[i]));
+        nb += creal(b[i] * conj(b[i]));
+    }
+    return na > 0.0 && nb > 0.0 ? creal(s * conj(s)) / (na * nb) : 0.0;
+}
+
+/* order[b] = the new root that continues branch b (greedy by MAC). */
+static void match(unsigned n, const double complex *Vprev, const double complex *V,
+                  unsigned *order)
+{
+    unsigned char used_b[64], used_r[64];
+    unsigned step, b, r;
+    memset(used_b, 0, sizeof used_b);
+    memset(used_r, 0, sizeof used_r);
+    for (step = 0; step < n; ++step) {
+        double best = -1.0;
+        unsigned bb = 0, br = 0;
+        for (b = 0; b < n; ++b) {
+            for (r = 0; r < n && !used_b[b]; ++r) {
+                if (!used_r[r]) {
+                    const double m = mac(n, Vprev + (size_t)b * n, V + (size_t)r * n);
+                    if (m > best) {
+                        best = m;
+                        bb = b;
+                        br = r;
+                    }
+                }
+            }
+        }
+        used_b[bb] = used_r[br] = 1;
+        order[bb] = br;
+    }
+}
+
+static int by_k_desc(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? 1 : x > y ? -1 : 0;
+}
+
+/* The sweep; when vs is not NULL, each branch's eigenvector at each k as
+ * vs[(b nk + j) n ...]. */
+static aef_status_t sweep(const aef_vg_problem_t *p, unsigned nk, const double *k,
+                          aef_vg_point_t *out, double complex *vs)
+{
+    const unsigned n = p != NULL ? p->n : 0;
+    double *ks;
+    double complex *lam, *V, *Vb, *work;
+    unsigned j, b, order[64];
+    aef_status_t st = AEF_OK;
+    if (p == NULL || k == NULL || out == NULL || p->M == NULL || p->K == NULL || p->Q == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (n == 0 || n > 64 || n != p->Q->nm || nk == 0 || !(p->b_ref > 0.0) || !(p->rho > 0.0)) {
+        return AEF_ERR_RANGE;
+    }
+    for (j = 0; j < nk; ++j) {
+        if (!(k[j] > 0.0) || !isfinite(k[j])) {
+            return AEF_ERR_RANGE;
+        }
+    }
+    ks = malloc(nk * sizeof *ks);
+    lam = malloc(n * sizeof *lam);
+    V = malloc((size_t)n * n * sizeof *V);
+    Vb = malloc((size_t)n * n * sizeof *Vb); /* each branch's last vector */
+    work = malloc((3 * (size_t)n * n + 2 * n) * sizeof *work);
+    if (ks == NULL || lam == NULL || V == NULL || Vb == NULL || work == NULL) {
+        st = AEF_ERR_NOMEM;
+        goto out;
+    }
+    memcpy(ks, k, nk * sizeof *ks);
+    qsort(ks, nk, sizeof *ks, by_k_desc);
+    for (j = 0; j < nk && st == AEF_OK; ++j) {
+        st = roots_at(p, ks[j], lam, V, work);
+        if (st != AEF_OK) {
+            break;
+        }
+        if (j == 0) { /* number the branches by rising frequency */
+            unsigned i, a;
+            for (i = 0; i < n; ++i) {
+                order[i] = i;
+            }
+            for (i = 0; i < n; ++i) {
+                for (a = i + 1; a < n; ++a) {
+                    if (creal(lam[order[a]]) > creal(lam[order[i]])) { /* larger lambda: lower omega */
+                        const unsigned t = order[i];
+                        order[i] = order[a];
+                        order[a] = t;
+                    }
+                }
+            }
+        } else {
+            match(n, Vb, V, order);
+        }
+        for (b = 0; b < n; ++b) {
+            out[(size_t)b * nk + j] = point_of(ks[j], lam[order[b]], p->b_ref);
+            memcpy(Vb + (size_t)b * n, V + (size_t)order[b] * n, n * sizeof *V);
+            if (vs != NULL) {
+                memcpy(vs + ((size_t)b * nk + j) * n, V + (size_t)order[b] * n, n * sizeof *V);
+            }
+        }
+    }
+out:
+    free(ks);
+    free(lam);
+    free(V);
+    free(Vb);
+    free(work);
+    return st;
+}
+
+aef_status_t aef_vg_sweep(const aef_vg_problem_t *p, unsigned nk, const double *k,
+                          aef_vg_point_t *out)
+{
+    return sweep(p, nk, k, out, NULL);
+}
+
+/* g at k of the root nearest (by MAC) to vector v; the root's vector to vout. */
+static aef_status_t g_near(const aef_vg_problem_t *p, double k, const double complex *v,
+                           double complex *lam, double complex *V, double complex *work,
+                           aef_vg_point_t *pt, double complex *vout)
+{
+    const unsigned n = p->n;
+    unsigned r, best = 0;
+    double bm = -1.0;
+    aef_status_t st = roots_at(p, k, lam, V, work);
+    if (st != AEF_OK) {
+        return st;
+    }
+    for (r = 0; r < n; ++r) {
+        const double m = mac(n, v, V + (size_t)r * n);
+        if (m > bm) {
+            bm = m;
+            best = r;
+        }
+    }
+    *pt = point_of(k, lam[best], p->b_ref);
+    memcpy(vout, V + (size_t)best * n, n * sizeof *V);
+    return AEF_OK;
+}
+
+aef_status_t aef_vg_flutter(const aef_vg_problem_t *p, unsigned nk, const double *k,
+                            aef_vg_point_t *out, unsigned *branch, aef_vg_point_t *flutter)
+{
+    const unsigned n = p != NULL ? p->n : 0;
+    aef_vg_point_t *pts = out;
+    double complex *lam = NULL, *V = NULL, *work = NULL, *va = NULL, *vb = NULL, *vs = NULL;
+    double bestU = INFINITY;
+    unsigned b, j, found = 0;
+    aef_status_t st;
+    if (branch == NULL || flutter == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (p == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (pts == NULL) {
+        pts = malloc((size_t)p->n * nk * sizeof *pts);
+        if (pts == NULL) {
+            return AEF_ERR_NOMEM;
+        }
+    }
+    vs = malloc((size_t)n * n * nk * sizeof *vs);
+    if (vs == NULL) {
+        st = AEF_ERR_NOMEM;
+        goto out;
+    }
+    st = sweep(p, nk, k, pts, vs);
+    if (st != AEF_OK) {
+        goto out;
+    }
+    lam = malloc(n * sizeof *lam);
+    V = malloc((size_t)n * n * sizeof *V);
+    va = malloc(n * sizeof *va);
+    vb = malloc(n * sizeof *vb);
+    work = malloc((3 * (size_t)n * n + 2 * n) * sizeof *work);
+    if (lam == NULL || V == NULL || va == NULL || vb == NULL || work == NULL) {
+        st = AEF_ERR_NOMEM;
+        goto out;
+    }
+    for (b = 0; b < n && st == AEF_OK; ++b) {
+        for (j = 0; j + 1 < nk && st == AEF_OK; ++j) {
+            const aef_vg_point_t *a0 = &pts[(size_t)b * nk + j], *a1 = &pts[(size_t)b * nk + j + 1];
+            double klo, khi, glo, ghi;
+            aef_vg_point_t pt;
+            unsigned it;
+            /* k falls along j: a crossing from g < 0 (higher k) to g >= 0 */
+            if (!(a0->g < 0.0 && a1->g >= 0.0) || !(a1->U < bestU)) {
+                continue;
+            }
+            /* the branch's vectors at both ends of the bracket */
+            khi = a0->k;
+            klo = a1->k;
+            memcpy(va, vs + ((size_t)b * nk + j) * n, n * sizeof *va);
+            ghi = a0->g;
+            glo = a1->g;
+            /* Illinois (regula falsi with halving) on g(k), following the
+             * branch by eigenvector correlation */
+            pt = *a0;
+            for (it = 0; it < 200 && st == AEF_OK; ++it) {
+                const double km = klo + (khi - klo) * glo / (glo - ghi);
+                st = g_near(p, km, va, lam, V, work, &pt, vb);
+                if (st != AEF_OK || !isfinite(pt.g)) {
+                    break;
+                }
+                memcpy(va, vb, n * sizeof *va);
+                if (pt.g < 0.0) {
+                    khi = km;
+                    ghi = pt.g;
+                    glo *= 0.5;
+                } else {
+                    klo = km;
+                    glo = pt.g;
+                    ghi *= 0.5;
+                }
+                if (fabs(khi - klo) < 1e-12 * km || pt.g == 0.0) {
+                    break;
+                }
+            }
+            if (st == AEF_OK && isfinite(pt.U) && pt.U < bestU) {
+                bestU = pt.U;
+                *flutter = pt;
+                *branch = b;
+                found = 1;
+            }
+        }
+    }
+    if (st == AEF_OK && !found) {
+        *branch = n;
+        st = AEF_ERR_NOCONV;
+    }
+out:
+    if (pts != out) {
+        free(pts);
+    }
+    free(lam);
+    free(V);
+    free(va);
+    free(vb);
+    free(vs);
+    free(work);
+    return st;
+}

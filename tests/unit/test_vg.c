@@ -1,0 +1,153 @@
+/*
+ * Tests of the k-method (src/flutter/vg.c) on the two-degree-of-freedom
+ * section with Theodorsen's exact aerodynamics, the generalized forces
+ * built here from Bessel functions: mass ratio 100, a_h = -0.5,
+ * x_alpha = 0.25, r_alpha = 0.5, omega_h/omega_alpha = 0.2, no damping.
+ * Published: U/(b omega_alpha) = 6.2566, omega/omega_alpha = 0.5233; with
+ * the pitch stiffness scaled by 0.5, 0.3 and 0.1 the speed falls to
+ * 4.1261, 2.9501 and 1.3677 (the issue's reference values).
+ */
+#define _XOPEN_SOURCE 700 /* j0, j1, y0, y1 */
+#include "aef_test.h"
+
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+
+#include "aefin/gaf_interp.h"
+#include "aefin/vg.h"
+
+#define CI ((double complex)I)
+
+static double complex theodorsen(double k)
+{
+    const double complex h1 = j1(k) - CI * y1(k), h0 = j0(k) - CI * y0(k);
+    return h1 / (h1 + CI * h0);
+}
+
+/*
+ * The section in the k-method's form with b = 1, omega_alpha = 1, rho = 1:
+ * x = (h/b, alpha), M = [[1, x_a], [x_a, r_a^2]], K = diag(w_h^2, r_a^2),
+ * and, from Theodorsen's lift (up) and moment (nose up, about the axis at
+ * a b behind midchord) with h down, the generalized forces
+ * (U^2/(mu b^2)) A(k) x, so Q = 2 A / mu here (q = U^2/2).
+ */
+static void section_q(double k, double a, double mu, double complex *Q)
+{
+    const double complex C = theodorsen(k), ik = CI * k;
+    const double complex A[4] = {
+        -(-k * k + 2.0 * ik * C),
+        -(ik + a * k * k + 2.0 * C * (1.0 + ik * (0.5 - a))),
+        -a * k * k + 2.0 * ik * (a + 0.5) * C,
+        -ik * (0.5 - a) + k * k * (0.125 + a * a) + 2.0 * (a + 0.5) * C * (1.0 + ik * (0.5 - a))};
+    unsigned i;
+    for (i = 0; i < 4; ++i) {
+        Q[i] = 2.0 * A[i] / mu;
+    }
+}
+
+static void flutter_of(double scale, double *U, double *w)
+{
+    const double a = -0.5, xa = 0.25, ra = 0.5, wh = 0.2, mu = 100.0;
+    const double M[4] = {1.0, xa, xa, ra * ra};
+    const double complex K[4] = {wh * wh, 0.0, 0.0, scale * ra * ra};
+    enum { NT = 60, NS = 300 };
+    double kt[NT], ks[NS];
+    double complex Q[NT * 4];
+    aef_gaf_interp_t gi;
+    aef_vg_problem_t p;
+    aef_vg_point_t fl;
+    unsigned i, branch;
+    /* the table: k from 0.02 to 3, denser at low k */
+    for (i = 0; i < NT; ++i) {
+        kt[i] = 0.02 * pow(150.0, (double)i / (NT - 1));
+        section_q(kt[i], a, mu, Q + 4 * i);
+    }
+    assert_int_equal(aef_gaf_interp_init(&gi, NT, 2, kt, Q), AEF_OK);
+    for (i = 0; i < NS; ++i) {
+        ks[i] = 0.03 * pow(90.0, (double)i / (NS - 1));
+    }
+    p.n = 2;
+    p.M = M;
+    p.K = K;
+    p.Q = &gi;
+    p.b_ref = 1.0;
+    p.rho = 1.0;
+    assert_int_equal(aef_vg_flutter(&p, NS, ks, NULL, &branch, &fl), AEF_OK);
+    *U = fl.U;
+    *w = fl.omega;
+    aef_gaf_interp_free(&gi);
+}
+
+static void test_section_flutter(void **state)
+{
+    static const double scales[4] = {1.0, 0.5, 0.3, 0.1};
+    static const double ref[4] = {6.2566, 4.1261, 2.9501, 1.3677};
+    unsigned i;
+    (void)state;
+    for (i = 0; i < 4; ++i) {
+        double U, w;
+        flutter_of(scales[i], &U, &w);
+        print_message("K_alpha x %.1f: U/(b w_a) = %.4f (published %.4f), w/w_a = %.4f\n",
+                      scales[i], U, ref[i], w);
+        aef_assert_close(U, ref[i], 0.003, 0.0); /* the 0.3 % */
+        if (i == 0) {
+            aef_assert_close(w, 0.5233, 0.003, 0.0);
+        }
+    }
+}
+
+static void test_interp(void **state)
+{
+    /* linear data come back exactly (a natural spline of a line is the
+     * line); Theodorsen's C(k) tabulated every h = 0.05 from 0.1 to 2 comes
+     * back between the points within the cubic spline's interior bound
+     * (5/384) h^4 max|d4C/dk4| (Hall & Meyer), the fourth derivative
+     * estimated here by central differences over the checked range */
+    double k[40], d4 = 0.0, bound;
+    double complex Q[40], out[1];
+    double worst = 0.0;
+    aef_gaf_interp_t g;
+    unsigned i;
+    (void)state;
+    for (i = 0; i < 11; ++i) {
+        k[i] = 0.1 * i;
+        Q[i] = 2.0 - 3.0 * k[i] + CI * (0.5 * k[i]);
+    }
+    assert_int_equal(aef_gaf_interp_init(&g, 11, 1, k, Q), AEF_OK);
+    assert_int_equal(aef_gaf_interp_at(&g, 0.437, out), AEF_OK);
+    aef_assert_close(creal(out[0]), 2.0 - 3.0 * 0.437, 0.0, 1e-14);
+    aef_assert_close(cimag(out[0]), 0.5 * 0.437, 0.0, 1e-14);
+    assert_int_equal(aef_gaf_interp_at(&g, 1.5, out), AEF_ERR_RANGE);
+    aef_gaf_interp_free(&g);
+    for (i = 0; i < 39; ++i) {
+        k[i] = 0.1 + 0.05 * i;
+        Q[i] = theodorsen(k[i]);
+    }
+    assert_int_equal(aef_gaf_interp_init(&g, 39, 1, k, Q), AEF_OK);
+    for (i = 5; i + 5 < 39; ++i) { /* away from the natural ends */
+        const double km = k[i] + 0.025;
+        assert_int_equal(aef_gaf_interp_at(&g, km, out), AEF_OK);
+        worst = fmax(worst, cabs(out[0] - theodorsen(km)));
+    }
+    for (i = 0; i <= 150; ++i) {
+        const double x = 0.35 + 0.01 * i, e = 0.01;
+        d4 = fmax(d4, cabs(theodorsen(x - 2 * e) - 4.0 * theodorsen(x - e) + 6.0 * theodorsen(x) -
+                           4.0 * theodorsen(x + e) + theodorsen(x + 2 * e)) /
+                          (e * e * e * e));
+    }
+    bound = 5.0 / 384.0 * pow(0.05, 4.0) * d4;
+    print_message("C(k) between table points: worst error %.1e, bound %.1e (|d4C| <= %.0f)\n",
+                  worst, bound, d4);
+    assert_true(worst < bound);
+    aef_gaf_interp_free(&g);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_section_flutter),
+        cmocka_unit_test(test_interp),
+    };
+    return cmocka_run_group_tests_name("vg", tests, NULL, NULL);
+}
