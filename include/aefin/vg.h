@@ -13,9 +13,9 @@
  * own damping), lambda = (1 + i g)/omega^2 (LAPACK zggev). Each root gives
  *   omega = 1 / sqrt(Re lambda),  g = Im lambda / Re lambda,  U = omega b / k
  * (roots with Re lambda <= 0 have no harmonic solution at that k: NaN).
- * Flutter is where a root's g crosses from negative to positive as U
- * rises (k falls); viscous damping has no place in this method (see the
- * p-k method).
+ * Flutter is where a root's g crosses from below -AEF_FLUTTER_GTOL to
+ * >= 0 as U rises (k falls); viscous damping has no place in this method
+ * (see the p-k method).
  *
  * Roots are followed from one k to the next by eigenvector correlation
  * (the modal assurance criterion, greatest first), so branches keep their
@@ -28,6 +28,10 @@
 #include <complex.h>
 
 #include "aefin/gaf_interp.h"
+
+/* A crossing starts below this damping (modes without aerodynamic coupling
+ * stay at g = 0 within rounding). */
+#define AEF_FLUTTER_GTOL 1e-9
 
 typedef struct aef_vg_problem {
     unsigned n;                 /* modes, as the GAFs' */
@@ -42,6 +46,10 @@ typedef struct aef_vg_problem {
 typedef struct aef_vg_point {
     double k, U, omega, g;
 } aef_vg_point_t;
+
+/* The modal assurance criterion |a^H b|^2 / (|a|^2 |b|^2) of two complex
+ * vectors (n), in [0, 1]; 0 when either is zero. */
+double aef_mac(unsigned n, const double complex *a, const double complex *b);
 
 /*
  * aef_vg_sweep: the roots at nk reduced frequencies k[] (> 0, any order:

@@ -51,8 +51,7 @@ static aef_vg_point_t point_of(double k, double complex lam, double b)
     return pt;
 }
 
-/* |a^H b|^2 / (|a|^2 |b|^2) */
-static double mac(unsigned n, const double complex *a, const double complex *b)
+double aef_mac(unsigned n, const double complex *a, const double complex *b)
 {
     double complex s = 0.0;
     double na = 0.0, nb = 0.0;
@@ -79,7 +78,7 @@ static void match(unsigned n, const double complex *Vprev, const double complex 
         for (b = 0; b < n; ++b) {
             for (r = 0; r < n && !used_b[b]; ++r) {
                 if (!used_r[r]) {
-                    const double m = mac(n, Vprev + (size_t)b * n, V + (size_t)r * n);
+                    const double m = aef_mac(n, Vprev + (size_t)b * n, V + (size_t)r * n);
                     if (m > best) {
                         best = m;
                         bb = b;
@@ -189,7 +188,7 @@ static aef_status_t g_near(const aef_vg_problem_t *p, double k, const double com
         return st;
     }
     for (r = 0; r < n; ++r) {
-        const double m = mac(n, v, V + (size_t)r * n);
+        const double m = aef_mac(n, v, V + (size_t)r * n);
         if (m > bm) {
             bm = m;
             best = r;
@@ -246,7 +245,7 @@ aef_status_t aef_vg_flutter(const aef_vg_problem_t *p, unsigned nk, const double
             aef_vg_point_t pt;
             unsigned it;
             /* k falls along j: a crossing from g < 0 (higher k) to g >= 0 */
-            if (!(a0->g < 0.0 && a1->g >= 0.0) || !(a1->U < bestU)) {
+            if (!(a0->g < -AEF_FLUTTER_GTOL && a1->g >= 0.0) || !(a1->U < bestU)) {
                 continue;
             }
             /* the branch's vectors at both ends of the bracket */

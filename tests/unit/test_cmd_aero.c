@@ -7,12 +7,17 @@
 #include "aef_test.h"
 
 #include <complex.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "aefin/gaf_file.h"
+#include "aefin/gaf_interp.h"
+#include "aefin/modes_file.h"
+#include "aefin/pk.h"
+#include "aefin/vg.h"
 
 static const char *aefin;
 
@@ -47,6 +52,50 @@ static void test_bundled_case(void **state)
     }
     for (i = 1; i < 4; ++i) {
         assert_true(cimag(g.Q[(5 * 8 + i) * 8 + i]) < 0.0);
+    }
+    {
+        /* the bundled fin's linear flutter by the k-method and by p-k
+         * (FM basis with the root spring K_theta = 4.9 kN m/rad; Mach 0.7,
+         * the paper's 1.23e-13 kgf s^2/mm^4 = 1.206 kg/m^3): the issue asks
+         * them to agree within 0.5 % */
+        aef_modes_file_t mf;
+        aef_gaf_interp_t gi;
+        aef_vg_problem_t pr;
+        aef_vg_point_t fk;
+        aef_pk_point_t fp;
+        double complex K[64];
+        double ks[300], us[150];
+        unsigned a2, b2, br, md;
+        snprintf(path, sizeof path, "%s/modes/fm_basis.bin", dir);
+        assert_int_equal(aef_modes_read(path, &mf), AEF_OK);
+        assert_int_equal(mf.nm, 8);
+        for (a2 = 0; a2 < 8; ++a2) {
+            for (b2 = 0; b2 < 8; ++b2) {
+                K[8 * a2 + b2] = mf.Kg[8 * a2 + b2] + 4.9e3 * mf.phi_r[a2] * mf.phi_r[b2];
+            }
+        }
+        assert_int_equal(aef_gaf_interp_init(&gi, g.nk, 8, g.k, g.Q), AEF_OK);
+        pr.n = 8;
+        pr.M = mf.Mg;
+        pr.K = K;
+        pr.Q = &gi;
+        pr.b_ref = g.b_ref;
+        pr.rho = 1.23e-13 * 9.80665e12;
+        for (a2 = 0; a2 < 300; ++a2) {
+            ks[a2] = 0.02 * pow(100.0, a2 / 299.0);
+        }
+        for (a2 = 0; a2 < 150; ++a2) {
+            us[a2] = 100.0 + 4.0 * a2;
+        }
+        assert_int_equal(aef_vg_flutter(&pr, 300, ks, NULL, &br, &fk), AEF_OK);
+        assert_int_equal(aef_pk_flutter(&pr, NULL, 150, us, NULL, &md, &fp), AEF_OK);
+        print_message("bundled fin: k-method %.2f m/s %.2f Hz, p-k %.2f m/s %.2f Hz\n", fk.U,
+                      fk.omega / (2.0 * 3.14159265358979323846), fp.U,
+                      fp.omega / (2.0 * 3.14159265358979323846));
+        aef_assert_close(fp.U, fk.U, 0.005, 0.0);
+        aef_assert_close(fp.omega, fk.omega, 0.005, 0.0);
+        aef_gaf_interp_free(&gi);
+        aef_modes_file_free(&mf);
     }
     aef_gaf_file_free(&g);
     /* the modes given at the boxes (boxes.csv of this run) give the same

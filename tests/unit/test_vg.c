@@ -1,5 +1,6 @@
 /*
- * Tests of the k-method (src/flutter/vg.c) on the two-degree-of-freedom
+ * Tests of the k-method and the p-k method (src/flutter/vg.c, pk.c) on the
+ * two-degree-of-freedom
  * section with Theodorsen's exact aerodynamics, the generalized forces
  * built here from Bessel functions: mass ratio 100, a_h = -0.5,
  * x_alpha = 0.25, r_alpha = 0.5, omega_h/omega_alpha = 0.2, no damping.
@@ -15,6 +16,7 @@
 #include <stdlib.h>
 
 #include "aefin/gaf_interp.h"
+#include "aefin/pk.h"
 #include "aefin/vg.h"
 
 #define CI ((double complex)I)
@@ -46,7 +48,7 @@ static void section_q(double k, double a, double mu, double complex *Q)
     }
 }
 
-static void flutter_of(double scale, double *U, double *w)
+static void flutter_of(double scale, double *U, double *w, double *Upk, double *wpk)
 {
     const double a = -0.5, xa = 0.25, ra = 0.5, wh = 0.2, mu = 100.0;
     const double M[4] = {1.0, xa, xa, ra * ra};
@@ -76,6 +78,18 @@ static void flutter_of(double scale, double *U, double *w)
     assert_int_equal(aef_vg_flutter(&p, NS, ks, NULL, &branch, &fl), AEF_OK);
     *U = fl.U;
     *w = fl.omega;
+    {
+        /* p-k over U/(b w_a) from 0.2 to 1.5 times the k-method's */
+        double us[100];
+        aef_pk_point_t fp;
+        unsigned mode;
+        for (i = 0; i < 100; ++i) {
+            us[i] = fl.U * (0.2 + 1.3 * i / 99.0);
+        }
+        assert_int_equal(aef_pk_flutter(&p, NULL, 100, us, NULL, &mode, &fp), AEF_OK);
+        *Upk = fp.U;
+        *wpk = fp.omega;
+    }
     aef_gaf_interp_free(&gi);
 }
 
@@ -86,13 +100,16 @@ static void test_section_flutter(void **state)
     unsigned i;
     (void)state;
     for (i = 0; i < 4; ++i) {
-        double U, w;
-        flutter_of(scales[i], &U, &w);
-        print_message("K_alpha x %.1f: U/(b w_a) = %.4f (published %.4f), w/w_a = %.4f\n",
-                      scales[i], U, ref[i], w);
-        aef_assert_close(U, ref[i], 0.003, 0.0); /* the 0.3 % */
+        double U, w, Up, wp;
+        flutter_of(scales[i], &U, &w, &Up, &wp);
+        print_message("K_alpha x %.1f: k-method U/(b w_a) = %.4f, w/w_a = %.4f; p-k %.4f, %.4f "
+                      "(published %.4f)\n",
+                      scales[i], U, w, Up, wp, ref[i]);
+        aef_assert_close(U, ref[i], 0.003, 0.0); /* the 0.3 %, both methods */
+        aef_assert_close(Up, ref[i], 0.003, 0.0);
         if (i == 0) {
             aef_assert_close(w, 0.5233, 0.003, 0.0);
+            aef_assert_close(wp, 0.5233, 0.003, 0.0);
         }
     }
 }
