@@ -14,12 +14,21 @@
 #include <unistd.h>
 
 #include "aefin/gaf_file.h"
+#include "aefin/case_actuator.h"
 #include "aefin/gaf_interp.h"
+#include "aefin/vg_iter.h"
 #include "aefin/modes_file.h"
 #include "aefin/pk.h"
 #include "aefin/vg.h"
 
 static const char *aefin;
+
+/* the bundled actuator's dynamic stiffness (closed gap) as the root */
+static int actuator_root(double omega, double complex *K, void *user)
+{
+    const aef_drive_train_t *p = user;
+    return aef_drive_train_stiffness(p, omega, p->k, K) != AEF_OK;
+}
 
 static void test_bundled_case(void **state)
 {
@@ -94,6 +103,37 @@ static void test_bundled_case(void **state)
                       fp.omega / (2.0 * 3.14159265358979323846));
         aef_assert_close(fp.U, fk.U, 0.005, 0.0);
         aef_assert_close(fp.omega, fk.omega, 0.005, 0.0);
+        {
+            /* the iterative v-g with the bundled actuator's dynamic
+             * stiffness at the root instead of K_theta (the paper's
+             * comparison, its +28 % on its own fin) */
+            aef_case_actuator_t ca;
+            aef_vg_iter_opts_t o;
+            aef_vg_iter_result_t ir;
+            double complex Ks[64], kr;
+            char e2[512];
+            assert_int_equal(aef_case_actuator_load("data/fin/fin.ini", &ca, e2, sizeof e2),
+                             AEF_OK);
+            for (a2 = 0; a2 < 64; ++a2) {
+                Ks[a2] = mf.Kg[a2];
+            }
+            pr.K = Ks;
+            o.tol = 0.01;
+            o.max_iter = 30;
+            o.omega_start = fk.omega;
+            assert_int_equal(aef_vg_iterative(&pr, mf.phi_r, actuator_root, &ca.train, 300, ks, &o,
+                                              &ir),
+                             AEF_OK);
+            assert_int_equal(actuator_root(ir.flutter.omega, &kr, &ca.train), 0);
+            print_message("with the actuator's dynamic stiffness: %.2f m/s %.2f Hz (%+.1f %% in "
+                          "speed) after %u iterations; |K_root| there %.0f N m/rad at %.1f deg\n",
+                          ir.flutter.U, ir.flutter.omega / (2.0 * 3.14159265358979323846),
+                          100.0 * (ir.flutter.U / fk.U - 1.0), ir.iterations, cabs(kr),
+                          carg(kr) * 180.0 / 3.14159265358979323846);
+            /* the actuator is stiffer than K_theta near the flutter frequency
+             * (between its zero and pole): flutter comes later */
+            assert_true(cabs(kr) > 4.9e3 && ir.flutter.U > fk.U);
+        }
         aef_gaf_interp_free(&gi);
         aef_modes_file_free(&mf);
     }

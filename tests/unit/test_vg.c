@@ -16,7 +16,9 @@
 #include <stdlib.h>
 
 #include "aefin/gaf_interp.h"
+#include "aefin/dyn_table.h"
 #include "aefin/pk.h"
+#include "aefin/vg_iter.h"
 #include "aefin/vg.h"
 
 #define CI ((double complex)I)
@@ -160,11 +162,104 @@ static void test_interp(void **state)
     aef_gaf_interp_free(&g);
 }
 
+/* The section's GAF table (as flutter_of's), for the iterative tests. */
+static void section_table(aef_gaf_interp_t *gi, double *ks)
+{
+    enum { NT = 60 };
+    double kt[NT];
+    double complex Q[NT * 4];
+    unsigned i;
+    for (i = 0; i < NT; ++i) {
+        kt[i] = 0.02 * pow(150.0, (double)i / (NT - 1));
+        section_q(kt[i], -0.5, 100.0, Q + 4 * i);
+    }
+    assert_int_equal(aef_gaf_interp_init(gi, NT, 2, kt, Q), AEF_OK);
+    for (i = 0; i < 300; ++i) {
+        ks[i] = 0.03 * pow(90.0, (double)i / 299.0);
+    }
+}
+
+/* K_root(omega) = r_a^2 (1 + c omega^2) for the section's pitch */
+static int root_quadratic(double omega, double complex *K, void *user)
+{
+    const double c = *(const double *)user;
+    *K = 0.25 * (1.0 + c * omega * omega);
+    return 0;
+}
+
+static void test_iterative_vg(void **state)
+{
+    /* the pitch spring as the root stiffness, phi_r = (0, 1):
+     * - frequency-independent: the plain v-g's result in one iteration;
+     * - K_root = r_a^2 (1 + 0.5 omega^2): the converged frequency is a
+     *   fixed point: the plain v-g with K_root frozen there gives it back
+     *   (tol 1e-10: to 1e-8) */
+    const double M[4] = {1.0, 0.25, 0.25, 0.25};
+    const double complex Ks[4] = {0.04, 0.0, 0.0, 0.0};
+    const double complex Kfull[4] = {0.04, 0.0, 0.0, 0.25};
+    const double phi[2] = {0.0, 1.0};
+    double ks[300], zero = 0.0, half = 0.5;
+    aef_gaf_interp_t gi;
+    aef_vg_problem_t p;
+    aef_vg_iter_opts_t o = {0.01, 30, 0.3};
+    aef_vg_iter_result_t r;
+    aef_vg_point_t plain;
+    unsigned br;
+    (void)state;
+    section_table(&gi, ks);
+    p.n = 2;
+    p.M = M;
+    p.K = Kfull;
+    p.Q = &gi;
+    p.b_ref = 1.0;
+    p.rho = 1.0;
+    assert_int_equal(aef_vg_flutter(&p, 300, ks, NULL, &br, &plain), AEF_OK);
+    p.K = Ks;
+    assert_int_equal(aef_vg_iterative(&p, phi, root_quadratic, &zero, 300, ks, &o, &r), AEF_OK);
+    assert_int_equal(r.iterations, 1);
+    assert_true(r.flutter.U == plain.U && r.flutter.omega == plain.omega);
+    o.tol = 1e-10;
+    assert_int_equal(aef_vg_iterative(&p, phi, root_quadratic, &half, 300, ks, &o, &r), AEF_OK);
+    {
+        const double w = r.flutter.omega;
+        const double complex Kf[4] = {0.04, 0.0, 0.0, 0.25 * (1.0 + 0.5 * w * w)};
+        aef_vg_point_t fixed;
+        p.K = Kf;
+        assert_int_equal(aef_vg_flutter(&p, 300, ks, NULL, &br, &fixed), AEF_OK);
+        print_message("iterative v-g, K_root = r_a^2 (1 + 0.5 w^2): U %.5f, w %.5f after %u "
+                      "iterations (plain, constant K_root: U %.5f); frozen there: w %.8f\n",
+                      r.flutter.U, w, r.iterations, plain.U, fixed.omega);
+        aef_assert_close(fixed.omega, w, 1e-8, 0.0);
+        assert_true(r.flutter.U > plain.U); /* a stiffer pitch spring: later flutter */
+    }
+    aef_gaf_interp_free(&gi);
+}
+
+static void test_dyn_table(void **state)
+{
+    /* linear in f between points; undefined outside */
+    const double f[3] = {10.0, 20.0, 40.0};
+    const double complex K[3] = {1000.0, 2000.0 + 100.0 * CI, 1000.0};
+    aef_dyn_table_t t;
+    double complex v;
+    (void)state;
+    assert_int_equal(aef_dyn_table_init(&t, 3, f, K), AEF_OK);
+    assert_int_equal(aef_dyn_table_root(2.0 * 3.14159265358979323846 * 15.0, &v, &t), 0);
+    aef_assert_close(creal(v), 1500.0, 1e-14, 0.0);
+    aef_assert_close(cimag(v), 50.0, 1e-13, 0.0);
+    assert_int_equal(aef_dyn_table_root(2.0 * 3.14159265358979323846 * 30.0, &v, &t), 0);
+    aef_assert_close(creal(v), 1500.0, 1e-14, 0.0);
+    assert_int_not_equal(aef_dyn_table_root(2.0 * 3.14159265358979323846 * 41.0, &v, &t), 0);
+    aef_dyn_table_free(&t);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_section_flutter),
         cmocka_unit_test(test_interp),
+        cmocka_unit_test(test_iterative_vg),
+        cmocka_unit_test(test_dyn_table),
     };
     return cmocka_run_group_tests_name("vg", tests, NULL, NULL);
 }
