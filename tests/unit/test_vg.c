@@ -50,34 +50,42 @@ static void section_q(double k, double a, double mu, double complex *Q)
     }
 }
 
+/* The section's GAF table (k from 0.02 to 3, denser at low k) and the
+ * 300 reduced frequencies the k-method sweeps. */
+static void section_table(aef_gaf_interp_t *gi, double *ks)
+{
+    enum { NT = 60 };
+    double kt[NT];
+    double complex Q[NT * 4];
+    unsigned i;
+    for (i = 0; i < NT; ++i) {
+        kt[i] = 0.02 * pow(150.0, (double)i / (NT - 1));
+        section_q(kt[i], -0.5, 100.0, Q + 4 * i);
+    }
+    assert_int_equal(aef_gaf_interp_init(gi, NT, 2, kt, Q), AEF_OK);
+    for (i = 0; i < 300; ++i) {
+        ks[i] = 0.03 * pow(90.0, (double)i / 299.0);
+    }
+}
+
 static void flutter_of(double scale, double *U, double *w, double *Upk, double *wpk)
 {
-    const double a = -0.5, xa = 0.25, ra = 0.5, wh = 0.2, mu = 100.0;
+    const double xa = 0.25, ra = 0.5, wh = 0.2; /* a_h -0.5, mu 100: section_table */
     const double M[4] = {1.0, xa, xa, ra * ra};
     const double complex K[4] = {wh * wh, 0.0, 0.0, scale * ra * ra};
-    enum { NT = 60, NS = 300 };
-    double kt[NT], ks[NS];
-    double complex Q[NT * 4];
+    double ks[300];
     aef_gaf_interp_t gi;
     aef_vg_problem_t p;
     aef_vg_point_t fl;
     unsigned i, branch;
-    /* the table: k from 0.02 to 3, denser at low k */
-    for (i = 0; i < NT; ++i) {
-        kt[i] = 0.02 * pow(150.0, (double)i / (NT - 1));
-        section_q(kt[i], a, mu, Q + 4 * i);
-    }
-    assert_int_equal(aef_gaf_interp_init(&gi, NT, 2, kt, Q), AEF_OK);
-    for (i = 0; i < NS; ++i) {
-        ks[i] = 0.03 * pow(90.0, (double)i / (NS - 1));
-    }
+    section_table(&gi, ks);
     p.n = 2;
     p.M = M;
     p.K = K;
     p.Q = &gi;
     p.b_ref = 1.0;
     p.rho = 1.0;
-    assert_int_equal(aef_vg_flutter(&p, NS, ks, NULL, &branch, &fl), AEF_OK);
+    assert_int_equal(aef_vg_flutter(&p, 300, ks, NULL, &branch, &fl), AEF_OK);
     *U = fl.U;
     *w = fl.omega;
     {
@@ -160,23 +168,6 @@ static void test_interp(void **state)
                   worst, bound, d4);
     assert_true(worst < bound);
     aef_gaf_interp_free(&g);
-}
-
-/* The section's GAF table (as flutter_of's), for the iterative tests. */
-static void section_table(aef_gaf_interp_t *gi, double *ks)
-{
-    enum { NT = 60 };
-    double kt[NT];
-    double complex Q[NT * 4];
-    unsigned i;
-    for (i = 0; i < NT; ++i) {
-        kt[i] = 0.02 * pow(150.0, (double)i / (NT - 1));
-        section_q(kt[i], -0.5, 100.0, Q + 4 * i);
-    }
-    assert_int_equal(aef_gaf_interp_init(gi, NT, 2, kt, Q), AEF_OK);
-    for (i = 0; i < 300; ++i) {
-        ks[i] = 0.03 * pow(90.0, (double)i / 299.0);
-    }
 }
 
 /* K_root(omega) = r_a^2 (1 + c omega^2) for the section's pitch */
