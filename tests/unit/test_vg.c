@@ -18,6 +18,8 @@
 #include "aefin/gaf_interp.h"
 #include "aefin/dyn_table.h"
 #include "aefin/pk.h"
+#include "aefin/lco.h"
+#include "aefin/rt/df.h"
 #include "aefin/vg_iter.h"
 #include "aefin/vg.h"
 
@@ -68,6 +70,20 @@ static void section_table(aef_gaf_interp_t *gi, double *ks)
     }
 }
 
+/* The section's problem with stiffness K (M and the table shared). */
+static aef_vg_problem_t section_problem(const double *M, const double complex *K,
+                                        const aef_gaf_interp_t *gi)
+{
+    aef_vg_problem_t p;
+    p.n = 2;
+    p.M = M;
+    p.K = K;
+    p.Q = gi;
+    p.b_ref = 1.0;
+    p.rho = 1.0;
+    return p;
+}
+
 static void flutter_of(double scale, double *U, double *w, double *Upk, double *wpk)
 {
     const double xa = 0.25, ra = 0.5, wh = 0.2; /* a_h -0.5, mu 100: section_table */
@@ -79,12 +95,7 @@ static void flutter_of(double scale, double *U, double *w, double *Upk, double *
     aef_vg_point_t fl;
     unsigned i, branch;
     section_table(&gi, ks);
-    p.n = 2;
-    p.M = M;
-    p.K = K;
-    p.Q = &gi;
-    p.b_ref = 1.0;
-    p.rho = 1.0;
+    p = section_problem(M, K, &gi);
     assert_int_equal(aef_vg_flutter(&p, 300, ks, NULL, &branch, &fl), AEF_OK);
     *U = fl.U;
     *w = fl.omega;
@@ -198,12 +209,7 @@ static void test_iterative_vg(void **state)
     unsigned br;
     (void)state;
     section_table(&gi, ks);
-    p.n = 2;
-    p.M = M;
-    p.K = Kfull;
-    p.Q = &gi;
-    p.b_ref = 1.0;
-    p.rho = 1.0;
+    p = section_problem(M, Kfull, &gi);
     assert_int_equal(aef_vg_flutter(&p, 300, ks, NULL, &br, &plain), AEF_OK);
     p.K = Ks;
     assert_int_equal(aef_vg_iterative(&p, phi, root_quadratic, &zero, 300, ks, &o, &r), AEF_OK);
@@ -223,6 +229,46 @@ static void test_iterative_vg(void **state)
         aef_assert_close(fixed.omega, w, 1e-8, 0.0);
         assert_true(r.flutter.U > plain.U); /* a stiffer pitch spring: later flutter */
     }
+    aef_gaf_interp_free(&gi);
+}
+
+static void test_lco_branch(void **state)
+{
+    /* the section with freeplay in its pitch spring: at the amplitudes
+     * where the describing function is 0.5, 0.3 and 0.1 (its inverse), the
+     * limit cycles' speeds are the flutter speeds of the section with the
+     * pitch stiffness scaled so: the published 4.1261, 2.9501, 1.3677;
+     * along the branch the speed rises with amplitude (stiffer on
+     * average): stable cycles */
+    static const double gam[3] = {0.1, 0.3, 0.5}, ref[3] = {1.3677, 2.9501, 4.1261};
+    const double M[4] = {1.0, 0.25, 0.25, 0.25};
+    const double complex Ks[4] = {0.04, 0.0, 0.0, 0.0};
+    const double phi[2] = {0.0, 1.0};
+    double ks[300], a[5];
+    aef_gaf_interp_t gi;
+    aef_vg_problem_t p;
+    aef_vg_iter_opts_t o = {0.01, 30, 0.3};
+    aef_lco_point_t out[5];
+    unsigned i;
+    (void)state;
+    section_table(&gi, ks);
+    p = section_problem(M, Ks, &gi);
+    for (i = 0; i < 3; ++i) {
+        assert_int_equal(aef_df_freeplay_inverse(gam[i], &a[2 * i]), AEF_OK);
+    }
+    /* amplitudes between them too, for the slopes */
+    a[1] = 0.5 * (a[0] + a[2]);
+    a[3] = 0.5 * (a[2] + a[4]);
+    assert_int_equal(aef_lco_branch(&p, phi, 0.25, NULL, NULL, 5, a, 300, ks, &o, out), AEF_OK);
+    for (i = 0; i < 3; ++i) {
+        const aef_lco_point_t *pt = &out[2 * i];
+        print_message("A/delta %.4f (Gamma %.3f): LCO at U/(b w_a) %.4f, w/w_a %.4f, stable %+d "
+                      "(published flutter at that stiffness %.4f)\n",
+                      pt->a_over_delta, pt->gamma, pt->U, pt->omega, pt->stable, ref[i]);
+        aef_assert_close(pt->gamma, gam[i], 1e-12, 0.0);
+        aef_assert_close(pt->U, ref[i], 0.003, 0.0);
+    }
+    assert_true(out[1].stable == 1 && out[2].stable == 1 && out[3].stable == 1);
     aef_gaf_interp_free(&gi);
 }
 
@@ -251,6 +297,7 @@ int main(void)
         cmocka_unit_test(test_interp),
         cmocka_unit_test(test_iterative_vg),
         cmocka_unit_test(test_dyn_table),
+        cmocka_unit_test(test_lco_branch),
     };
     return cmocka_run_group_tests_name("vg", tests, NULL, NULL);
 }
