@@ -5,9 +5,11 @@
  *   aefin actuator CASE.ini [-o DIR] [--measured A.csv,B.csv,...]
  *                           [--segment N] [--overlap X]
  *
- * Without --measured the tests of the case's [sweep] are simulated from
- * its [actuator] (aefin/sweep.h) and written as test_N.csv; with it, the
- * given records (same CSV form) are used instead. Then (aefin/h1.h) the
+ * The tests' records come from --measured, else from the case's [sweep]
+ * records, else (or with --simulate) they are simulated from its
+ * [actuator] (aefin/sweep.h) and written as test_N.csv (t to 10
+ * significant digits, force and angle to 6: two orders below the sensor
+ * noise). A rig's records in the same CSV form go the same way. Then (aefin/h1.h) the
  * dynamic stiffness of each test and of all averaged, and the fit of the
  * [identify] unknowns to the average (aefin/actuator_fit.h), starting from
  * the case's values.
@@ -52,14 +54,17 @@ static const double two_pi = 6.28318530717958647692;
 static void act_usage(FILE *fp)
 {
     fprintf(fp, "usage: aefin actuator CASE.ini [-o DIR] [--measured A.csv,B.csv,...]\n"
-                "                 [--segment N] [--overlap X]\n"
+                "                 [--simulate] [--segment N] [--overlap X]\n"
                 "  -o DIR         output directory (default out/actuator; created)\n"
                 "  --segment N    Welch segment, samples (even; default about 0.8 of the\n"
                 "                 longest record, a power of two)\n"
                 "  --overlap X    segment overlap, 0 to 0.95 (default 0.5)\n"
                 "  --measured L   records to identify from (columns t, force, angle in s, N,\n"
-                "                 rad; the lever arm is the case's) instead of simulating\n"
-                "                 the case's [sweep] tests\n");
+                "                 rad; the lever arm is the case's) instead of the case's\n"
+                "                 [sweep] records or simulated tests; one per case test\n"
+                "                 gives each its band, else all take the case's whole band\n"
+                "  --simulate     simulate the case's [sweep] tests even when it names\n"
+                "                 records (writes test_N.csv; how the bundled ones were made)\n");
 }
 
 /* A test record: torque and angle. */
@@ -75,21 +80,34 @@ static void rec_free(rec_t *r)
     memset(r, 0, sizeof *r);
 }
 
-static aef_status_t write_test(const char *dir, unsigned i, const aef_sweep_record_t *r)
+static aef_status_t write_test(const char *dir, unsigned i, const aef_sweep_spec_t *s,
+                               const aef_sweep_record_t *r)
 {
     static const char *const names[3] = {"t", "force", "angle"};
     static const char *const units[3] = {"s", "N", "rad"};
-    char file[32], *path;
+    char file[32], line[256], *path;
     aef_csv_t csv;
     aef_status_t st;
     size_t k;
     snprintf(file, sizeof file, "test_%u.csv", i + 1);
+    snprintf(line, sizeof line,
+             "test %u: %g-%g Hz %s sweep over %g s, force amplitude %g N at a %g m lever arm, "
+             "sensor noise %g N and %g rad rms, seed %lu",
+             i + 1, s->f0, s->f1, s->log ? "logarithmic" : "linear", s->duration, s->force,
+             s->arm, s->noise_force, s->noise_angle, s->seed);
     path = aef_cli_join(dir, file);
     if (path == NULL) {
         return AEF_ERR_NOMEM;
     }
+    static const int digits[3] = {10, 6, 6}; /* a rig's resolution, below the noise */
     st = aef_csv_open(&csv, path, "simulated sine-sweep test: shaker force and load-link angle",
                       3, names, units);
+    if (st == AEF_OK) {
+        st = aef_csv_comment(&csv, line);
+    }
+    if (st == AEF_OK) {
+        st = aef_csv_set_digits(&csv, digits);
+    }
     for (k = 0; k < r->n && st == AEF_OK; ++k) {
         const double row[3] = {(double)k / r->fs, r->force[k], r->angle[k]};
         st = aef_csv_row(&csv, row);
@@ -358,6 +376,7 @@ static int plots(const char *dir, unsigned nt)
 int aef_cmd_actuator(int argc, char **argv)
 {
     const char *case_path = NULL, *dir = "out/actuator", *measured = NULL;
+    int simulate = 0;
     long segment = 0;
     double overlap = 0.5;
     aef_case_actuator_t ca;
@@ -380,6 +399,8 @@ int aef_cmd_actuator(int argc, char **argv)
             dir = argv[++a];
         } else if (strcmp(argv[a], "--measured") == 0 && a + 1 < argc) {
             measured = argv[++a];
+        } else if (strcmp(argv[a], "--simulate") == 0) {
+            simulate = 1;
         } else if (strcmp(argv[a], "--segment") == 0 && a + 1 < argc) {
             if (aef_cli_int(cmd, "--segment", argv[++a], 8, 1L << 26, &segment) != 0) {
                 return 2;
@@ -416,16 +437,21 @@ int aef_cmd_actuator(int argc, char **argv)
         aef_cli_error(cmd, "%s: cannot create the directory", dir);
         return 1;
     }
-    /* 1. the records */
-    if (measured != NULL) {
+    /* 1. the records: --measured, else the case's records, else simulated */
+    if (measured != NULL || (ca.nrecords > 0 && !simulate)) {
         char list[1024], *tok, *save = NULL;
-        snprintf(list, sizeof list, "%s", measured);
-        for (tok = strtok_r(list, ",", &save); tok != NULL && nt < MAXT;
-             tok = strtok_r(NULL, ",", &save), ++nt) {
-            if (read_test(tok, ca.arm, &recs[nt])) {
-                goto out;
+        const char *paths[MAXT];
+        unsigned np = 0;
+        if (measured != NULL) {
+            snprintf(list, sizeof list, "%s", measured);
+            for (tok = strtok_r(list, ",", &save); tok != NULL && np < MAXT;
+                 tok = strtok_r(NULL, ",", &save)) {
+                paths[np++] = tok;
             }
-            dur = fmax(dur, (double)recs[nt].n / recs[nt].fs);
+        } else {
+            for (np = 0; np < ca.nrecords; ++np) {
+                paths[np] = ca.records[np];
+            }
         }
         flo = ca.f0[0];
         fhi = ca.f1[0];
@@ -433,9 +459,15 @@ int aef_cmd_actuator(int argc, char **argv)
             flo = fmin(flo, ca.f0[t]);
             fhi = fmax(fhi, ca.f1[t]);
         }
-        for (t = 0; t < nt; ++t) { /* measured: the case's whole band */
-            band_lo[t] = flo;
-            band_hi[t] = fhi;
+        for (nt = 0; nt < np; ++nt) {
+            aef_cli_progress(cmd, "test %u/%u: reading %s", nt + 1, np, paths[nt]);
+            if (read_test(paths[nt], ca.arm, &recs[nt])) {
+                goto out;
+            }
+            dur = fmax(dur, (double)recs[nt].n / recs[nt].fs);
+            /* one record per test of the case: that test's band; else the whole */
+            band_lo[nt] = np == ca.ntests ? ca.f0[nt] : flo;
+            band_hi[nt] = np == ca.ntests ? ca.f1[nt] : fhi;
         }
     } else {
         for (nt = 0; nt < ca.ntests; ++nt) {
@@ -448,7 +480,7 @@ int aef_cmd_actuator(int argc, char **argv)
                              s.f0, s.f1, s.force);
             st = aef_sweep_run(&ca.train, &s, &r);
             if (st == AEF_OK) {
-                st = write_test(dir, nt, &r);
+                st = write_test(dir, nt, &s, &r);
             }
             if (st != AEF_OK) {
                 aef_cli_error(cmd, "test %u: %s", nt + 1, aef_status_str(st));

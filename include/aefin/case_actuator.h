@@ -13,7 +13,12 @@
  *               AEF_CASE_MAX_TESTS), duration (time, default 10 s), sweep
  *               (linear or log, default linear), fs (frequency, default
  *               2048 Hz), noise_force (force, default 0.2 N rms),
- *               noise_angle (angle, default 5e-6 rad rms), seed (default 1)
+ *               noise_angle (angle, default 5e-6 rad rms), seed (default 1),
+ *               records (optional: the tests' recorded time series, CSV
+ *               files as aefin actuator writes them, one per test in the
+ *               order of tests, comma separated, relative to the case
+ *               file's folder; with them the tests are read, not
+ *               simulated)
  *   [identify]  unknowns (names of [actuator] keys, space separated,
  *               default "Jm Cm Km k JL CL"), bounds (factor b > 1: each
  *               unknown within [p/b, p b] of the case's value, default 100)
@@ -28,6 +33,7 @@
 #include "aefin/drive_train.h"
 
 #define AEF_CASE_MAX_TESTS 16
+#define AEF_CASE_PATH_MAX 512 /* bytes of a record's path, with the NUL */
 
 typedef struct aef_case_actuator {
     aef_drive_train_t train;
@@ -36,6 +42,8 @@ typedef struct aef_case_actuator {
     int log;
     unsigned ntests;
     double f0[AEF_CASE_MAX_TESTS], f1[AEF_CASE_MAX_TESTS], force[AEF_CASE_MAX_TESTS];
+    unsigned nrecords;    /* 0 (simulate the tests) or ntests */
+    char records[AEF_CASE_MAX_TESTS][AEF_CASE_PATH_MAX]; /* resolved paths */
     unsigned fit_mask;    /* bits by field, aefin/actuator_fit.h */
     double bound_factor;
 } aef_case_actuator_t;

@@ -6,7 +6,8 @@
  *   # units: <unit 1>,<unit 2>,...        one unit per column ("-" = none)
  *   <name 1>,<name 2>,...                 the header row
  *   <v1>,<v2>,...                         data rows, doubles as %.17g
- * Doubles round-trip exactly; no timestamps, so equal inputs give
+ *                                         (or fewer digits: aef_csv_set_digits)
+ * Doubles round-trip exactly at 17 digits; no timestamps, so equal inputs give
  * byte-identical files. Written through aef_afile_t: the file appears only
  * when aef_csv_close() succeeds.
  *
@@ -23,6 +24,7 @@
 typedef struct aef_csv {
     aef_afile_t file;
     size_t ncol;
+    const int *digits; /* NULL: 17 for every column */
 } aef_csv_t;
 
 /*
@@ -33,6 +35,15 @@ typedef struct aef_csv {
 aef_status_t aef_csv_open(aef_csv_t *csv, const char *path, const char *title,
                           size_t ncol, const char *const names[],
                           const char *const units[]);
+
+/*
+ * aef_csv_set_digits: write column i with digits[i] significant digits
+ * (1..17; %.*g) from the next row on, for records whose last digits are
+ * noise (a rig's samples). digits: ncol entries, the caller's, alive until
+ * close or abort; NULL restores 17. AEF_ERR_RANGE for a count outside
+ * 1..17 (nothing changed), AEF_ERR_NULL.
+ */
+aef_status_t aef_csv_set_digits(aef_csv_t *csv, const int *digits);
 
 /* aef_csv_comment: one more '#' line (before or between rows). */
 aef_status_t aef_csv_comment(aef_csv_t *csv, const char *text);

@@ -48,6 +48,8 @@ typedef struct ctx {
     unsigned char given[NKEYS];
     int have_actuator, have_tests, have_unknowns, log;
     aef_case_actuator_t *out;
+    char dir[AEF_CASE_PATH_MAX]; /* the case file's folder with its '/', or "" */
+    size_t dir_len;
     char msg[256];
 } ctx_t;
 
@@ -91,6 +93,45 @@ static int parse_tests(ctx_t *c, const char *value)
     return 1;
 }
 
+/* "a.csv, b.csv" -> records, relative to the case file's folder. */
+static int parse_records(ctx_t *c, const char *value)
+{
+    aef_case_actuator_t *o = c->out;
+    const char *p = value;
+    o->nrecords = 0;
+    while (*p != '\0') {
+        const char *comma = strchr(p, ',');
+        const char *end = comma != NULL ? comma : p + strlen(p);
+        const char *b = p;
+        size_t len;
+        while (b < end && (*b == ' ' || *b == '\t')) {
+            ++b;
+        }
+        while (end > b && (end[-1] == ' ' || end[-1] == '\t')) {
+            --end;
+        }
+        len = (size_t)(end - b);
+        if (len == 0 || o->nrecords == AEF_CASE_MAX_TESTS ||
+            (b[0] != '/' && c->dir_len + len >= AEF_CASE_PATH_MAX) || len >= AEF_CASE_PATH_MAX) {
+            snprintf(c->msg, sizeof c->msg,
+                     len == 0 ? "[sweep] records: an empty name in the list"
+                              : "[sweep] records: too many or too long names (at most %d, of "
+                                "%d bytes with the case's folder)",
+                     AEF_CASE_MAX_TESTS, AEF_CASE_PATH_MAX - 1);
+            return 0;
+        }
+        {
+            char *r = o->records[o->nrecords++];
+            size_t at = b[0] == '/' ? 0 : c->dir_len;
+            memcpy(r, c->dir, at);
+            memcpy(r + at, b, len);
+            r[at + len] = '\0';
+        }
+        p = comma != NULL ? comma + 1 : end;
+    }
+    return 1;
+}
+
 /* "Jm Cm ..." -> mask */
 static int parse_unknowns(ctx_t *c, const char *value)
 {
@@ -128,6 +169,9 @@ static int handler(void *user, const char *section, const char *name, const char
     if (strcmp(section, "sweep") == 0 && strcmp(name, "tests") == 0) {
         return parse_tests(c, value);
     }
+    if (strcmp(section, "sweep") == 0 && strcmp(name, "records") == 0) {
+        return parse_records(c, value);
+    }
     if (strcmp(section, "sweep") == 0 && strcmp(name, "sweep") == 0) {
         if (strcmp(value, "linear") != 0 && strcmp(value, "log") != 0) {
             snprintf(c->msg, sizeof c->msg, "[sweep] sweep: '%s' is not linear or log", value);
@@ -159,6 +203,15 @@ aef_status_t aef_case_actuator_load(const char *path, aef_case_actuator_t *out, 
     }
     memset(out, 0, sizeof *out);
     c->out = out;
+    {
+        const char *slash = strrchr(path, '/');
+        c->dir_len = slash != NULL ? (size_t)(slash - path) + 1 : 0;
+        if (c->dir_len < sizeof c->dir) {
+            memcpy(c->dir, path, c->dir_len);
+        } else {
+            c->dir_len = sizeof c->dir; /* a relative record cannot fit: parse_records says so */
+        }
+    }
     rc = ini_parse(path, handler, c);
     st = aef_ini_outcome(path, rc, c->msg, err, err_len);
     if (st != AEF_OK) {
@@ -203,6 +256,11 @@ aef_status_t aef_case_actuator_load(const char *path, aef_case_actuator_t *out, 
                      path, aef_ini_line_of(path, "sweep", "fs"), out->f1[i]);
             st = AEF_ERR_PARSE;
         }
+    }
+    if (st == AEF_OK && out->nrecords != 0 && out->nrecords != out->ntests) {
+        snprintf(err, err_len, "%s:%d: [sweep] records: %u files for %u tests (one per test)",
+                 path, aef_ini_line_of(path, "sweep", "records"), out->nrecords, out->ntests);
+        st = AEF_ERR_PARSE;
     }
     if (st == AEF_OK && !(out->bound_factor > 1.0)) {
         snprintf(err, err_len, "%s:%d: [identify] bounds: must be > 1", path,

@@ -43,6 +43,7 @@ aef_status_t aef_csv_open(aef_csv_t *csv, const char *path, const char *title,
         return st;
     }
     csv->ncol = ncol;
+    csv->digits = NULL;
     fprintf(csv->file.fp, "# aefin %s: %s\n# units: ", AEF_VERSION_STRING,
             title != NULL ? title : "");
     put_list(csv->file.fp, ncol, units);
@@ -62,6 +63,21 @@ aef_status_t aef_csv_comment(aef_csv_t *csv, const char *text)
     return AEF_OK;
 }
 
+aef_status_t aef_csv_set_digits(aef_csv_t *csv, const int *digits)
+{
+    size_t i;
+    if (csv == NULL) {
+        return AEF_ERR_NULL;
+    }
+    for (i = 0; digits != NULL && i < csv->ncol; ++i) {
+        if (digits[i] < 1 || digits[i] > 17) {
+            return AEF_ERR_RANGE;
+        }
+    }
+    csv->digits = digits;
+    return AEF_OK;
+}
+
 aef_status_t aef_csv_row(aef_csv_t *csv, const double *values)
 {
     size_t i;
@@ -69,7 +85,7 @@ aef_status_t aef_csv_row(aef_csv_t *csv, const double *values)
         return AEF_ERR_NULL;
     }
     for (i = 0; i < csv->ncol; ++i) {
-        fprintf(csv->file.fp, "%.17g%c", values[i],
+        fprintf(csv->file.fp, "%.*g%c", csv->digits != NULL ? csv->digits[i] : 17, values[i],
                 i + 1 < csv->ncol ? ',' : '\n');
     }
     return ferror(csv->file.fp) ? AEF_ERR_IO : AEF_OK;

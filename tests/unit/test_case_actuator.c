@@ -48,7 +48,11 @@ static void test_bundled(void **state)
     aef_assert_close(c.force[1], 14.0 * 9.80665, 1e-15, 0.0);
     assert_true(c.f0[2] == 5.0 && c.f1[2] == 250.0);
     aef_assert_close(c.arm, 0.1, 1e-15, 0.0);
-    assert_true(c.fs == 2048.0 && c.duration == 10.0 && c.log == 0);
+    assert_true(c.fs == 1250.0 && c.duration == 5.0 && c.log == 0);
+    /* the stored records, relative to the case file's folder */
+    assert_int_equal(c.nrecords, 5);
+    assert_string_equal(c.records[0], "data/fin/sweeps/test_1.csv");
+    assert_string_equal(c.records[4], "data/fin/sweeps/test_5.csv");
     assert_int_equal(c.fit_mask, (1u << 0) | (1u << 1) | (1u << 2) | (1u << 9) | (1u << 11) |
                                      (1u << 12));
     assert_int_equal(aef_drive_train_check(&c.train, NULL, 0), AEF_OK);
@@ -65,6 +69,8 @@ static void test_errors(void **state)
     expect_error("fs = ", "fs = 800 Hz", "[sweep] fs: must exceed twice");
     expect_error("unknowns = ", "unknowns = Jm Kx", "[identify] unknowns: 'Kx' is not");
     expect_error("lever_arm = ", "lever_arm = 1 kg", "unknown unit 'kg'");
+    expect_error("records = ", "records = a.csv, b.csv", "[sweep] records: 2 files for 5 tests");
+    expect_error("records = ", "records = a.csv,, b.csv", "[sweep] records: an empty name");
 }
 
 int main(void)
