@@ -225,7 +225,7 @@ $(BUILD)/tests/test_symbols.args: $(RT_OBJ) $(ARM_LIBS) $(BUILD)/obj/tests/unit/
 	   for o in $(RT_OBJ); do echo "$(NM) $$o"; done; \
 	   for o in $(ARM_OBJ_m7) $(ARM_OBJ_m4f); do echo "$(ARM_NM) $$o"; done; } > $@
 
-$(BUILD)/tests/test_cmd_df.args $(BUILD)/tests/test_cmd_modes.args $(BUILD)/tests/test_cmd_aero.args $(BUILD)/tests/test_cmd_actuator.args $(BUILD)/tests/test_cmd_flutter.args $(BUILD)/tests/test_cmd_rfa.args: $(AEFIN)
+$(BUILD)/tests/test_cmd_df.args $(BUILD)/tests/test_cmd_modes.args $(BUILD)/tests/test_cmd_aero.args $(BUILD)/tests/test_cmd_actuator.args $(BUILD)/tests/test_cmd_flutter.args $(BUILD)/tests/test_cmd_rfa.args $(BUILD)/tests/test_cmd_run.args: $(AEFIN)
 	@mkdir -p $(@D)
 	@echo "$(AEFIN)" > $@
 
@@ -237,7 +237,8 @@ deps-check:
 TEST_ARGS = $(BUILD)/tests/test_cmd_df.args $(BUILD)/tests/test_cmd_modes.args \
             $(BUILD)/tests/test_cmd_aero.args $(BUILD)/tests/test_cmd_actuator.args \
             $(BUILD)/tests/test_cmd_flutter.args $(BUILD)/tests/test_cmd_rfa.args \
-            $(BUILD)/tests/test_cmd_sim.args $(BUILD)/tests/test_model.args
+            $(BUILD)/tests/test_cmd_sim.args $(BUILD)/tests/test_cmd_run.args \
+            $(BUILD)/tests/test_model.args
 test: deps-check all $(TESTS) $(BUILD)/tests/test_symbols.args $(TEST_ARGS)
 	@MAKE="$(MAKE)" tests/run-tests.sh $(TESTS) tests/install/run.sh
 
@@ -259,22 +260,10 @@ sanitize-run: deps-check $(SAN_TESTS) $(TEST_ARGS)
 	 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	 tests/run-tests.sh $(SAN_TESTS)
 
+# The whole analysis of the bundled fin (aefin run: a folder per stage and
+# out/fin/report.md); the summary table is printed at the end.
 demo: deps-check $(AEFIN)
-	$(AEFIN) modes data/fin/fin.ini -o out/fin/modes --k-theta 4.9e3,8.2e3,14e3
-	$(AEFIN) aero data/fin/fin.ini --modes out/fin/modes/fm_basis.bin -o out/fin/aero
-	$(AEFIN) actuator data/fin/fin.ini -o out/fin/actuator
-	$(AEFIN) flutter data/fin/fin.ini --modes out/fin/modes/fm_basis.bin \
-	  --gaf out/fin/aero/gaf.bin --dyn out/fin/actuator/dynamic_stiffness.csv -o out/fin/flutter
-	$(AEFIN) lco data/fin/fin.ini --modes out/fin/modes/fm_basis.bin \
-	  --gaf out/fin/aero/gaf.bin --dyn out/fin/actuator/dynamic_stiffness.csv -o out/fin/lco
-	$(AEFIN) rfa data/fin/fin.ini --gaf out/fin/aero/gaf.bin -o out/fin/rfa
-	$(AEFIN) tables data/fin/fin.ini --modes out/fin/modes/fm_basis.bin \
-	  --rfa out/fin/rfa/rfa.bin --actuator --lco out/fin/lco/lco.csv --lco-set 2 -o out/fin/tables
-	$(AEFIN) tables data/fin/fin.ini --modes out/fin/modes/fm_basis.bin \
-	  --rfa out/fin/rfa/rfa.bin --freeplay 5e-4 -o out/fin/tables_root
-	$(AEFIN) sweep out/fin/tables_root/model.blob --speeds 200,380,10 --density 1.206 --time 8 \
-	  --lco out/fin/lco/lco.csv -o out/fin/sweep
-	$(AEFIN) df -o out/fin/df
+	$(AEFIN) run data/fin/fin.ini -o out/fin
 
 # Instructions per step of the integrator under callgrind (counted inside
 # aef_sim_step only), against nx^2, the cost of one dense state-transition

@@ -28,6 +28,7 @@ static const subcommand_t subcommands[] = {
     {"tables", aef_cmd_tables, "the runtime's model table (C source and blob) of the fin"},
     {"sim", aef_cmd_sim, "a time response of a model table (runtime, CVODE) and its LCO"},
     {"sweep", aef_cmd_sweep, "airspeed sweeps up and down in the time domain: bifurcation diagram"},
+    {"run", aef_cmd_run, "the whole analysis of a fin case, stage by stage, and its report"},
 };
 
 static void usage(FILE *fp)

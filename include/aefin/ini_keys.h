@@ -46,6 +46,18 @@ size_t aef_ini_keys_finish(const aef_ini_key_t *keys, size_t n, double *v,
 int aef_ini_list(const char *value, unsigned max, double *out, unsigned *n, char *why,
                  size_t why_len);
 
+/* aef_ini_whole: 0 when v[i] (key keys[i]) is a whole number in [lo, hi];
+ * else 1, with "FILE:LINE: [section] name: must be a whole number in
+ * LO..HI" in err. */
+int aef_ini_whole(const char *path, const aef_ini_key_t *keys, const double *v, unsigned i,
+                  double lo, double hi, char *err, size_t err_len);
+
+/* aef_ini_stage_section: 1 when section belongs to a reader of a later
+ * stage than the structure's (actuator, sweep, identify: case_actuator.h;
+ * flutter, lco: case_flutter.h; rfa: case_rfa.h; tables; run:
+ * case_run.h), which the structure readers leave alone; else 0. */
+int aef_ini_stage_section(const char *section);
+
 /* aef_ini_word: the index of value among words[0..n-1], or -1. */
 int aef_ini_word(const char *value, const char *const *words, unsigned n);
 

@@ -154,11 +154,8 @@ static int handler(void *user, const char *section, const char *name,
     size_t i;
     char why[160];
     double v;
-    if (strcmp(section, "actuator") == 0 || strcmp(section, "sweep") == 0 ||
-        strcmp(section, "identify") == 0 || strcmp(section, "flutter") == 0 ||
-        strcmp(section, "lco") == 0 || strcmp(section, "rfa") == 0 ||
-        strcmp(section, "tables") == 0) {
-        return 1; /* aefin/case_actuator.h's, case_flutter.h's, case_rfa.h's */
+    if (aef_ini_stage_section(section)) {
+        return 1; /* a later stage's reader's */
     }
     if (strcmp(section, "case") == 0) {
         if (strcmp(name, "name") != 0) {

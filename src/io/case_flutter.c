@@ -48,20 +48,6 @@ static int handler(void *user, const char *section, const char *name, const char
     return r != 0; /* -1: another reader's section */
 }
 
-/* A whole number in [lo, hi] at key i, else a message. */
-static int whole(const char *path, const ctx_t *c, unsigned i, double lo, double hi, char *err,
-                 size_t len)
-{
-    const double v = c->v[i];
-    if (v != floor(v) || v < lo || v > hi) {
-        snprintf(err, len, "%s:%d: [%s] %s: must be a whole number in %g..%g", path,
-                 aef_ini_line_of(path, keys[i].section, keys[i].name), keys[i].section,
-                 keys[i].name, lo, hi);
-        return 1;
-    }
-    return 0;
-}
-
 aef_status_t aef_case_flutter_load(const char *path, aef_case_flutter_t *o, char *err,
                                    size_t err_len)
 {
@@ -83,12 +69,12 @@ aef_status_t aef_case_flutter_load(const char *path, aef_case_flutter_t *o, char
                  path, aef_ini_line_of(path, "flutter", "altitude"));
         return AEF_ERR_PARSE;
     }
-    if (whole(path, &c, K_NU, 2, 100000, err, err_len) ||
-        whole(path, &c, K_NK, 10, 100000, err, err_len) ||
-        whole(path, &c, K_ITER, 1, 63, err, err_len) ||
-        whole(path, &c, K_SWN, 2, 10000, err, err_len) ||
-        whole(path, &c, K_MATCHED, 0, 1, err, err_len) ||
-        whole(path, &c, K_NA, 2, 4096, err, err_len)) {
+    if (aef_ini_whole(path, keys, c.v, K_NU, 2, 100000, err, err_len) ||
+        aef_ini_whole(path, keys, c.v, K_NK, 10, 100000, err, err_len) ||
+        aef_ini_whole(path, keys, c.v, K_ITER, 1, 63, err, err_len) ||
+        aef_ini_whole(path, keys, c.v, K_SWN, 2, 10000, err, err_len) ||
+        aef_ini_whole(path, keys, c.v, K_MATCHED, 0, 1, err, err_len) ||
+        aef_ini_whole(path, keys, c.v, K_NA, 2, 4096, err, err_len)) {
         return AEF_ERR_PARSE;
     }
     if (c.given[K_UMAX] && !(c.v[K_UMAX] > c.v[K_UMIN])) {

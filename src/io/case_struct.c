@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "aefin/fem_element.h"
+#include "aefin/ini_keys.h"
 #include "aefin/ini_lines.h"
 #include "aefin/units.h"
 
@@ -225,13 +226,11 @@ static int is_kind(const char *section, const char *kind, const char **name)
     return 0;
 }
 
-/* A section of the later stages' readers (aefin/case_wing.h,
- * aefin/case_flutter.h): not this reader's to check. */
+/* A section of the later stages' readers (aefin/case_wing.h and
+ * aef_ini_stage_section's): not this reader's to check. */
 static int later_stage(const char *section)
 {
-    return strcmp(section, "wing") == 0 || strcmp(section, "flutter") == 0 ||
-           strcmp(section, "lco") == 0 || strcmp(section, "rfa") == 0 ||
-           strcmp(section, "tables") == 0;
+    return strcmp(section, "wing") == 0 || aef_ini_stage_section(section);
 }
 
 static int material(reader_t *r, const char *name, aef_fem_material_t *m)

@@ -6,6 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "aefin/ini_lines.h"
+
 int aef_ini_key_set(const aef_ini_key_t *keys, size_t n, const char *section, const char *name,
                     const char *value, double *v, unsigned char *given, char *msg,
                     size_t msg_len)
@@ -100,4 +102,23 @@ int aef_ini_word(const char *value, const char *const *words, unsigned n)
         }
     }
     return -1;
+}
+
+int aef_ini_whole(const char *path, const aef_ini_key_t *keys, const double *v, unsigned i,
+                  double lo, double hi, char *err, size_t err_len)
+{
+    if (v[i] != floor(v[i]) || v[i] < lo || v[i] > hi) {
+        snprintf(err, err_len, "%s:%d: [%s] %s: must be a whole number in %g..%g", path,
+                 aef_ini_line_of(path, keys[i].section, keys[i].name), keys[i].section,
+                 keys[i].name, lo, hi);
+        return 1;
+    }
+    return 0;
+}
+
+int aef_ini_stage_section(const char *section)
+{
+    static const char *const later[] = {"actuator", "sweep", "identify", "flutter", "lco",
+                                        "rfa",      "tables", "run"};
+    return aef_ini_word(section, later, sizeof later / sizeof later[0]) >= 0;
 }

@@ -16,32 +16,20 @@
 #include <unistd.h>
 
 #include "aefin/csv.h"
+#include "case_variant.h"
 
 static const char *aefin;
 static char dir[64];
 
-/* dir/short.ini: the bundled case with two short tests */
+/* dir/short.ini: the bundled case with two short tests, simulated */
 static void short_case(void)
 {
-    FILE *in = fopen("data/fin/fin.ini", "r"), *out;
-    char line[512], p[128];
+    static const aef_test_edit_t e[] = {{"tests = ", "tests = 5-250 Hz 23 kgf, 5-250 Hz 42 kgf"},
+                                        {"records = ", NULL},
+                                        {"duration = ", "duration = 4 s"}};
+    char p[128];
     snprintf(p, sizeof p, "%s/short.ini", dir);
-    out = fopen(p, "w");
-    assert_non_null(in);
-    assert_non_null(out);
-    while (fgets(line, sizeof line, in) != NULL) {
-        if (strncmp(line, "tests = ", 8) == 0) {
-            fputs("tests = 5-250 Hz 23 kgf, 5-250 Hz 42 kgf\n", out);
-        } else if (strncmp(line, "records = ", 10) == 0) {
-            continue; /* simulated, not read */
-        } else if (strncmp(line, "duration = ", 11) == 0) {
-            fputs("duration = 4 s\n", out);
-        } else {
-            fputs(line, out);
-        }
-    }
-    fclose(in);
-    fclose(out);
+    aef_test_case_edit(e, 3, p);
 }
 
 static aef_csv_table_t table(const char *sub, const char *file)

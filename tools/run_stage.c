@@ -1,0 +1,274 @@
+/* Mechanics of `aefin run`'s stages (run_stage.h). */
+#include "run_stage.h"
+
+#include <dirent.h>
+#include <fcntl.h>
+#include <ini.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "aefin/afile.h"
+
+void aef_run_inputs_init(aef_run_inputs_t *in)
+{
+    memset(in, 0, sizeof *in);
+    aef_sha256_init(&in->sha);
+}
+
+void aef_run_inputs_free(aef_run_inputs_t *in)
+{
+    free(in->list);
+    memset(in, 0, sizeof *in);
+}
+
+/* text appended to the list and to the hash (with its length, so that
+ * "ab" + "c" and "a" + "bc" differ) */
+static aef_status_t put(aef_run_inputs_t *in, const char *text, size_t n)
+{
+    const unsigned long long len = n;
+    if (in->len + n + 1 > in->cap) {
+        size_t cap = in->cap ? in->cap : 1024;
+        char *p;
+        while (cap < in->len + n + 1) {
+            cap *= 2;
+        }
+        p = realloc(in->list, cap);
+        if (p == NULL) {
+            return AEF_ERR_NOMEM;
+        }
+        in->list = p;
+        in->cap = cap;
+    }
+    memcpy(in->list + in->len, text, n);
+    in->len += n;
+    in->list[in->len] = '\0';
+    aef_sha256_update(&in->sha, &len, sizeof len);
+    aef_sha256_update(&in->sha, text, n);
+    return AEF_OK;
+}
+
+static unsigned group_of(const char *section)
+{
+    static const struct {
+        const char *name;
+        unsigned group;
+    } owned[] = {{"aero", AEF_RUN_SEC_AERO},        {"wing", AEF_RUN_SEC_AERO},
+                 {"actuator", AEF_RUN_SEC_ACT},     {"sweep", AEF_RUN_SEC_ACT},
+                 {"identify", AEF_RUN_SEC_ACT},     {"flutter", AEF_RUN_SEC_FLUTTER},
+                 {"lco", AEF_RUN_SEC_LCO},      {"rfa", AEF_RUN_SEC_RFA},
+                 {"tables", AEF_RUN_SEC_RFA},       {"run", AEF_RUN_SEC_RUN}};
+    size_t i;
+    for (i = 0; i < sizeof owned / sizeof owned[0]; ++i) {
+        if (strcmp(section, owned[i].name) == 0) {
+            return owned[i].group;
+        }
+    }
+    return AEF_RUN_SEC_STRUCT;
+}
+
+typedef struct case_ctx {
+    aef_run_inputs_t *in;
+    unsigned mask;
+    aef_status_t st;
+} case_ctx_t;
+
+static int case_key(void *user, const char *section, const char *name, const char *value)
+{
+    case_ctx_t *c = user;
+    if ((group_of(section) & c->mask) != 0 && c->st == AEF_OK) {
+        char line[1024];
+        const int n = snprintf(line, sizeof line, "[%s] %s = %s\n", section, name, value);
+        c->st = put(c->in, line, n > 0 && (size_t)n < sizeof line ? (size_t)n : sizeof line - 1);
+    }
+    return 1;
+}
+
+aef_status_t aef_run_inputs_case(aef_run_inputs_t *in, const char *case_path, unsigned mask)
+{
+    case_ctx_t c;
+    c.in = in;
+    c.mask = mask;
+    c.st = AEF_OK;
+    if (ini_parse(case_path, case_key, &c) < 0) {
+        return AEF_ERR_IO;
+    }
+    return c.st;
+}
+
+aef_status_t aef_run_inputs_text(aef_run_inputs_t *in, const char *label, const char *text)
+{
+    aef_status_t st = put(in, label, strlen(label));
+    if (st == AEF_OK) {
+        st = put(in, ": ", 2);
+    }
+    if (st == AEF_OK) {
+        st = put(in, text, strlen(text));
+    }
+    return st == AEF_OK ? put(in, "\n", 1) : st;
+}
+
+aef_status_t aef_run_inputs_file(aef_run_inputs_t *in, const char *path, char *why,
+                                 size_t why_len)
+{
+    aef_sha256_t f;
+    unsigned char d[32];
+    char hex[65];
+    unsigned i;
+    aef_sha256_init(&f);
+    if (aef_sha256_file(&f, path) != AEF_OK) {
+        snprintf(why, why_len, "%s: cannot be read (an earlier stage's output: run that stage)",
+                 path);
+        return AEF_ERR_IO;
+    }
+    aef_sha256_final(&f, d);
+    for (i = 0; i < 32; ++i) {
+        snprintf(hex + 2 * i, 3, "%02x", d[i]);
+    }
+    {
+        char label[1100];
+        snprintf(label, sizeof label, "file %s", path);
+        return aef_run_inputs_text(in, label, hex);
+    }
+}
+
+void aef_run_inputs_hex(aef_run_inputs_t *in, char hex[65])
+{
+    aef_sha256_t s = in->sha; /* the running hash stays open */
+    unsigned char d[32];
+    unsigned i;
+    aef_sha256_final(&s, d);
+    for (i = 0; i < 32; ++i) {
+        snprintf(hex + 2 * i, 3, "%02x", d[i]);
+    }
+}
+
+static char *join(const char *a, const char *b)
+{
+    const size_t n = strlen(a) + strlen(b) + 2;
+    char *p = malloc(n);
+    if (p != NULL) {
+        snprintf(p, n, "%s/%s", a, b);
+    }
+    return p;
+}
+
+int aef_run_unchanged(const char *stage_dir, const char hex[65])
+{
+    char *p = join(stage_dir, ".inputs"), line[80];
+    FILE *fp = p != NULL ? fopen(p, "r") : NULL;
+    int same = 0;
+    if (fp != NULL) {
+        same = fgets(line, sizeof line, fp) != NULL && strncmp(line, hex, 64) == 0 &&
+               (line[64] == '\n' || line[64] == '\0');
+        fclose(fp);
+    }
+    free(p);
+    return same;
+}
+
+aef_status_t aef_run_commit(const char *partial, const char *stage_dir, const char hex[65],
+                            const char *list, double seconds)
+{
+    aef_afile_t f;
+    char *p;
+    aef_status_t st = aef_run_rmtree(stage_dir);
+    if (st != AEF_OK || rename(partial, stage_dir) != 0) {
+        return AEF_ERR_IO;
+    }
+    p = join(stage_dir, ".inputs");
+    if (p == NULL) {
+        return AEF_ERR_NOMEM;
+    }
+    st = aef_afile_open(&f, p);
+    if (st == AEF_OK) {
+        fprintf(f.fp, "%s\n%sseconds: %.3f\n", hex, list != NULL ? list : "", seconds);
+        st = aef_afile_commit(&f);
+    }
+    free(p);
+    return st;
+}
+
+double aef_run_seconds(const char *stage_dir)
+{
+    char *p = join(stage_dir, ".inputs"), line[2048];
+    FILE *fp = p != NULL ? fopen(p, "r") : NULL;
+    double s = -1.0;
+    while (fp != NULL && fgets(line, sizeof line, fp) != NULL) {
+        if (strncmp(line, "seconds: ", 9) == 0) {
+            s = strtod(line + 9, NULL);
+        }
+    }
+    if (fp != NULL) {
+        fclose(fp);
+    }
+    free(p);
+    return s;
+}
+
+aef_status_t aef_run_rmtree(const char *path)
+{
+    struct stat sb;
+    aef_status_t st = AEF_OK;
+    if (lstat(path, &sb) != 0) {
+        return AEF_OK; /* absent */
+    }
+    if (S_ISDIR(sb.st_mode)) {
+        DIR *d = opendir(path);
+        struct dirent *e;
+        if (d == NULL) {
+            return AEF_ERR_IO;
+        }
+        while ((e = readdir(d)) != NULL && st == AEF_OK) {
+            char *p;
+            if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0) {
+                continue;
+            }
+            p = join(path, e->d_name);
+            st = p != NULL ? aef_run_rmtree(p) : AEF_ERR_NOMEM;
+            free(p);
+        }
+        closedir(d);
+        return st == AEF_OK && rmdir(path) != 0 ? AEF_ERR_IO : st;
+    }
+    return unlink(path) != 0 ? AEF_ERR_IO : AEF_OK;
+}
+
+int aef_run_capture_begin(const char *path, int append)
+{
+    int fd, saved;
+    fflush(stdout);
+    fd = open(path, O_WRONLY | O_CREAT | (append ? O_APPEND : O_TRUNC), 0644);
+    if (fd < 0) {
+        return -1;
+    }
+    saved = dup(STDOUT_FILENO);
+    if (saved < 0 || dup2(fd, STDOUT_FILENO) < 0) {
+        close(fd);
+        if (saved >= 0) {
+            close(saved);
+        }
+        return -1;
+    }
+    close(fd);
+    return saved;
+}
+
+void aef_run_capture_end(int saved)
+{
+    if (saved >= 0) {
+        fflush(stdout);
+        dup2(saved, STDOUT_FILENO);
+        close(saved);
+    }
+}
+
+double aef_run_now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
