@@ -138,6 +138,12 @@ $(BUILD)/tests/test_model.args: $(GEN_DIR)/.stamp
 	@echo "$(GEN_DIR)/section_fp.blob" > $@
 $(BUILD)/tests/test_cmd_sim.args: $(GEN_DIR)/.stamp $(FIN_TAB)/.stamp $(AEFIN)
 	@echo "$(AEFIN) $(GEN_DIR)" > $@
+# The firmware example (examples/firmware_loop.c) against the fin's C table.
+$(BUILD)/obj/tests/unit/test_example_firmware.o: $(FIN_TAB)/.stamp
+$(BUILD)/obj/tests/unit/test_example_firmware.o: ALL_CPPFLAGS += -I$(FIN_TAB)
+$(BUILD)/tests/test_example_firmware: $(BUILD)/obj/gen/fin_model.o
+$(BUILD)/tests/test_example_firmware.args: $(FIN_TAB)/.stamp $(AEFIN)
+	@echo "$(AEFIN) $(FIN_TAB)" > $@
 
 $(BUILD)/bench/%: $(BUILD)/obj/tests/bench/%.o $(SUPP_OBJ) $(LIB) $(RT_LIB)
 	@mkdir -p $(@D)
@@ -238,7 +244,7 @@ TEST_ARGS = $(BUILD)/tests/test_cmd_df.args $(BUILD)/tests/test_cmd_modes.args \
             $(BUILD)/tests/test_cmd_aero.args $(BUILD)/tests/test_cmd_actuator.args \
             $(BUILD)/tests/test_cmd_flutter.args $(BUILD)/tests/test_cmd_rfa.args \
             $(BUILD)/tests/test_cmd_sim.args $(BUILD)/tests/test_cmd_run.args \
-            $(BUILD)/tests/test_model.args
+            $(BUILD)/tests/test_model.args $(BUILD)/tests/test_example_firmware.args
 test: deps-check all $(TESTS) $(BUILD)/tests/test_symbols.args $(TEST_ARGS)
 	@MAKE="$(MAKE)" tests/run-tests.sh $(TESTS) tests/install/run.sh
 

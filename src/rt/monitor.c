@@ -1,0 +1,79 @@
+/* aefin runtime: windowed amplitude of a signal (aefin/rt/monitor.h). */
+#include "aefin/rt/monitor.h"
+
+/* x - x is 0 for finite x, NaN for NaN and infinities: no libm needed */
+static int finite(double x)
+{
+    return x - x == 0.0;
+}
+
+aef_status_t aef_monitor_init(aef_monitor_t *m, double window)
+{
+    if (m == 0) {
+        return AEF_ERR_NULL;
+    }
+    if (!finite(window) || !(window > 0.0)) {
+        return AEF_ERR_RANGE;
+    }
+    m->window = window;
+    m->t_end = 0.0;
+    m->lo = m->hi = 0.0;
+    m->amp = m->bias = 0.0;
+    m->windows = 0;
+    m->started = 0;
+    return AEF_OK;
+}
+
+aef_status_t aef_monitor_update(aef_monitor_t *m, double t, double x)
+{
+    if (m == 0) {
+        return AEF_ERR_NULL;
+    }
+    if (!finite(t) || !finite(x)) {
+        return AEF_ERR_NONFINITE;
+    }
+    if (!m->started) {
+        m->started = 1;
+        m->t_end = t + m->window;
+        m->lo = m->hi = x;
+        return AEF_OK;
+    }
+    if (t < m->t_end - m->window) {
+        return AEF_ERR_RANGE; /* before the current window began */
+    }
+    if (t >= m->t_end) {
+        m->amp = 0.5 * (m->hi - m->lo);
+        m->bias = 0.5 * (m->hi + m->lo);
+        ++m->windows;
+        m->t_end += m->window;
+        if (t >= m->t_end) { /* a gap: start afresh at t */
+            m->t_end = t + m->window;
+        }
+        m->lo = m->hi = x;
+        return AEF_OK;
+    }
+    if (x < m->lo) {
+        m->lo = x;
+    }
+    if (x > m->hi) {
+        m->hi = x;
+    }
+    return AEF_OK;
+}
+
+aef_status_t aef_monitor_amplitude(const aef_monitor_t *m, double *amp, double *bias)
+{
+    if (m == 0) {
+        return AEF_ERR_NULL;
+    }
+    if (m->windows == 0) {
+        return AEF_ERR_RANGE;
+    }
+    if (amp != 0) {
+        *amp = m->amp;
+    }
+    if (bias != 0) {
+        *bias = m->bias;
+    }
+    return AEF_OK;
+}
