@@ -34,12 +34,14 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "aefin/afile.h"
 #include "aefin/case_actuator.h"
 #include "aefin/case_fin.h"
 #include "aefin/case_flutter.h"
 #include "aefin/case_run.h"
+#include "aefin/ini_lines.h"
 #include "aefin/csv.h"
 #include "aefin/rt/version.h"
 #include "cli.h"
@@ -593,7 +595,15 @@ int aef_cmd_run(int argc, char **argv)
     }
     first = from ? stage_index(from) : only ? stage_index(only) : 0;
     last = only ? stage_index(only) : (int)NSTAGE;
-    /* the whole case checked before anything runs */
+    /* the whole case checked before anything runs; a fin case only */
+    if (access(r->case_path, R_OK) == 0 && aef_ini_line_of(r->case_path, "planform", "span") == 0) {
+        aef_cli_error(cmd,
+                      "%s: not a fin case (no [planform] span): aefin run takes fin cases; run "
+                      "the stages' commands one by one for others (README.md)",
+                      r->case_path);
+        free(r);
+        return 1;
+    }
     st = aef_case_fin_load(r->case_path, &r->cf, r->err, sizeof r->err);
     if (st == AEF_OK) {
         st = aef_case_flutter_load(r->case_path, &r->cfl, r->err, sizeof r->err);

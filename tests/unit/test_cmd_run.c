@@ -278,6 +278,10 @@ static void test_failure(void **state)
     assert_false(exists("flutter/flutter.csv"));
     assert_true(exists("modes/fm_basis.bin"));
     assert_true(exists("lco/lco.csv")); /* not reached */
+    /* not a fin case: said so */
+    snprintf(args, sizeof args, "run data/validation/goland.ini -o %s/goland", dir);
+    assert_int_equal(aef_test_run(aefin, args, text, sizeof text), 1);
+    assert_non_null(strstr(text, "not a fin case"));
     /* usage errors */
     assert_int_equal(run("--only nothing"), 2);
     assert_int_equal(run("--from modes --only aero"), 2);
