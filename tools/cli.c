@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 int aef_cli_quiet = 0;
 
@@ -87,4 +88,22 @@ char *aef_cli_join(const char *dir, const char *name)
         snprintf(p, n, "%s/%s", dir, name);
     }
     return p;
+}
+
+double aef_cli_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int aef_cli_integrator(const char *cmd, const char *text, int run[2])
+{
+    run[0] = strcmp(text, "runtime") == 0 || strcmp(text, "both") == 0;
+    run[1] = strcmp(text, "cvode") == 0 || strcmp(text, "both") == 0;
+    if (!run[0] && !run[1]) {
+        aef_cli_error(cmd, "--integrator: runtime, cvode or both, not '%s'", text);
+        return 1;
+    }
+    return 0;
 }

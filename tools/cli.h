@@ -35,6 +35,14 @@ int aef_cli_double(const char *cmd, const char *name, const char *text,
 int aef_cli_int(const char *cmd, const char *name, const char *text, long lo,
                 long hi, long *value);
 
+/* aef_cli_now: seconds on a monotonic clock (for the stage and run times
+ * the commands print). */
+double aef_cli_now(void);
+
+/* aef_cli_integrator: "runtime", "cvode" or "both" into run[0] (runtime)
+ * and run[1] (CVODE); 0, or nonzero after an error naming --integrator. */
+int aef_cli_integrator(const char *cmd, const char *text, int run[2]);
+
 /* aef_cli_join: "dir/name" in a new heap string (free() it); NULL when
  * out of memory. */
 char *aef_cli_join(const char *dir, const char *name);

@@ -54,13 +54,6 @@ static void usage(FILE *fp)
                 "and the constraints (see the README).\n");
 }
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 /* The options of one fit (A2 the apparent mass's, when held there). */
 static void fit_opts(const aef_case_rfa_t *c, aef_rfa_kind_t kind, unsigned m, const double *a2,
                      aef_rfa_opts_t *o)
@@ -281,7 +274,7 @@ int aef_cmd_rfa(int argc, char **argv)
         for (m = 1; m <= c.max_lags && st == AEF_OK; ++m) {
             aef_rfa_opts_t o;
             aef_rfa_t r;
-            const double t0 = now_s();
+            const double t0 = aef_cli_now();
             aef_status_t sf;
             fit_opts(&c, (aef_rfa_kind_t)kind, m, a2, &o);
             sf = aef_rfa_fit(g.nk, g.k, g.nm, g.Q, &o, &r);
@@ -299,7 +292,7 @@ int aef_cmd_rfa(int argc, char **argv)
             }
             {
                 const double row[7] = {kind + 1.0, m,          r.nl,        r.err_max,
-                                       r.err_rms,  r.err_kmax, now_s() - t0};
+                                       r.err_rms,  r.err_kmax, aef_cli_now() - t0};
                 st = aef_csv_row(&csv, row);
             }
             aef_cli_progress(cmd, "%-13s %u lags (%3u states): max %.4f, rms %.4f, "

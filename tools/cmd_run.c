@@ -46,7 +46,7 @@
 #include "aefin/rt/version.h"
 #include "cli.h"
 #include "commands.h"
-#include "run_report.h"
+#include "run_summary.h"
 #include "run_stage.h"
 
 static const char cmd[] = "run";
@@ -476,7 +476,7 @@ static int run_stage(run_t *r, unsigned i, int force, aef_run_times_t *times)
     char out[600], partial[620], log[640], hex[65];
     plan_t *p = calloc(1, sizeof *p);
     aef_run_inputs_t in;
-    double t0 = aef_run_now();
+    double t0 = aef_cli_now();
     unsigned j;
     int rc = 0;
     if (p == NULL) {
@@ -529,7 +529,7 @@ static int run_stage(run_t *r, unsigned i, int force, aef_run_times_t *times)
         rc = 1;
         goto done;
     }
-    times->seconds[i] = aef_run_now() - t0;
+    times->seconds[i] = aef_cli_now() - t0;
     times->state[i] = AEF_RUN_DONE;
     if (aef_run_commit(partial, out, hex, in.list, times->seconds[i]) != AEF_OK) {
         aef_cli_error(cmd, "stage %s: cannot move %s to %s", s->name, partial, out);
@@ -551,7 +551,7 @@ int aef_cmd_run(int argc, char **argv)
     int a, force = 0, first = 0, last = (int)NSTAGE, rc = 0, i;
     aef_run_times_t times;
     aef_status_t st;
-    double t0 = aef_run_now();
+    double t0 = aef_cli_now();
     r = calloc(1, sizeof *r);
     if (r == NULL) {
         aef_cli_error(cmd, "out of memory");
@@ -639,7 +639,7 @@ int aef_cmd_run(int argc, char **argv)
         rc = run_stage(r, (unsigned)i, force, &times);
     }
     if (rc == 0 && last == (int)NSTAGE) {
-        aef_run_report_in_t rin;
+        aef_run_summary_in_t rin;
         memset(&rin, 0, sizeof rin);
         rin.dir = r->dir;
         rin.case_path = r->case_path;
@@ -654,16 +654,16 @@ int aef_cmd_run(int argc, char **argv)
             }
         }
         rin.times = &times;
-        rin.total = aef_run_now() - t0;
+        rin.total = aef_cli_now() - t0;
         aef_cli_progress(cmd, "[%u/%u] report: %s/report.md", (unsigned)NSTAGE + 1,
                          (unsigned)NSTAGE + 1, r->dir);
-        rc = aef_run_report(&rin) != 0;
+        rc = aef_run_summary(&rin) != 0;
         if (rc != 0) {
             aef_cli_error(cmd, "stage report failed: %s", "see the message above");
         }
     }
     if (rc == 0) {
-        aef_cli_progress(cmd, "finished in %.1f s: %s", aef_run_now() - t0, r->dir);
+        aef_cli_progress(cmd, "finished in %.1f s: %s", aef_cli_now() - t0, r->dir);
     }
     free(r);
     return rc;

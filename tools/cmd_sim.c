@@ -230,12 +230,12 @@ int aef_cmd_sim(int argc, char **argv)
                                        "bias", "frequency", "h2", "h3", "steps"};
     static const char *const su[10] = {"-", "-", "-", "-", "signal", "signal", "Hz", "-", "-",
                                        "-"};
-    const char *blob_path = NULL, *dir = "out/sim", *integ = "runtime", *input = NULL;
+    const char *blob_path = NULL, *dir = "out/sim", *input = NULL;
     aef_input_series_t in;
     double U = 0.0, rho = 1.225, T = 10.0, dt = 1e-3, A = 2.0, transient = 0.5, impulse = 0.0;
     double mode_a = 0.0;
     long mode_k = 0;
-    int a, rc = 1, by_pitch = 0, run_rt, run_cv, bdf = 0;
+    int a, rc = 1, by_pitch = 0, run[2] = {1, 0}, bdf = 0;
     void *blob = NULL;
     aef_model_t m;
     static aef_sim_t sim;
@@ -251,7 +251,9 @@ int aef_cmd_sim(int argc, char **argv)
         } else if (strcmp(o, "-o") == 0 && a + 1 < argc) {
             dir = argv[++a];
         } else if (strcmp(o, "--integrator") == 0 && a + 1 < argc) {
-            integ = argv[++a];
+            if (aef_cli_integrator(cmd, argv[++a], run) != 0) {
+                return 2;
+            }
         } else if (strcmp(o, "--bdf") == 0) {
             bdf = 1;
         } else if (strcmp(o, "--input") == 0 && a + 1 < argc) {
@@ -290,13 +292,8 @@ int aef_cmd_sim(int argc, char **argv)
             blob_path = o;
         }
     }
-    run_rt = strcmp(integ, "runtime") == 0 || strcmp(integ, "both") == 0;
-    run_cv = strcmp(integ, "cvode") == 0 || strcmp(integ, "both") == 0;
-    if (blob_path == NULL || !(U > 0.0) || (!run_rt && !run_cv)) {
-        aef_cli_error(cmd, "%s", blob_path == NULL ? "no table" : !(U > 0.0) ? "--speed is required"
-                                                                           : "--integrator: "
-                                                                             "runtime, cvode or "
-                                                                             "both");
+    if (blob_path == NULL || !(U > 0.0)) {
+        aef_cli_error(cmd, "%s", blob_path == NULL ? "no table" : "--speed is required");
         usage(stderr);
         return 2;
     }
@@ -363,7 +360,7 @@ int aef_cmd_sim(int argc, char **argv)
         double *sig;
         unsigned j;
         unsigned long steps = 0;
-        if ((k == 0 && !run_rt) || (k == 1 && !run_cv)) {
+        if ((k == 0 && !run[0]) || (k == 1 && !run[1])) {
             continue;
         }
         if (k == 0) {
@@ -462,13 +459,13 @@ int aef_cmd_sim(int argc, char **argv)
         aef_cli_progress(cmd, "runtime against CVODE: amplitude %+.3e, frequency %+.3e (relative)",
                          sum[0][4] / sum[1][4] - 1.0, sum[0][6] / sum[1][6] - 1.0);
     }
-    if (st == AEF_OK && aef_plot_available() && plot(dir, run_rt, run_cv, m.nj > 0 ? "joint 1 / half-gap" : "root pitch (rad)") != AEF_OK) {
+    if (st == AEF_OK && aef_plot_available() && plot(dir, run[0], run[1], m.nj > 0 ? "joint 1 / half-gap" : "root pitch (rad)") != AEF_OK) {
         aef_cli_error(cmd, "%s: sim.png failed", dir);
         st = AEF_ERR_IO;
     }
     if (st == AEF_OK) {
         aef_cli_progress(cmd, "wrote %s/%s%ssummary.csv (and the Poincare samples)", dir,
-                         run_rt ? "runtime.csv, " : "", run_cv ? "cvode.csv, " : "");
+                         run[0] ? "runtime.csv, " : "", run[1] ? "cvode.csv, " : "");
         rc = 0;
     } else if (st != AEF_OK) {
         aef_cli_error(cmd, "%s: %s", dir, aef_status_str(st));

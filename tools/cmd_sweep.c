@@ -58,13 +58,6 @@ static void usage(FILE *fp)
             MAX_AMPS);
 }
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static aef_status_t plot(const char *dir, const char *lco)
 {
     char script[2048], *csv = aef_cli_join(dir, "sweep.csv"), *png = aef_cli_join(dir, "bifurcation.png");
@@ -102,11 +95,11 @@ int aef_cmd_sweep(int argc, char **argv)
                                           "motion",     "period", "amplitude", "bias", "frequency"};
     static const char *const units[10] = {"-", "delta", "-", "m/s", "-", "-", "-", "delta",
                                           "delta", "Hz"};
-    const char *blob_path = NULL, *dir = "out/sweep", *integ = "runtime", *lco = NULL;
+    const char *blob_path = NULL, *dir = "out/sweep", *lco = NULL;
     double rho = 1.225, T = 2.0, dt = 1e-4, u0 = 0.0, u1 = 0.0, amps[MAX_AMPS] = {2.0}, uf = 0.0;
     double wf, secs[2] = {0.0, 0.0};
     unsigned nu = 0, na = 1, i, k, g;
-    int a, rc = 1, run[2], bdf = 0;
+    int a, rc = 1, run[2] = {1, 0}, bdf = 0;
     void *blob = NULL;
     aef_model_t m;
     aef_bif_point_t *pts = NULL;
@@ -122,7 +115,9 @@ int aef_cmd_sweep(int argc, char **argv)
         } else if (strcmp(o, "-o") == 0 && a + 1 < argc) {
             dir = argv[++a];
         } else if (strcmp(o, "--integrator") == 0 && a + 1 < argc) {
-            integ = argv[++a];
+            if (aef_cli_integrator(cmd, argv[++a], run) != 0) {
+                return 2;
+            }
         } else if (strcmp(o, "--lco") == 0 && a + 1 < argc) {
             lco = argv[++a];
         } else if (strcmp(o, "--bdf") == 0) {
@@ -164,12 +159,8 @@ int aef_cmd_sweep(int argc, char **argv)
             blob_path = o;
         }
     }
-    run[0] = strcmp(integ, "runtime") == 0 || strcmp(integ, "both") == 0;
-    run[1] = strcmp(integ, "cvode") == 0 || strcmp(integ, "both") == 0;
-    if (blob_path == NULL || nu == 0 || (!run[0] && !run[1])) {
-        aef_cli_error(cmd, "%s", blob_path == NULL ? "no table"
-                                 : nu == 0        ? "--speeds is required"
-                                                  : "--integrator: runtime, cvode or both");
+    if (blob_path == NULL || nu == 0) {
+        aef_cli_error(cmd, "%s", blob_path == NULL ? "no table" : "--speeds is required");
         usage(stderr);
         return 2;
     }
@@ -206,7 +197,7 @@ int aef_cmd_sweep(int argc, char **argv)
         if (!run[g]) {
             continue;
         }
-        t0 = now_s();
+        t0 = aef_cli_now();
         for (k = 0; k < na && st == AEF_OK; ++k) {
             st = aef_model_start(&m, 0, amps[k], x0);
             if (st == AEF_OK) {
@@ -224,7 +215,7 @@ int aef_cmd_sweep(int argc, char **argv)
                 st = aef_csv_row(&csv, row);
             }
         }
-        secs[g] = now_s() - t0;
+        secs[g] = aef_cli_now() - t0;
         if (st == AEF_OK) {
             aef_cli_progress(cmd, "%s: %u runs in %.2f s", g == 0 ? "runtime" : "CVODE",
                              na * (2 * nu - 1), secs[g]);

@@ -8,10 +8,10 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "aefin/afile.h"
+#include "cli.h"
 
 void aef_run_inputs_init(aef_run_inputs_t *in)
 {
@@ -146,19 +146,9 @@ void aef_run_inputs_hex(aef_run_inputs_t *in, char hex[65])
     }
 }
 
-static char *join(const char *a, const char *b)
-{
-    const size_t n = strlen(a) + strlen(b) + 2;
-    char *p = malloc(n);
-    if (p != NULL) {
-        snprintf(p, n, "%s/%s", a, b);
-    }
-    return p;
-}
-
 int aef_run_unchanged(const char *stage_dir, const char hex[65])
 {
-    char *p = join(stage_dir, ".inputs"), line[80];
+    char *p = aef_cli_join(stage_dir, ".inputs"), line[80];
     FILE *fp = p != NULL ? fopen(p, "r") : NULL;
     int same = 0;
     if (fp != NULL) {
@@ -179,7 +169,7 @@ aef_status_t aef_run_commit(const char *partial, const char *stage_dir, const ch
     if (st != AEF_OK || rename(partial, stage_dir) != 0) {
         return AEF_ERR_IO;
     }
-    p = join(stage_dir, ".inputs");
+    p = aef_cli_join(stage_dir, ".inputs");
     if (p == NULL) {
         return AEF_ERR_NOMEM;
     }
@@ -194,7 +184,7 @@ aef_status_t aef_run_commit(const char *partial, const char *stage_dir, const ch
 
 double aef_run_seconds(const char *stage_dir)
 {
-    char *p = join(stage_dir, ".inputs"), line[2048];
+    char *p = aef_cli_join(stage_dir, ".inputs"), line[2048];
     FILE *fp = p != NULL ? fopen(p, "r") : NULL;
     double s = -1.0;
     while (fp != NULL && fgets(line, sizeof line, fp) != NULL) {
@@ -227,7 +217,7 @@ aef_status_t aef_run_rmtree(const char *path)
             if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0) {
                 continue;
             }
-            p = join(path, e->d_name);
+            p = aef_cli_join(path, e->d_name);
             st = p != NULL ? aef_run_rmtree(p) : AEF_ERR_NOMEM;
             free(p);
         }
@@ -264,11 +254,4 @@ void aef_run_capture_end(int saved)
         dup2(saved, STDOUT_FILENO);
         close(saved);
     }
-}
-
-double aef_run_now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }

@@ -75,7 +75,4 @@ aef_status_t aef_run_rmtree(const char *path);
 int aef_run_capture_begin(const char *path, int append);
 void aef_run_capture_end(int saved);
 
-/* Seconds on a monotonic clock. */
-double aef_run_now(void);
-
 #endif /* AEFIN_TOOLS_RUN_STAGE_H */

@@ -46,6 +46,14 @@ size_t aef_ini_keys_finish(const aef_ini_key_t *keys, size_t n, double *v,
 int aef_ini_list(const char *value, unsigned max, double *out, unsigned *n, char *why,
                  size_t why_len);
 
+/*
+ * aef_ini_item: the next comma-separated item of the list at *p, spaces
+ * and tabs trimmed, into item (cap bytes with the NUL); *p moves past it.
+ * Returns 1 for an item (possibly empty), 0 at the list's end, -1 when the
+ * item does not fit (*p left alone).
+ */
+int aef_ini_item(const char **p, char *item, size_t cap);
+
 /* aef_ini_whole: 0 when v[i] (key keys[i]) is a whole number in [lo, hi];
  * else 1, with "FILE:LINE: [section] name: must be a whole number in
  * LO..HI" in err. */

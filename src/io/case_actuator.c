@@ -58,21 +58,18 @@ static int parse_tests(ctx_t *c, const char *value)
 {
     const char *p = value;
     aef_case_actuator_t *o = c->out;
+    char item[128];
+    int r;
     o->ntests = 0;
-    while (*p != '\0') {
-        char item[128], fu[32];
-        const char *comma = strchr(p, ',');
-        size_t len = comma != NULL ? (size_t)(comma - p) : strlen(p);
+    while ((r = aef_ini_item(&p, item, sizeof item)) != 0) {
+        char fu[32], why[160];
         double f0, f1, force;
         int used = 0;
-        char why[160];
-        if (len >= sizeof item || o->ntests == AEF_CASE_MAX_TESTS) {
+        if (r < 0 || o->ntests == AEF_CASE_MAX_TESTS) {
             snprintf(c->msg, sizeof c->msg, "[sweep] tests: too long a list (at most %d tests)",
                      AEF_CASE_MAX_TESTS);
             return 0;
         }
-        memcpy(item, p, len);
-        item[len] = '\0';
         if (sscanf(item, " %lf - %lf %31s %n", &f0, &f1, fu, &used) != 3 || strcmp(fu, "Hz") != 0 ||
             !(f0 > 0.0) || !(f1 > f0) ||
             aef_unit_parse(item + used, AEF_UNIT_FORCE, &force, why, sizeof why) != AEF_OK ||
@@ -87,7 +84,6 @@ static int parse_tests(ctx_t *c, const char *value)
         o->f1[o->ntests] = f1;
         o->force[o->ntests] = force;
         ++o->ntests;
-        p = comma != NULL ? comma + 1 : p + len;
     }
     c->have_tests = o->ntests > 0;
     return 1;
@@ -98,36 +94,26 @@ static int parse_records(ctx_t *c, const char *value)
 {
     aef_case_actuator_t *o = c->out;
     const char *p = value;
+    char item[AEF_CASE_PATH_MAX];
+    int r;
     o->nrecords = 0;
-    while (*p != '\0') {
-        const char *comma = strchr(p, ',');
-        const char *end = comma != NULL ? comma : p + strlen(p);
-        const char *b = p;
-        size_t len;
-        while (b < end && (*b == ' ' || *b == '\t')) {
-            ++b;
+    while ((r = aef_ini_item(&p, item, sizeof item)) != 0) {
+        const size_t len = r > 0 ? strlen(item) : 0;
+        const size_t at = r > 0 && item[0] == '/' ? 0 : c->dir_len;
+        if (r > 0 && len == 0) {
+            snprintf(c->msg, sizeof c->msg, "[sweep] records: an empty name in the list");
+            return 0;
         }
-        while (end > b && (end[-1] == ' ' || end[-1] == '\t')) {
-            --end;
-        }
-        len = (size_t)(end - b);
-        if (len == 0 || o->nrecords == AEF_CASE_MAX_TESTS ||
-            (b[0] != '/' && c->dir_len + len >= AEF_CASE_PATH_MAX) || len >= AEF_CASE_PATH_MAX) {
+        if (r < 0 || o->nrecords == AEF_CASE_MAX_TESTS || at + len >= AEF_CASE_PATH_MAX) {
             snprintf(c->msg, sizeof c->msg,
-                     len == 0 ? "[sweep] records: an empty name in the list"
-                              : "[sweep] records: too many or too long names (at most %d, of "
-                                "%d bytes with the case's folder)",
+                     "[sweep] records: too many or too long names (at most %d, of %d bytes "
+                     "with the case's folder)",
                      AEF_CASE_MAX_TESTS, AEF_CASE_PATH_MAX - 1);
             return 0;
         }
-        {
-            char *r = o->records[o->nrecords++];
-            size_t at = b[0] == '/' ? 0 : c->dir_len;
-            memcpy(r, c->dir, at);
-            memcpy(r + at, b, len);
-            r[at + len] = '\0';
-        }
-        p = comma != NULL ? comma + 1 : end;
+        memcpy(o->records[o->nrecords], c->dir, at);
+        memcpy(o->records[o->nrecords] + at, item, len + 1);
+        ++o->nrecords;
     }
     return 1;
 }

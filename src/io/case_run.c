@@ -41,20 +41,17 @@ static int parse_kt(ctx_t *c, const char *value)
 {
     const char *p = value;
     aef_case_run_t *o = c->out;
+    char item[64], why[160];
+    int r;
     o->nkt = 0;
-    while (*p != '\0') {
-        const char *comma = strchr(p, ',');
-        const size_t len = comma != NULL ? (size_t)(comma - p) : strlen(p);
-        char item[64], why[160];
+    while ((r = aef_ini_item(&p, item, sizeof item)) != 0) {
         double v = 0.0;
         aef_status_t st;
-        if (len >= sizeof item || o->nkt == AEF_RUN_MAX_KT) {
+        if (r < 0 || o->nkt == AEF_RUN_MAX_KT) {
             snprintf(c->msg, sizeof c->msg, "[run] k_theta_table: at most %d values",
                      AEF_RUN_MAX_KT);
             return 0;
         }
-        memcpy(item, p, len);
-        item[len] = '\0';
         st = aef_unit_parse(item, AEF_UNIT_ROT_STIFF, &v, why, sizeof why);
         if (st != AEF_OK || !(v > 0.0)) {
             snprintf(c->msg, sizeof c->msg, "[run] k_theta_table: '%s': %s", item,
@@ -62,7 +59,6 @@ static int parse_kt(ctx_t *c, const char *value)
             return 0;
         }
         o->k_theta[o->nkt++] = v;
-        p = comma != NULL ? comma + 1 : p + len;
     }
     return 1;
 }

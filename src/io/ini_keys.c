@@ -122,3 +122,29 @@ int aef_ini_stage_section(const char *section)
                                         "rfa",      "tables", "run"};
     return aef_ini_word(section, later, sizeof later / sizeof later[0]) >= 0;
 }
+
+int aef_ini_item(const char **p, char *item, size_t cap)
+{
+    const char *b = *p, *comma, *end, *next;
+    size_t len;
+    if (*b == '\0') {
+        return 0;
+    }
+    comma = strchr(b, ',');
+    end = comma != NULL ? comma : b + strlen(b);
+    next = comma != NULL ? comma + 1 : end;
+    while (b < end && (*b == ' ' || *b == '\t')) {
+        ++b;
+    }
+    while (end > b && (end[-1] == ' ' || end[-1] == '\t')) {
+        --end;
+    }
+    len = (size_t)(end - b);
+    if (len >= cap) {
+        return -1;
+    }
+    memcpy(item, b, len);
+    item[len] = '\0';
+    *p = next;
+    return 1;
+}

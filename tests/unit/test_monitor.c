@@ -31,6 +31,7 @@ static void test_sinusoid(void **state)
     }
     assert_int_equal(aef_monitor_amplitude(&m, &amp, &bias), AEF_OK);
     assert_true(m.windows == 39 || m.windows == 40); /* 2 s in 0.05 s windows */
+    /* 1e-15: the rounding of sin() and of the sums, a few ulps of 1.7 */
     assert_true(amp <= A + 1e-15 && amp >= A - slack - 1e-15);
     assert_true(fabs(bias - B) <= slack + 1e-15);
     print_message("sinusoid: amplitude %.9f (exact %.3f, sampling bound %.2e), bias %.2e off\n",

@@ -4,8 +4,8 @@
  * same table on standard output. It reads the stages' files only
  * (README.md gives their formats).
  */
-#ifndef AEFIN_TOOLS_RUN_REPORT_H
-#define AEFIN_TOOLS_RUN_REPORT_H
+#ifndef AEFIN_TOOLS_RUN_SUMMARY_H
+#define AEFIN_TOOLS_RUN_SUMMARY_H
 
 #include <stddef.h>
 
@@ -32,7 +32,7 @@ typedef struct aef_run_flutter {
 /* 0, or 1 with "FILE: reason" in err. */
 int aef_run_read_flutter(const char *path, aef_run_flutter_t *fl, char *err, size_t err_len);
 
-typedef struct aef_run_report_in {
+typedef struct aef_run_summary_in {
     const char *dir, *case_path, *case_name;
     int have_act;             /* the case has an [actuator] */
     double k_theta;           /* the case's root stiffness, N m/rad */
@@ -40,10 +40,10 @@ typedef struct aef_run_report_in {
     double sim_speed;         /* the time response's speed, m/s */
     const aef_run_times_t *times;
     double total;             /* s, this run so far */
-} aef_run_report_in_t;
+} aef_run_summary_in_t;
 
 /* Writes DIR/report.md and prints the summary; 0, or 1 after a message on
  * stderr naming the file that could not be read or written. */
-int aef_run_report(const aef_run_report_in_t *in);
+int aef_run_summary(const aef_run_summary_in_t *in);
 
-#endif /* AEFIN_TOOLS_RUN_REPORT_H */
+#endif /* AEFIN_TOOLS_RUN_SUMMARY_H */

@@ -1,5 +1,5 @@
-/* The report of `aefin run` (run_report.h). */
-#include "run_report.h"
+/* The report of `aefin run` (run_summary.h). */
+#include "run_summary.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -182,7 +182,7 @@ static double branch_freq(const tab_t *vg, int b, double u)
 /* LCO set s of lco.csv: the stable points' speed and frequency ranges */
 typedef struct lco_sum {
     unsigned n, nstable;
-    double umin, umax, fmin, fmax, rmin, rmax, amin_stable;
+    double umin, umax, fmin, fmax, rmin, rmax;
 } lco_sum_t;
 
 static lco_sum_t lco_summary(const tab_t *lc, int set)
@@ -190,7 +190,7 @@ static lco_sum_t lco_summary(const tab_t *lc, int set)
     lco_sum_t s;
     size_t r;
     memset(&s, 0, sizeof s);
-    s.umin = s.fmin = s.rmin = s.amin_stable = INFINITY;
+    s.umin = s.fmin = s.rmin = INFINITY;
     s.umax = s.fmax = s.rmax = -INFINITY;
     for (r = 0; r < rows(lc); ++r) {
         if ((int)cell(lc, r, "set") != set || cell(lc, r, "status") != 0.0) {
@@ -206,7 +206,6 @@ static lco_sum_t lco_summary(const tab_t *lc, int set)
             s.fmax = fmax(s.fmax, f);
             s.rmin = fmin(s.rmin, cell(lc, r, "f_ratio"));
             s.rmax = fmax(s.rmax, cell(lc, r, "f_ratio"));
-            s.amin_stable = fmin(s.amin_stable, cell(lc, r, "A_over_delta"));
         }
     }
     return s;
@@ -376,7 +375,7 @@ static void table_line(out_t *o, const char *dir, const char *sub)
     free(buf);
 }
 
-static void summary(out_t *o, const aef_run_report_in_t *in)
+static void summary(out_t *o, const aef_run_summary_in_t *in)
 {
     const char *d = in->dir;
     aef_run_flutter_t fl;
@@ -510,7 +509,7 @@ static void summary(out_t *o, const aef_run_report_in_t *in)
     unload(&re);
 }
 
-static void times_table(out_t *o, const aef_run_report_in_t *in)
+static void times_table(out_t *o, const aef_run_summary_in_t *in)
 {
     static const char *const st[] = {"not run", "run", "kept (inputs unchanged)", "skipped"};
     const aef_run_times_t *t = in->times;
@@ -580,7 +579,7 @@ static void figures(out_t *o, const char *d)
     }
 }
 
-int aef_run_report(const aef_run_report_in_t *in)
+int aef_run_summary(const aef_run_summary_in_t *in)
 {
     out_t sum, doc;
     char p[700];
