@@ -6,6 +6,8 @@
 #   make bench      timing ratios, printed side by side
 #   make sanitize   the unit tests under AddressSanitizer + UBSan
 #   make embedded   cross-compile the runtime for Cortex-M7 and Cortex-M4F
+#   make test-embedded  run it on both under qemu (cross-check, stack,
+#                   instructions per step); bench-embedded: the step figures
 #   make install    PREFIX=/usr/local DESTDIR= (headers, libs, aefin, .pc)
 #   make uninstall  remove what install put there
 #   make clean      remove build/ and out/
@@ -119,7 +121,9 @@ $(BUILD)/tests/%: $(BUILD)/obj/tests/unit/%.o $(SUPP_OBJ) $(LIB) $(RT_LIB)
 
 # Generated test tables: the typical section with pitch freeplay, written
 # by the offline writers as C source and blob. The C source is compiled
-# with the runtime's flags, as firmware would.
+# with the runtime's flags, as firmware would. Objects of generated sources
+# depend on the stamp as well: the sources have no recipe of their own, so
+# make would not see them change in the run that regenerates them.
 GEN_TOOL := $(BUILD)/bin/gen_tables
 $(GEN_TOOL): $(BUILD)/obj/tests/gen/gen_tables.o $(LIB) $(RT_LIB)
 	@mkdir -p $(@D)
@@ -129,7 +133,7 @@ $(GEN_DIR)/.stamp: $(GEN_TOOL)
 	$(GEN_TOOL) $(GEN_DIR)
 	@touch $@
 $(GEN_DIR)/section_fp.c $(GEN_DIR)/section_fp.h $(GEN_DIR)/section_fp.blob: $(GEN_DIR)/.stamp
-$(BUILD)/obj/gen/section_fp.o: $(GEN_DIR)/section_fp.c
+$(BUILD)/obj/gen/section_fp.o: $(GEN_DIR)/section_fp.c $(GEN_DIR)/.stamp
 	@mkdir -p $(@D)
 	$(CC) $(RT_WARN) $(ALL_CPPFLAGS) $(CFLAGS) $(SAN_FLAGS) -c $< -o $@
 $(BUILD)/obj/tests/unit/test_model.o: $(GEN_DIR)/.stamp
@@ -144,6 +148,10 @@ $(BUILD)/obj/tests/unit/test_example_firmware.o: ALL_CPPFLAGS += -I$(FIN_TAB)
 $(BUILD)/tests/test_example_firmware: $(BUILD)/obj/gen/fin_model.o
 $(BUILD)/tests/test_example_firmware.args: $(FIN_TAB)/.stamp $(AEFIN)
 	@echo "$(AEFIN) $(FIN_TAB)" > $@
+# test_config: an object built with other compile-time maxima than the
+# library, as an application built apart from it would be.
+$(BUILD)/obj/tests/unit/config_other.o: ALL_CPPFLAGS += -DAEF_MAX_MODES=4
+$(BUILD)/tests/test_config: $(BUILD)/obj/tests/unit/config_other.o
 
 $(BUILD)/bench/%: $(BUILD)/obj/tests/bench/%.o $(SUPP_OBJ) $(LIB) $(RT_LIB)
 	@mkdir -p $(@D)
@@ -161,9 +169,39 @@ $(FIN_TAB)/.stamp: $(AEFIN) data/fin/fin.ini
 	  --rfa $(GEN_DIR)/fin/rfa/rfa.bin --actuator -o $(FIN_TAB)
 	@touch $@
 $(FIN_TAB)/model.c $(FIN_TAB)/model.h: $(FIN_TAB)/.stamp
-$(BUILD)/obj/gen/fin_model.o: $(FIN_TAB)/model.c
+$(BUILD)/obj/gen/fin_model.o: $(FIN_TAB)/model.c $(FIN_TAB)/.stamp
 	@mkdir -p $(@D)
 	$(CC) $(RT_WARN) $(ALL_CPPFLAGS) $(CFLAGS) -c $< -o $@
+
+# Its root-spring table from the same modes and fit, as aefin run makes
+# tables/root/: the root spring with freeplay, the half-gap [run] freeplay,
+# else the [actuator] freeplay, else 1 mrad; C symbol aef_table_fin_root.
+# The steps image (tests/embedded/image_steps.c) flies both.
+FIN_ROOT := $(GEN_DIR)/fin/root
+ini_value = $(strip $(shell sed -n '/^\[$(1)\]/,/^\[/s/^$(2)[[:space:]]*=[[:space:]]*\([^;]*\).*/\1/p' $(3)))
+FIN_ROOT_FREEPLAY := $(or $(call ini_value,run,freeplay,data/fin/fin.ini),$(call ini_value,actuator,freeplay,data/fin/fin.ini),1 mrad)
+$(FIN_ROOT)/.stamp: $(FIN_TAB)/.stamp $(AEFIN) data/fin/fin.ini
+	@mkdir -p $(@D)
+	@$(AEFIN) --quiet tables data/fin/fin.ini --modes $(GEN_DIR)/fin/modes/fm_basis.bin \
+	  --rfa $(GEN_DIR)/fin/rfa/rfa.bin --freeplay '$(FIN_ROOT_FREEPLAY)' \
+	  --symbol aef_table_fin_root -o $(FIN_ROOT)
+	@touch $@
+$(FIN_ROOT)/model.c $(FIN_ROOT)/model.h: $(FIN_ROOT)/.stamp
+$(BUILD)/obj/gen/fin_root.o: $(FIN_ROOT)/model.c
+	@mkdir -p $(@D)
+	$(CC) $(RT_WARN) $(ALL_CPPFLAGS) $(CFLAGS) -c $< -o $@
+
+# The steps image's starting states: both tables settled into their limit
+# cycles by the host runtime (tests/embedded/settle.c), as a C header.
+STEPS_SETTLED := $(GEN_DIR)/fin/settled.h
+SETTLE := $(BUILD)/tests/embedded/settle
+$(SETTLE): $(BUILD)/obj/tests/embedded/settle.o $(BUILD)/obj/gen/fin_root.o \
+           $(BUILD)/obj/gen/fin_model.o $(LIB) $(RT_LIB)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(LDFLAGS) $(filter %.o,$^) $(LIB) $(RT_LIB) $(LIB_LIBS) $(LDLIBS) -o $@
+$(BUILD)/obj/tests/embedded/settle.o: $(FIN_ROOT)/.stamp $(FIN_TAB)/.stamp
+$(STEPS_SETTLED): $(SETTLE)
+	$(SETTLE) $@
 
 # ---- embedded: the runtime for Cortex-M7 (double FPU) and Cortex-M4F ----
 ARM_COMMON := -mthumb -O2 -g -ffunction-sections -fdata-sections -fno-common
@@ -178,22 +216,29 @@ define arm_target
 ARM_OBJ_$(1) := $$(patsubst %.c,$(BUILD)/arm/$(1)/obj/%.o,$$(RT_SRC))
 ARM_LIB_$(1) := $(BUILD)/arm/$(1)/libaefin_rt.a
 ARM_IMG_$(1) := $(BUILD)/arm/$(1)/image.elf
+ARM_STEPS_$(1) := $(BUILD)/arm/$(1)/image_steps.elf
 $(BUILD)/arm/$(1)/obj/src/%.o: src/%.c
 	@mkdir -p $$(@D)
 	$$(ARM_CC) $$(RT_WARN) $$(ARM_COMMON) $$(ARM_$(2)) -Iinclude -fcallgraph-info=su $$(DEPFLAGS) -c $$< -o $$@
 $$(ARM_LIB_$(1)): $$(ARM_OBJ_$(1))
 	rm -f $$@
 	$$(ARM_AR) $$(ARFLAGS) $$@ $$^
-$(BUILD)/arm/$(1)/img/section_fp.o: $(GEN_DIR)/section_fp.c
+$(BUILD)/arm/$(1)/img/section_fp.o: $(GEN_DIR)/section_fp.c $(GEN_DIR)/.stamp
 	@mkdir -p $$(@D)
 	$$(ARM_CC) $$(RT_WARN) $$(ARM_COMMON) $$(ARM_$(2)) -Iinclude -c $$< -o $$@
-$(BUILD)/arm/$(1)/img/fin_model.o: $(FIN_TAB)/model.c
+$(BUILD)/arm/$(1)/img/fin_model.o: $(FIN_TAB)/model.c $(FIN_TAB)/.stamp
+	@mkdir -p $$(@D)
+	$$(ARM_CC) $$(RT_WARN) $$(ARM_COMMON) $$(ARM_$(2)) -Iinclude -c $$< -o $$@
+$(BUILD)/arm/$(1)/img/fin_root.o: $(FIN_ROOT)/model.c
 	@mkdir -p $$(@D)
 	$$(ARM_CC) $$(RT_WARN) $$(ARM_COMMON) $$(ARM_$(2)) -Iinclude -c $$< -o $$@
 $(BUILD)/arm/$(1)/img/%.o: tests/embedded/%.c $(GEN_DIR)/.stamp $(FIN_TAB)/.stamp
 	@mkdir -p $$(@D)
 	$$(ARM_CC) $$(ARM_IMG_WARN) $$(ARM_COMMON) $$(ARM_$(2)) -Iinclude -I$(GEN_DIR) -I$(FIN_TAB) $$(DEPFLAGS) -c $$< -o $$@
+$(BUILD)/arm/$(1)/img/image_steps.o: $(STEPS_SETTLED) $(FIN_ROOT)/.stamp
 $$(ARM_IMG_$(1)): $(BUILD)/arm/$(1)/img/boot.o $(BUILD)/arm/$(1)/img/image_main.o $(BUILD)/arm/$(1)/img/section_fp.o $(BUILD)/arm/$(1)/img/fin_model.o $$(ARM_LIB_$(1)) tests/embedded/mps2.ld
+	$$(ARM_CC) $$(ARM_COMMON) $$(ARM_$(2)) --specs=rdimon.specs -nostartfiles -T tests/embedded/mps2.ld -Wl,--gc-sections $$(filter %.o,$$^) $$(ARM_LIB_$(1)) -lm -o $$@
+$$(ARM_STEPS_$(1)): $(BUILD)/arm/$(1)/img/boot.o $(BUILD)/arm/$(1)/img/image_steps.o $(BUILD)/arm/$(1)/img/fin_root.o $(BUILD)/arm/$(1)/img/fin_model.o $$(ARM_LIB_$(1)) tests/embedded/mps2.ld
 	$$(ARM_CC) $$(ARM_COMMON) $$(ARM_$(2)) --specs=rdimon.specs -nostartfiles -T tests/embedded/mps2.ld -Wl,--gc-sections $$(filter %.o,$$^) $$(ARM_LIB_$(1)) -lm -o $$@
 endef
 $(eval $(call arm_target,m7,M7))
@@ -201,21 +246,35 @@ $(eval $(call arm_target,m4f,M4F))
 ARM_LIBS := $(ARM_LIB_m7) $(ARM_LIB_m4f)
 
 # ---- embedded test: the runtime on Cortex-M7 and M4F under qemu ----
+# image: the cross-check image (run.sh compares it with image_host);
+# image_steps: instructions per step of both fin tables in their limit
+# cycles (qemu -icount, the dual timer), compared with steps_host.
 EMB_HOST := $(BUILD)/tests/embedded/image_host
+EMB_STEPS_HOST := $(BUILD)/tests/embedded/steps_host
 EMB_TOOLS := $(BUILD)/tests/embedded/compare $(BUILD)/tests/embedded/stack_usage
 $(EMB_HOST): $(BUILD)/obj/tests/embedded/image_main.o $(BUILD)/obj/gen/section_fp.o \
              $(BUILD)/obj/gen/fin_model.o $(RT_LIB)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(LDFLAGS) $^ -lm -o $@
+$(EMB_STEPS_HOST): $(BUILD)/obj/tests/embedded/image_steps.o $(BUILD)/obj/gen/fin_root.o \
+                   $(BUILD)/obj/gen/fin_model.o $(RT_LIB)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(LDFLAGS) $^ -lm -o $@
 $(BUILD)/obj/tests/embedded/image_main.o: $(GEN_DIR)/.stamp $(FIN_TAB)/.stamp
 $(BUILD)/obj/tests/embedded/image_main.o: ALL_CPPFLAGS += -I$(FIN_TAB)
+$(BUILD)/obj/tests/embedded/image_steps.o: $(STEPS_SETTLED) $(FIN_ROOT)/.stamp $(FIN_TAB)/.stamp
 $(BUILD)/tests/embedded/%: $(BUILD)/obj/tests/embedded/%.o
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(LDFLAGS) $< -lm -o $@
 
-.PHONY: test-embedded
-test-embedded: deps-check $(EMB_HOST) $(EMB_TOOLS) $(ARM_IMG_m7) $(ARM_IMG_m4f)
+EMB_STEPS := $(EMB_STEPS_HOST) $(ARM_STEPS_m7) $(ARM_STEPS_m4f)
+.PHONY: test-embedded bench-embedded
+test-embedded: deps-check $(EMB_HOST) $(EMB_TOOLS) $(ARM_IMG_m7) $(ARM_IMG_m4f) $(EMB_STEPS)
 	@tests/embedded/run.sh $(BUILD)
+
+# Only the steps image: its figures for Cortex-M7 and M4F side by side.
+bench-embedded: deps-check $(EMB_TOOLS) $(EMB_STEPS)
+	@tests/embedded/run.sh --bench $(BUILD)
 
 embedded: deps-check $(ARM_LIBS)
 	@for t in $(ARM_TARGETS); do \
@@ -254,7 +313,7 @@ test-install: all
 	@MAKE="$(MAKE)" tests/install/run.sh
 
 sanitize:
-	@$(MAKE) --no-print-directory BUILD=build/sanitize \
+	@$(MAKE) --no-print-directory BUILD=$(BUILD)/sanitize \
 	  SAN_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" \
 	  CFLAGS="-O1 -g" sanitize-run
 
@@ -277,7 +336,8 @@ demo: deps-check $(AEFIN)
 # OpenBLAS runs single-threaded here so that every figure printed as
 # "1 thread" is one; bench_dlm prints its OpenMP figures beside them.
 # bench_flutter's LCO branches run on the bundled fin's modes and GAFs,
-# bench_sweep on its model table.
+# bench_sweep on its model table, bench_switch on both its tables (the
+# root spring with the [run] half-gap, 0.5 mrad, and the drive train).
 BENCH_FIN := $(BUILD)/bench/fin
 bench: $(BENCHES) $(AEFIN)
 	@$(AEFIN) --quiet modes data/fin/fin.ini -o $(BENCH_FIN)/modes && \
@@ -285,7 +345,9 @@ bench: $(BENCHES) $(AEFIN)
 	    -o $(BENCH_FIN)/aero && \
 	  $(AEFIN) --quiet rfa data/fin/fin.ini --gaf $(BENCH_FIN)/aero/gaf.bin -o $(BENCH_FIN)/rfa && \
 	  $(AEFIN) --quiet tables data/fin/fin.ini --modes $(BENCH_FIN)/modes/fm_basis.bin \
-	    --rfa $(BENCH_FIN)/rfa/rfa.bin --actuator -o $(BENCH_FIN)/tables
+	    --rfa $(BENCH_FIN)/rfa/rfa.bin --actuator -o $(BENCH_FIN)/tables && \
+	  $(AEFIN) --quiet tables data/fin/fin.ini --modes $(BENCH_FIN)/modes/fm_basis.bin \
+	    --rfa $(BENCH_FIN)/rfa/rfa.bin --freeplay 0.5mrad -o $(BENCH_FIN)/root
 	@for b in $(BENCHES); do OPENBLAS_NUM_THREADS=1 $$b $(BENCH_FIN) || exit 1; done
 	@if command -v valgrind >/dev/null 2>&1; then \
 	  echo "instructions per step (valgrind --tool=callgrind, inside aef_sim_step)"; \

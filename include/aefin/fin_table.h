@@ -48,7 +48,8 @@ typedef struct aef_fin_table {
  * fit r (over the same modes) with its range meta. AEF_ERR_NULL,
  * AEF_ERR_DIM (more modes, extra DOFs or lag states than the runtime
  * holds, or the fit's modes not the modes file's), AEF_ERR_RANGE (the
- * train's parameters), AEF_ERR_NOMEM, or aef_model_check's status.
+ * train's parameters), AEF_ERR_NOMEM, or aef_model_seal's status (the
+ * model is sealed: its crc set).
  */
 aef_status_t aef_fin_table_build(const aef_modes_file_t *mf, const aef_rfa_t *r,
                                  const aef_rfa_meta_t *meta, const aef_fin_table_opts_t *o,

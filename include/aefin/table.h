@@ -6,7 +6,8 @@
  *
  * Both forms are exact (blob: the doubles' bytes; C: hex floating
  * literals) and deterministic: the same model gives byte-identical output.
- * Every writer validates the model first (aef_model_check) and returns its
+ * Every writer validates the model first (aef_model_check, crc included: a
+ * model built in memory must be sealed, aef_model_seal) and returns its
  * status on failure. Files are written atomically (aefin/afile.h).
  */
 #ifndef AEFIN_TABLE_H
@@ -30,7 +31,8 @@ aef_status_t aef_table_write_blob(const aef_model_t *model, const char *path);
 /*
  * aef_table_write_c: C source defining `const aef_model_t <symbol>` (and
  * its arrays, static) at c_path, and a header declaring it at h_path. The
- * source checks AEF_TABLE_FORMAT and the compile-time maxima with #error.
+ * source checks AEF_TABLE_FORMAT and the compile-time maxima with #error
+ * and carries the model's crc (aefin/rt/model.h).
  * symbol: a C identifier of at most 64 characters (AEF_ERR_RANGE).
  */
 aef_status_t aef_table_write_c(const aef_model_t *model, const char *symbol,

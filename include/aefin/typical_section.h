@@ -57,9 +57,10 @@ typedef struct aef_section {
 void aef_section_params_default(aef_section_params_t *p);
 
 /*
- * aef_section_build: fill *out from *p and check the model. AEF_ERR_NULL,
- * AEF_ERR_NONFINITE, AEF_ERR_RANGE for a parameter outside its range, or
- * the status of aef_model_check.
+ * aef_section_build: fill *out from *p, seal and check the model
+ * (aef_model_seal: a caller changing out's arrays afterwards seals it
+ * again). AEF_ERR_NULL, AEF_ERR_NONFINITE, AEF_ERR_RANGE for a parameter
+ * outside its range, or the status of aef_model_seal.
  */
 aef_status_t aef_section_build(const aef_section_params_t *p,
                                aef_section_t *out);

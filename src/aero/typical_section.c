@@ -145,5 +145,5 @@ aef_status_t aef_section_build(const aef_section_params_t *p,
         md->joint_preload = o->joint_preload;
     }
     strncpy(md->tool_version, AEF_VERSION_STRING, AEF_TOOL_VERSION_LEN - 1);
-    return aef_model_check(md);
+    return aef_model_seal(md);
 }

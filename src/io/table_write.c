@@ -151,7 +151,9 @@ static void write_source(FILE *fp, const aef_model_t *m, const char *sym)
             ".\n * Doubles are hexadecimal literals (exact). Do not edit. */\n"
             "#include \"aefin/rt/model.h\"\n\n"
             "#if AEF_TABLE_FORMAT != %d\n"
-            "#error \"%s was generated for aefin table format %d\"\n#endif\n"
+            "#error \"%s was generated for aefin table format %d, not the "
+            "format of these aefin headers: regenerate it (aefin tables)\"\n"
+            "#endif\n"
             "#if AEF_MAX_MODES < %u || AEF_MAX_EXTRA_DOFS < %u || "
             "AEF_MAX_LAGS < %u || \\\n    AEF_MAX_JOINTS < %u || "
             "AEF_MAX_INPUTS < %u || AEF_MAX_LCO_POINTS < %u\n"
@@ -203,7 +205,7 @@ static void write_source(FILE *fp, const aef_model_t *m, const char *sym)
         fprintf(fp, "%s0x%02x%s", (i % 8 == 0) ? "\n        " : " ",
                 m->input_hash[i], i + 1 < AEF_INPUT_HASH_LEN ? "," : "");
     }
-    fprintf(fp, "\n    },\n};\n");
+    fprintf(fp, "\n    },\n    .crc = 0x%08lxu,\n};\n", (unsigned long)m->crc);
 }
 
 aef_status_t aef_table_write_c(const aef_model_t *m, const char *symbol,

@@ -160,7 +160,7 @@ aef_status_t aef_fin_table_build(const aef_modes_file_t *mf, const aef_rfa_t *r,
         memcpy(m->input_hash, o->input_hash, AEF_INPUT_HASH_LEN);
     }
     {
-        const aef_status_t st = aef_model_check(m);
+        const aef_status_t st = aef_model_seal(m);
         if (st != AEF_OK) {
             aef_fin_table_free(t);
         }

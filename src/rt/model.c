@@ -109,6 +109,62 @@ static aef_status_t check_dims(const aef_model_t *m)
     return AEF_OK;
 }
 
+/* Dimensions within the maxima and every non-empty array present: what
+ * reading the model's numbers needs. */
+static aef_status_t check_shape(const aef_model_t *m)
+{
+    unsigned s;
+    aef_status_t st;
+    if (m == NULL) {
+        return AEF_ERR_NULL;
+    }
+    st = check_dims(m);
+    for (s = 0; st == AEF_OK && s < AEF_BLOB_NSECTIONS; ++s) {
+        if (aef_model_section_count(m, (aef_blob_section_t)s) > 0 &&
+            aef_model_section(m, (aef_blob_section_t)s) == NULL) {
+            st = AEF_ERR_NULL;
+        }
+    }
+    return st;
+}
+
+/* The crc of a model of checked shape (model.h says of which bytes). */
+static uint32_t model_crc(const aef_model_t *m)
+{
+    const uint32_t dims[6] = {(uint32_t)m->nm, (uint32_t)m->na,
+                              (uint32_t)m->nl, (uint32_t)m->nj,
+                              (uint32_t)m->nu, (uint32_t)m->n_lco};
+    double scalars[4];
+    uint32_t crc;
+    unsigned s;
+    scalars[0] = m->b_ref;
+    scalars[1] = m->mach;
+    scalars[2] = m->k_min;
+    scalars[3] = m->k_max;
+    crc = aef_crc32(0, dims, sizeof dims);
+    crc = aef_crc32(crc, m->tool_version, sizeof m->tool_version);
+    crc = aef_crc32(crc, m->input_hash, sizeof m->input_hash);
+    crc = aef_crc32(crc, scalars, sizeof scalars);
+    for (s = 0; s < AEF_BLOB_NSECTIONS; ++s) {
+        size_t count = aef_model_section_count(m, (aef_blob_section_t)s);
+        if (count > 0) {
+            crc = aef_crc32(crc, aef_model_section(m, (aef_blob_section_t)s),
+                            count * sizeof(double));
+        }
+    }
+    return crc;
+}
+
+aef_status_t aef_model_seal(aef_model_t *m)
+{
+    aef_status_t st = check_shape(m);
+    if (st != AEF_OK) {
+        return st;
+    }
+    m->crc = model_crc(m);
+    return aef_model_check(m);
+}
+
 /* Symmetry to 1e-12 of the largest magnitude (rounding of a symmetric
  * assembly is ~1e-16 relative; 1e-12 leaves room for a user's matrices
  * printed with 13 digits). */
@@ -159,22 +215,18 @@ static aef_status_t check_pd(const double *a, unsigned n)
 
 aef_status_t aef_model_check(const aef_model_t *m)
 {
-    aef_status_t st;
+    aef_status_t st = check_shape(m);
     unsigned s, n, j;
     size_t i;
-    if (m == NULL) {
-        return AEF_ERR_NULL;
-    }
-    st = check_dims(m);
     if (st != AEF_OK) {
         return st;
+    }
+    if (model_crc(m) != m->crc) {
+        return AEF_ERR_CRC;
     }
     for (s = 0; s < AEF_BLOB_NSECTIONS; ++s) {
         size_t count = aef_model_section_count(m, (aef_blob_section_t)s);
         const double *p = aef_model_section(m, (aef_blob_section_t)s);
-        if (count > 0 && p == NULL) {
-            return AEF_ERR_NULL;
-        }
         for (i = 0; i < count; ++i) {
             if (!isfinite(p[i])) {
                 return AEF_ERR_NONFINITE;
@@ -232,14 +284,47 @@ static double get_f64(const unsigned char *p)
     return v;
 }
 
-aef_status_t aef_model_from_blob(const void *blob, size_t len,
-                                 aef_model_t *model)
+aef_status_t aef_model_provenance(const aef_model_t *m,
+                                  const char *tool_version,
+                                  const unsigned char *input_hash)
+{
+    unsigned i;
+    if (m == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (tool_version != NULL) {
+        /* equal up to and including the NUL, inside the field */
+        for (i = 0; i < AEF_TOOL_VERSION_LEN; ++i) {
+            if (m->tool_version[i] != tool_version[i]) {
+                return AEF_ERR_PROVENANCE;
+            }
+            if (tool_version[i] == '\0') {
+                break;
+            }
+        }
+        if (i == AEF_TOOL_VERSION_LEN) {
+            return AEF_ERR_PROVENANCE; /* the table's is not terminated */
+        }
+    }
+    if (input_hash != NULL &&
+        memcmp(m->input_hash, input_hash, AEF_INPUT_HASH_LEN) != 0) {
+        return AEF_ERR_PROVENANCE;
+    }
+    return AEF_OK;
+}
+
+aef_status_t aef_model_from_blob_cfg(unsigned long signature, size_t size,
+                                     const void *blob, size_t len,
+                                     aef_model_t *model)
 {
     const unsigned char *b = blob;
     aef_model_t m;
     uint32_t crc, next_free;
     unsigned s;
-    aef_status_t st;
+    aef_status_t st = aef_config_check(signature, size, sizeof(aef_model_t));
+    if (st != AEF_OK) {
+        return st;
+    }
     if (blob == NULL || model == NULL) {
         return AEF_ERR_NULL;
     }
@@ -321,6 +406,7 @@ aef_status_t aef_model_from_blob(const void *blob, size_t len,
     if ((size_t)next_free != len) {
         return AEF_ERR_LAYOUT; /* trailing bytes nobody accounts for */
     }
+    m.crc = model_crc(&m);
     st = aef_model_check(&m);
     if (st != AEF_OK) {
         return st;

@@ -7,8 +7,14 @@ static int finite(double x)
     return x - x == 0.0;
 }
 
-aef_status_t aef_monitor_init(aef_monitor_t *m, double window)
+aef_status_t aef_monitor_init_cfg(unsigned long signature, size_t size,
+                                  aef_monitor_t *m, double window)
 {
+    const aef_status_t st =
+        aef_config_check(signature, size, sizeof(aef_monitor_t));
+    if (st != AEF_OK) {
+        return st;
+    }
     if (m == 0) {
         return AEF_ERR_NULL;
     }

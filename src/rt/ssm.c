@@ -74,12 +74,16 @@ static void lu_solve(const double *lu, const unsigned *piv, unsigned n,
     }
 }
 
-aef_status_t aef_ssm_build(aef_ssm_t *s, const aef_model_t *m, double U,
-                           double rho)
+aef_status_t aef_ssm_build_cfg(unsigned long signature, size_t size,
+                               aef_ssm_t *s, const aef_model_t *m, double U,
+                               double rho)
 {
-    aef_status_t st;
+    aef_status_t st = aef_config_check(signature, size, sizeof(aef_ssm_t));
     unsigned n, nm, nx, nv, i, k, j;
     double half_rho_b2, half_rho_ub, qdyn;
+    if (st != AEF_OK) {
+        return st;
+    }
     if (s == NULL || m == NULL) {
         return AEF_ERR_NULL;
     }

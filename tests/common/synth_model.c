@@ -107,5 +107,5 @@ aef_status_t aef_synth_build(aef_synth_t *s, int with_joint)
         m->joint_preload = s->joint_preload;
     }
     strcpy(m->tool_version, "synthetic");
-    return aef_model_check(m);
+    return aef_model_seal(m);
 }

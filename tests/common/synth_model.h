@@ -32,7 +32,7 @@ typedef struct aef_synth {
 
 /* Build it; with_joint = 0 leaves the load link linear (spring in K). The
  * object must not be moved afterwards (model points into it). Returns
- * the status of aef_model_check. */
+ * the status of aef_model_seal (the model is sealed). */
 aef_status_t aef_synth_build(aef_synth_t *s, int with_joint);
 
 /* A flight condition at which the model is stable: U (m/s), rho (kg/m^3). */

@@ -1,8 +1,11 @@
 /*
- * Compare two outputs of image_main (host and target): same lines, same
- * words; numbers agree to a relative tolerance, relative to the largest
- * magnitude of their column (so values crossing zero are judged on the
- * scale of their signal). Lines starting with '#' are skipped.
+ * Compare two outputs of a test image (image_main or image_steps, host and
+ * target): same lines, same words; numbers agree to a relative tolerance.
+ * Trajectory lines (their first word starts with 'x': "x", "xroot", ...)
+ * are judged relative to the largest magnitude of their column among the
+ * lines of the same first word (so values crossing zero are judged on the
+ * scale of their signal); other numbers relative to themselves. Lines
+ * starting with '#' are skipped.
  *
  *   compare REFERENCE OTHER RTOL NAME
  * prints the worst relative difference and "NAME: N passed, N failed".
@@ -14,6 +17,7 @@
 
 #define MAXLINES 4096
 #define MAXWORDS 16
+#define MAXTRAJ 8 /* distinct trajectory keys */
 
 typedef struct table {
     int n;
@@ -23,6 +27,27 @@ typedef struct table {
 } table_t;
 
 static table_t ref, oth;
+
+static int is_traj(const char *key)
+{
+    return key[0] == 'x';
+}
+
+/* index of key among the trajectory keys seen so far (added if new) */
+static int traj_index(char keys[MAXTRAJ][16], int *n, const char *key)
+{
+    int i;
+    for (i = 0; i < *n; ++i) {
+        if (strcmp(keys[i], key) == 0) {
+            return i;
+        }
+    }
+    if (*n == MAXTRAJ) {
+        return -1;
+    }
+    snprintf(keys[*n], sizeof keys[0], "%s", key);
+    return (*n)++;
+}
 
 static int load(const char *path, table_t *t)
 {
@@ -55,8 +80,9 @@ static int load(const char *path, table_t *t)
 
 int main(int argc, char **argv)
 {
-    double rtol, worst = 0.0, colmax[MAXWORDS];
-    int i, w, bad = 0, checked = 0;
+    static char tkeys[MAXTRAJ][16];
+    double rtol, worst = 0.0, colmax[MAXTRAJ][MAXWORDS];
+    int i, w, k, ntraj = 0, bad = 0, checked = 0;
     if (argc != 5) {
         fprintf(stderr, "usage: compare REFERENCE OTHER RTOL NAME\n");
         return 2;
@@ -72,18 +98,26 @@ int main(int argc, char **argv)
                oth.n, ref.n, argv[4]);
         return 1;
     }
-    for (w = 0; w < MAXWORDS; ++w) {
-        colmax[w] = 0.0;
+    for (k = 0; k < MAXTRAJ; ++k) {
+        for (w = 0; w < MAXWORDS; ++w) {
+            colmax[k][w] = 0.0;
+        }
     }
     for (i = 0; i < ref.n; ++i) {
-        if (strcmp(ref.key[i], "x") == 0) {
+        if (is_traj(ref.key[i])) {
+            k = traj_index(tkeys, &ntraj, ref.key[i]);
+            if (k < 0) {
+                printf("%s: more than %d trajectory keys\n%s: 0 passed, 1 failed\n", argv[4],
+                       MAXTRAJ, argv[4]);
+                return 1;
+            }
             for (w = 0; w < ref.nw[i]; ++w) {
-                colmax[w] = fmax(colmax[w], fabs(ref.v[i][w]));
+                colmax[k][w] = fmax(colmax[k][w], fabs(ref.v[i][w]));
             }
         }
     }
     for (i = 0; i < ref.n; ++i) {
-        int is_traj = strcmp(ref.key[i], "x") == 0;
+        k = is_traj(ref.key[i]) ? traj_index(tkeys, &ntraj, ref.key[i]) : -1;
         if (strcmp(ref.key[i], oth.key[i]) != 0 || ref.nw[i] != oth.nw[i]) {
             printf("%s: line %d differs in form\n", argv[4], i + 1);
             ++bad;
@@ -91,7 +125,7 @@ int main(int argc, char **argv)
         }
         for (w = 0; w < ref.nw[i]; ++w) {
             double a = ref.v[i][w], b = oth.v[i][w];
-            double scale = is_traj ? colmax[w] : fabs(a);
+            double scale = k >= 0 ? colmax[k][w] : fabs(a);
             double d = scale > 0.0 ? fabs(a - b) / scale : fabs(a - b);
             ++checked;
             if (d > worst) {

@@ -36,6 +36,11 @@ int main(int argc, char **argv)
     for (i = 0; i < AEF_INPUT_HASH_LEN; ++i) {
         sec.model.input_hash[i] = (unsigned char)(0xA0u + i);
     }
+    st = aef_model_seal(&sec.model);
+    if (st != AEF_OK) {
+        fprintf(stderr, "gen_tables: seal: %s\n", aef_status_str(st));
+        return 1;
+    }
     snprintf(c_path, sizeof c_path, "%s/section_fp.c", argv[1]);
     snprintf(h_path, sizeof h_path, "%s/section_fp.h", argv[1]);
     snprintf(b_path, sizeof b_path, "%s/section_fp.blob", argv[1]);

@@ -1,7 +1,9 @@
 /*
  * Tests of the model tables (src/rt/model.c, src/rt/crc32.c) and their
  * writers (src/io/table_write.c): exact round trips C source <-> blob <->
- * model, and rejection of every corruption with its own status.
+ * model, rejection of every corruption with its own status, the model's
+ * crc (sealing, C source against blob, every altered bit of a C table) and
+ * the provenance check.
  *
  * Argument (from test_model.args): the blob written at build time next to
  * the C source compiled into this program (tests/gen/gen_tables.c).
@@ -68,6 +70,7 @@ static void assert_same_model(const aef_model_t *a, const aef_model_t *b)
     assert_memory_equal(&a->k_max, &b->k_max, sizeof(double));
     assert_memory_equal(a->tool_version, b->tool_version, AEF_TOOL_VERSION_LEN);
     assert_memory_equal(a->input_hash, b->input_hash, AEF_INPUT_HASH_LEN);
+    assert_int_equal(a->crc, b->crc);
     for (s = 0; s < AEF_BLOB_NSECTIONS; ++s) {
         size_t n = aef_model_section_count(a, (aef_blob_section_t)s);
         assert_int_equal(n, aef_model_section_count(b, (aef_blob_section_t)s));
@@ -138,6 +141,7 @@ static void test_c_source_round_trip(void **state)
     /* and it is the section the builder makes */
     build_section(0.01);
     memcpy(sec.model.input_hash, view.input_hash, AEF_INPUT_HASH_LEN);
+    assert_int_equal(aef_model_seal(&sec.model), AEF_OK);
     assert_same_model(&view, &sec.model);
     free(blob);
     free(file);
@@ -326,16 +330,184 @@ static void test_writers_validate(void **state)
     size_t len = 0;
     (void)state;
     build_section(0.01);
-    sec.K[1] = 7.0; /* asymmetric */
+    sec.K[1] = 7.0; /* asymmetric, and changed after sealing */
+    assert_int_equal(aef_table_blob(&sec.model, &blob, &len), AEF_ERR_CRC);
+    assert_null(blob);
+    assert_int_equal(aef_model_seal(&sec.model), AEF_ERR_ASYMMETRIC);
     assert_int_equal(aef_table_blob(&sec.model, &blob, &len), AEF_ERR_ASYMMETRIC);
     assert_null(blob);
     assert_int_equal(aef_table_write_c(&sec.model, "ok_name", "/tmp/aef_never.c",
                                        "/tmp/aef_never.h"),
                      AEF_ERR_ASYMMETRIC);
     sec.K[1] = 0.0;
+    assert_int_equal(aef_model_seal(&sec.model), AEF_OK);
     assert_int_equal(aef_table_write_c(&sec.model, "1bad", "/tmp/aef_never.c",
                                        "/tmp/aef_never.h"),
                      AEF_ERR_RANGE);
+}
+
+/* The C table in writable memory (its numbers in a blob, viewed: the view's
+ * crc is the C table's, asserted): every bit of its arrays altered after sealing, and
+ * every byte of its provenance, a dimension, a scalar and the crc itself,
+ * make aef_model_check say AEF_ERR_CRC. */
+static void test_c_table_altered(void **state)
+{
+    const aef_model_t *c = &aef_table_section_fp;
+    unsigned char *blob;
+    size_t len, bit, byte;
+    aef_model_t m;
+    (void)state;
+    assert_int_equal(aef_table_blob(c, (void **)&blob, &len), AEF_OK);
+    assert_int_equal(aef_model_from_blob(blob, len, &m), AEF_OK);
+    assert_same_model(&m, c);
+    assert_int_equal(aef_model_check(&m), AEF_OK);
+    /* the arrays are the blob's bytes [296, len), viewed in place */
+    for (bit = 8 * AEF_BLOB_HEADER_SIZE; bit < 8 * len; ++bit) {
+        aef_status_t st;
+        blob[bit / 8] ^= (unsigned char)(1u << (bit % 8));
+        st = aef_model_check(&m);
+        blob[bit / 8] ^= (unsigned char)(1u << (bit % 8));
+        if (st != AEF_ERR_CRC) {
+            print_error("array byte %lu bit %lu: %s\n",
+                        (unsigned long)(bit / 8 - AEF_BLOB_HEADER_SIZE),
+                        (unsigned long)(bit % 8), aef_status_str(st));
+            fail();
+        }
+    }
+    assert_int_equal(aef_model_check(&m), AEF_OK);
+    /* the dimensions, scalars, provenance and the crc itself are covered */
+    for (byte = 0; byte < AEF_TOOL_VERSION_LEN; ++byte) {
+        aef_model_t alt = m;
+        alt.tool_version[byte] = (char)(alt.tool_version[byte] ^ 0x20);
+        assert_int_equal(aef_model_check(&alt), AEF_ERR_CRC);
+    }
+    for (byte = 0; byte < AEF_INPUT_HASH_LEN; ++byte) {
+        aef_model_t alt = m;
+        alt.input_hash[byte] ^= 1u;
+        assert_int_equal(aef_model_check(&alt), AEF_ERR_CRC);
+    }
+    {
+        aef_model_t alt = m;
+        alt.nu = 1; /* B's first column still read: only the crc tells */
+        assert_int_equal(aef_model_check(&alt), AEF_ERR_CRC);
+        alt = m;
+        alt.k_max = nextafter(m.k_max, 0.0);
+        assert_int_equal(aef_model_check(&alt), AEF_ERR_CRC);
+        alt = m;
+        alt.crc ^= 0x80000000u;
+        assert_int_equal(aef_model_check(&alt), AEF_ERR_CRC);
+    }
+    free(blob);
+}
+
+/* The documented definition: the view's crc is the CRC-32 of the blob's
+ * bytes [32, 136) and [296, total); the C table's is the same number. */
+static void test_crc_definition(void **state)
+{
+    unsigned char *blob;
+    size_t len;
+    aef_model_t view;
+    uint32_t crc;
+    (void)state;
+    assert_int_equal(aef_table_blob(&aef_table_section_fp, (void **)&blob, &len),
+                     AEF_OK);
+    assert_int_equal(aef_model_from_blob(blob, len, &view), AEF_OK);
+    crc = aef_crc32(0, blob + 32, 136 - 32);
+    crc = aef_crc32(crc, blob + AEF_BLOB_HEADER_SIZE, len - AEF_BLOB_HEADER_SIZE);
+    assert_int_equal(view.crc, crc);
+    assert_int_equal(aef_table_section_fp.crc, crc);
+    free(blob);
+}
+
+static void test_seal(void **state)
+{
+    aef_model_t m;
+    (void)state;
+    assert_int_equal(aef_model_seal(NULL), AEF_ERR_NULL);
+    build_section(0.01);
+    m = sec.model;
+    /* a changed number is seen, sealing again accepts it */
+    sec.C[0] = 1e-3;
+    assert_int_equal(aef_model_check(&sec.model), AEF_ERR_CRC);
+    assert_int_equal(aef_model_seal(&sec.model), AEF_OK);
+    assert_true(sec.model.crc != m.crc);
+    sec.C[0] = 0.0;
+    assert_int_equal(aef_model_seal(&sec.model), AEF_OK);
+    assert_int_equal(sec.model.crc, m.crc);
+    /* a model it cannot read is not sealed */
+    m.crc = 0x12345678u;
+    m.nm = AEF_MAX_MODES + 1;
+    assert_int_equal(aef_model_seal(&m), AEF_ERR_DIM);
+    assert_int_equal(m.crc, 0x12345678u);
+    m.nm = sec.model.nm;
+    m.A1 = NULL;
+    assert_int_equal(aef_model_seal(&m), AEF_ERR_NULL);
+    assert_int_equal(m.crc, 0x12345678u);
+    /* the seal returns the check's verdict, with the crc stored */
+    m = sec.model;
+    sec.R[0] = 0.5; /* an unstable lag root */
+    assert_int_equal(aef_model_seal(&m), AEF_ERR_RANGE);
+    assert_int_equal(aef_model_check(&m), AEF_ERR_RANGE);
+}
+
+/* A blob of the previous format (1, same layout) is refused. */
+static void p_format1(unsigned char *b, size_t len) { (void)len; put_u32(b, 8, 1); }
+
+static void test_old_format(void **state)
+{
+    (void)state;
+    assert_int_equal(AEF_TABLE_FORMAT, 2);
+    build_section(0.01);
+    expect_patched(p_format1, AEF_ERR_VERSION);
+    assert_non_null(strstr(aef_status_str(AEF_ERR_VERSION), "regenerate"));
+}
+
+static void test_provenance(void **state)
+{
+    const aef_model_t *m = &aef_table_section_fp;
+    unsigned char hash[AEF_INPUT_HASH_LEN];
+    char version[AEF_TOOL_VERSION_LEN + 1];
+    aef_model_t odd;
+    unsigned i;
+    (void)state;
+    memcpy(hash, m->input_hash, sizeof hash);
+    strcpy(version, m->tool_version);
+    assert_true(strlen(version) > 1 && strlen(version) < AEF_TOOL_VERSION_LEN - 1);
+    assert_int_equal(aef_model_provenance(m, version, hash), AEF_OK);
+    assert_int_equal(aef_model_provenance(m, NULL, hash), AEF_OK);
+    assert_int_equal(aef_model_provenance(m, version, NULL), AEF_OK);
+    assert_int_equal(aef_model_provenance(m, NULL, NULL), AEF_OK);
+    assert_int_equal(aef_model_provenance(NULL, version, hash), AEF_ERR_NULL);
+    /* every hash byte counts */
+    for (i = 0; i < AEF_INPUT_HASH_LEN; ++i) {
+        hash[i] ^= 0x01;
+        assert_int_equal(aef_model_provenance(m, NULL, hash), AEF_ERR_PROVENANCE);
+        assert_int_equal(aef_model_provenance(m, version, hash), AEF_ERR_PROVENANCE);
+        hash[i] ^= 0x01;
+    }
+    /* versions: another, a prefix, a longer one, and the empty one */
+    version[0] ^= 0x01;
+    assert_int_equal(aef_model_provenance(m, version, NULL), AEF_ERR_PROVENANCE);
+    version[0] ^= 0x01;
+    version[strlen(version) - 1] = '\0';
+    assert_int_equal(aef_model_provenance(m, version, NULL), AEF_ERR_PROVENANCE);
+    strcpy(version, m->tool_version);
+    strcat(version, "1");
+    assert_int_equal(aef_model_provenance(m, version, NULL), AEF_ERR_PROVENANCE);
+    assert_int_equal(aef_model_provenance(m, "", NULL), AEF_ERR_PROVENANCE);
+    /* a table whose version fills its field without a NUL never matches a
+     * string, even one starting with those 16 characters */
+    odd = *m;
+    memset(odd.tool_version, 'x', AEF_TOOL_VERSION_LEN);
+    memset(version, 'x', AEF_TOOL_VERSION_LEN);
+    version[AEF_TOOL_VERSION_LEN] = '\0';
+    assert_int_equal(aef_model_provenance(&odd, version, NULL), AEF_ERR_PROVENANCE);
+    /* the longest version that fits (15 characters) matches itself */
+    memset(odd.tool_version, 0, AEF_TOOL_VERSION_LEN);
+    memset(odd.tool_version, 'y', AEF_TOOL_VERSION_LEN - 1);
+    memset(version, 0, sizeof version);
+    memset(version, 'y', AEF_TOOL_VERSION_LEN - 1);
+    assert_int_equal(aef_model_provenance(&odd, version, NULL), AEF_OK);
 }
 
 int main(int argc, char **argv)
@@ -349,6 +521,11 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_patched_blobs),
         cmocka_unit_test(test_alignment_and_args),
         cmocka_unit_test(test_writers_validate),
+        cmocka_unit_test(test_c_table_altered),
+        cmocka_unit_test(test_crc_definition),
+        cmocka_unit_test(test_seal),
+        cmocka_unit_test(test_old_format),
+        cmocka_unit_test(test_provenance),
     };
     if (argc != 2) {
         fprintf(stderr, "usage: %s SECTION_FP.blob\n", argv[0]);

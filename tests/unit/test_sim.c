@@ -236,24 +236,112 @@ static void test_graze_is_located(void **state)
     assert_true(err < 1e-9);
 }
 
-static void test_switch_overflow_bounded(void **state)
+/* The work of every step of sim so far is under the header's bound. */
+static void assert_work_bounded(const aef_sim_t *si)
 {
-    double x0[6] = {0.0, 0.05, 0.0, 0.0, 0.0, 0.0};
+    const unsigned long bound = AEF_SIM_WORK_BOUND(si->ssm.nx, si->ssm.nv, si->ssm.nj,
+                                                   si->ngrid, si->nterms);
+    const unsigned long normal = (unsigned long)si->ssm.nx * (si->ssm.nx + si->ssm.nv) +
+                                 2ul * si->ssm.nj * (si->ssm.nx + si->ssm.nv);
+    print_message("work: largest step %lu multiply-adds = %.2f normal steps "
+                  "(bound %lu = %.2f)\n", si->ops_max,
+                  (double)si->ops_max / (double)normal, bound,
+                  (double)bound / (double)normal);
+    assert_true(si->ops_max <= bound);
+}
+
+/* A step too long for the grid is refused, not run with an unbounded
+ * switch step. */
+static void test_step_too_long(void **state)
+{
+    (void)state;
+    section(SEC_DELTA);
+    /* ||A|| h ~ 290 at h = 1 s: beyond 2.35 AEF_SIM_MAX_GRID */
+    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(5.099), SEC_RHO, 1.0),
+                     AEF_ERR_RANGE);
+    assert_int_equal(aef_sim_step(&sim, NULL), AEF_ERR_RANGE);
+    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(5.099), SEC_RHO, 0.05),
+                     AEF_OK);
+}
+
+/*
+ * Chattering: a joint with no gap and a preload (a relay, force K eps +
+ * P sign eps) on the pitch, the wind off, started 1e-9 rad off its zero:
+ * a half-period of the relay's oscillation lasts ~sqrt(8 I |eps0| / P),
+ * 0.1 ms here, so ten crossings fall in each 1 ms step. The work stays
+ * under the bound and the overflowing steps are counted. Finishing such a
+ * step in its last configuration leaves the relay's force on the wrong
+ * side for at most a step: a rate error up to (P / I) h, which swings the
+ * pitch out to ~(P / I) h^2 (displacement (P/I) h^2/2 plus (P/I) h^2/2
+ * from that rate against the relay), where at most one crossing falls in
+ * a step. Bounded: never past 2 (P / I) h^2 afterwards (a factor 2 for the
+ * plunge coupling), with no runaway.
+ */
+static void test_chattering_bounded(void **state)
+{
+    double x0[6] = {0.0, 1e-9, 0.0, 0.0, 0.0, 0.0}, swing = 0.0;
     unsigned k;
     (void)state;
-    /* a step of 1 s holds several LCO periods: more crossings than allowed */
-    section(SEC_DELTA);
-    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(5.099), SEC_RHO, 1.0),
+    section(0.0);
+    sec.joint_preload[0] = 50.0; /* N m: the relay */
+    assert_int_equal(aef_model_seal(&sec.model), AEF_OK);
+    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(1.0), 0.0, 1e-3),
                      AEF_OK);
     assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
-    for (k = 0; k < 5; ++k) {
+    for (k = 0; k < 5000; ++k) {
         assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
+        swing = fmax(swing, fabs(sim.x[1]));
     }
+    print_message("chattering: %lu switches, %lu overflowing steps of %lu, "
+                  "largest |alpha| %.2e rad ((P/I) h^2 = %.2e)\n", sim.switches,
+                  sim.switch_overflows, sim.steps, swing, 50.0 / sec.M[3] * 1e-6);
     assert_true(sim.switch_overflows > 0);
-    assert_true(sim.switches <= 5 * AEF_MAX_SWITCHES_PER_STEP);
+    assert_work_bounded(&sim);
     for (k = 0; k < 6; ++k) {
         assert_true(isfinite(sim.x[k]));
     }
+    assert_true(swing < 2.0 * 50.0 / sec.M[3] * 1e-6);
+}
+
+/*
+ * Sticking at a gap edge: the pitch (plunge decoupled, no aerodynamics,
+ * no damping) starts at rest on the upper threshold with a root moment M
+ * pushing it into contact. It swings about delta + M/K and returns to the
+ * threshold with zero rate every period: each return is a tangential
+ * touch of the edge that rounding decides. The motion follows the exact
+ * alpha = delta + (M/K)(1 - cos omega t), and the work stays bounded.
+ */
+static void test_sticking_at_gap_edge(void **state)
+{
+    aef_section_params_t p;
+    const double moment = 2.0, u[2] = {2.0, 0.0};
+    double x0[6] = {0.0, SEC_DELTA, 0.0, 0.0, 0.0, 0.0}, err = 0.0, amp, omega;
+    unsigned k;
+    (void)state;
+    aef_section_params_default(&p);
+    p.freeplay = SEC_DELTA;
+    p.x_alpha = 0.0;
+    p.zeta_h = p.zeta_alpha = 0.0;
+    assert_int_equal(aef_section_build(&p, &sec), AEF_OK);
+    assert_true(sec.B[2] == 1.0); /* input 0: the moment on the pitch */
+    amp = moment / sec.joint_k[0];
+    omega = sqrt(sec.joint_k[0] / sec.M[3]);
+    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(1.0), 0.0, 1e-3),
+                     AEF_OK);
+    assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
+    for (k = 0; k < 20000; ++k) {
+        assert_int_equal(aef_sim_step(&sim, u), AEF_OK);
+        err = fmax(err, fabs(sim.x[1] - SEC_DELTA - amp * (1.0 - cos(omega * sim.t))));
+    }
+    print_message("sticking: %lu switches in %lu steps (%lu overflowing), "
+                  "error %.2e of the swing %.2e\n", sim.switches, sim.steps,
+                  sim.switch_overflows, err, 2.0 * amp);
+    assert_work_bounded(&sim);
+    /* a touch of the edge lasts at most the sqrt of rounding: no force
+     * acts on the pitch in the gap, so an excursion there of a rounding's
+     * depth changes nothing measurable; 1e-9 of the swing is the
+     * trajectory's rounding over 250 periods */
+    assert_true(err < 1e-9 * 2.0 * amp);
 }
 
 static void test_divergence_guard(void **state)
@@ -399,7 +487,9 @@ int main(void)
         cmocka_unit_test(test_step_size_independence),
         cmocka_unit_test(test_gap_narrower_than_step),
         cmocka_unit_test(test_graze_is_located),
-        cmocka_unit_test(test_switch_overflow_bounded),
+        cmocka_unit_test(test_step_too_long),
+        cmocka_unit_test(test_chattering_bounded),
+        cmocka_unit_test(test_sticking_at_gap_edge),
         cmocka_unit_test(test_divergence_guard),
         cmocka_unit_test(test_bad_inputs),
         cmocka_unit_test(test_condition_change),

@@ -112,6 +112,7 @@ static void test_rhs_uses_force_law(void **state)
             sec.joint_offset[0] = offsets[o];
             sec.joint_preload[0] = preloads[p];
             sec.joint_k_gap[0] = 0.1 * sec.joint_k[0];
+            assert_int_equal(aef_model_seal(&sec.model), AEF_OK);
             assert_int_equal(aef_ssm_build(&ssm, &sec.model, 120.0, 1.0), AEF_OK);
             for (trial = 0; trial < 30; ++trial) {
                 aef_df_spring_t sp = {sec.joint_k[0], sec.joint_k_gap[0],
@@ -258,9 +259,12 @@ static void test_build_errors(void **state)
     for (i = 0; i < 4; ++i) {
         sec.A2[i] = sec.M[i] / (0.5 * 1.225 * 0.5 * 0.5);
     }
+    assert_int_equal(aef_ssm_build(&ssm, &sec.model, 50.0, 1.225), AEF_ERR_CRC);
+    assert_int_equal(aef_model_seal(&sec.model), AEF_OK);
     assert_int_equal(aef_ssm_build(&ssm, &sec.model, 50.0, 1.225), AEF_ERR_SINGULAR);
     /* nearly so: pivots spanning more than 1e13 */
     sec.A2[3] *= 1.0 - 1e-15;
+    assert_int_equal(aef_model_seal(&sec.model), AEF_OK);
     assert_int_equal(aef_ssm_build(&ssm, &sec.model, 50.0, 1.225), AEF_ERR_SINGULAR);
     {
         double wr[NX], wi[NX];

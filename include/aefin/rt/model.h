@@ -23,11 +23,29 @@
  * Storage: every matrix is row-major (element (i, j) of an r x c matrix at
  * [i * c + j]); arrays with no element are NULL. A model is either a C
  * source table (const data compiled into firmware, written by the offline
- * table writer) or a view of a binary blob (aef_model_from_blob) whose
+ * table writer), a view of a binary blob (aef_model_from_blob) whose
  * pointers point into the blob: the blob must outlive the view and must not
- * change while viewed. Its storage should be memory without a declared type
- * (malloc, a file mapping) or an array of double or uint64_t, so that
- * reading it as doubles is well defined. Nothing here allocates.
+ * change while viewed, or a model built in memory by the caller (arrays the
+ * caller's, sealed with aef_model_seal once filled). A blob's storage should
+ * be memory without a declared type (malloc, a file mapping) or an array of
+ * double or uint64_t, so that reading it as doubles is well defined.
+ * Nothing here allocates.
+ *
+ * Integrity: every model carries crc, a CRC-32 of its contents (the field's
+ * comment below says exactly of what), checked by aef_model_check: a C
+ * source table's arrays corrupted in flash or RAM, or a model changed after
+ * sealing, gives AEF_ERR_CRC. The C source writer stores it, a blob view
+ * computes it from the blob (which has its own CRC-32 of every byte), and
+ * a model built in memory gets it from aef_model_seal.
+ *
+ * Provenance: tool_version and input_hash say which aefin made the table
+ * and from which inputs; aef_model_provenance compares them with what the
+ * firmware expects.
+ *
+ * Format 2 (this one) added crc to aef_model_t; the blob layout is that of
+ * format 1 but its version field says 2. Tables of format 1 are refused: a
+ * C source one does not compile (its #error), a blob gives AEF_ERR_VERSION.
+ * Regenerate them with `aefin tables`.
  *
  * Blob layout (format version AEF_TABLE_FORMAT, native byte order, every
  * double 8-byte aligned; the blob itself must start on an 8-byte boundary):
@@ -61,8 +79,8 @@ extern "C" {
 #endif
 
 /* Version of the table format (C source and blob). A C source table checks
- * it at compile time; aef_model_from_blob at load time. */
-#define AEF_TABLE_FORMAT 1
+ * it at compile time; aef_model_from_blob at load time (AEF_ERR_VERSION). */
+#define AEF_TABLE_FORMAT 2
 
 #define AEF_BLOB_MAGIC "AEFINMDL"
 #define AEF_BLOB_BYTE_ORDER 0x01020304u
@@ -118,19 +136,53 @@ typedef struct aef_model {
     /* provenance */
     char tool_version[AEF_TOOL_VERSION_LEN];       /* NUL-padded */
     unsigned char input_hash[AEF_INPUT_HASH_LEN];
+    /* integrity: CRC-32 (aef_crc32) of, in this order, nm, na, nl, nj, nu,
+     * n_lco (each as a uint32_t), tool_version (AEF_TOOL_VERSION_LEN bytes),
+     * input_hash (AEF_INPUT_HASH_LEN bytes), b_ref, mach, k_min, k_max, then
+     * every array section in aef_blob_section_t order
+     * (aef_model_section_count doubles each, none for an empty one); every
+     * number as its bytes in native order. For a blob written by the
+     * offline writer this is the CRC-32 of its bytes [32, 136) followed by
+     * [296, total). */
+    uint32_t crc;
 } aef_model_t;
 
 /*
- * aef_model_check: validate a model (C source or viewed): every dimension
- * against the compile-time maxima (AEF_ERR_DIM), array presence against the
- * dimensions (AEF_ERR_NULL), finiteness of every number (AEF_ERR_NONFINITE),
+ * aef_model_check: validate a model (C source, viewed or sealed): every
+ * dimension against the compile-time maxima (AEF_ERR_DIM), array presence
+ * against the dimensions (AEF_ERR_NULL), crc against the contents
+ * (AEF_ERR_CRC), finiteness of every number (AEF_ERR_NONFINITE),
  * M and K symmetric to 1e-12 of their largest entry (AEF_ERR_ASYMMETRIC),
  * M positive definite (AEF_ERR_NOT_PD, by Cholesky), joints and scalars in
  * range (AEF_ERR_RANGE: k > 0, k_gap, delta, preload >= 0, R < 0, b_ref > 0,
  * 0 <= mach < 1, 0 <= k_min <= k_max, tool_version NUL-terminated).
- * Work O(n^3) for the Cholesky of M on the stack (no allocation).
+ * Work O(n^3) for the Cholesky of M on the stack (no allocation), plus one
+ * CRC-32 pass over the model's bytes.
  */
 aef_status_t aef_model_check(const aef_model_t *model);
+
+/*
+ * aef_model_seal: for a model built or changed in memory, compute crc from
+ * its contents and store it, then return aef_model_check(model). crc is not
+ * written when the model is NULL or a non-empty array is missing
+ * (AEF_ERR_NULL) or a dimension exceeds the maxima (AEF_ERR_DIM). Reads the
+ * arrays, writes only crc; cost that of aef_model_check.
+ */
+aef_status_t aef_model_seal(aef_model_t *model);
+
+/*
+ * aef_model_provenance: does the table come from the expected tool version
+ * and inputs? tool_version: a NUL-terminated string equal to the table's
+ * (at most AEF_TOOL_VERSION_LEN - 1 characters; read up to its NUL or the
+ * first difference); input_hash: AEF_INPUT_HASH_LEN bytes equal to the
+ * table's. Either may be NULL: not compared. AEF_OK when all given match,
+ * AEF_ERR_PROVENANCE when one does not, AEF_ERR_NULL for a NULL model.
+ * model should have passed aef_model_check (its tool_version is then
+ * NUL-terminated; one that is not never matches). No memory, no side effects.
+ */
+aef_status_t aef_model_provenance(const aef_model_t *model,
+                                  const char *tool_version,
+                                  const unsigned char *input_hash);
 
 /*
  * aef_model_from_blob: check a blob and view it. blob must be 8-byte aligned
@@ -139,12 +191,18 @@ aef_status_t aef_model_check(const aef_model_t *model);
  * (AEF_ERR_BYTEORDER), header size (AEF_ERR_LAYOUT), total size equal to len
  * (AEF_ERR_TRUNCATED), CRC-32 (AEF_ERR_CRC), dimensions (AEF_ERR_DIM), every
  * section's offset, alignment, count and bounds, sections in order without
- * overlap (AEF_ERR_LAYOUT), then aef_model_check. Never reads outside
- * [blob, blob + len). On success *model views the blob; on failure *model is
- * unchanged.
+ * overlap (AEF_ERR_LAYOUT), then computes the view's crc and runs
+ * aef_model_check. Never reads outside [blob, blob + len). On success
+ * *model views the blob; on failure *model is unchanged. AEF_ERR_CONFIG
+ * (before anything else) when the caller was built with other compile-time
+ * maxima: a macro over aef_model_from_blob_cfg (aefin/rt/config.h, "Init
+ * functions").
  */
-aef_status_t aef_model_from_blob(const void *blob, size_t len,
-                                 aef_model_t *model);
+#define aef_model_from_blob(blob, len, model) \
+    aef_model_from_blob_cfg(AEF_CONFIG_ARGS(aef_model_t), (blob), (len), (model))
+aef_status_t aef_model_from_blob_cfg(unsigned long signature, size_t size,
+                                     const void *blob, size_t len,
+                                     aef_model_t *model);
 
 /* Number of doubles of section s for a model of these dimensions. */
 size_t aef_model_section_count(const aef_model_t *model,

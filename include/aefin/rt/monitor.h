@@ -15,6 +15,7 @@
 #ifndef AEFIN_RT_MONITOR_H
 #define AEFIN_RT_MONITOR_H
 
+#include "aefin/rt/config.h"
 #include "aefin/rt/status.h"
 
 #ifdef __cplusplus
@@ -31,8 +32,13 @@ typedef struct aef_monitor {
 } aef_monitor_t;
 
 /* aef_monitor_init: window length in s (> 0, finite: else AEF_ERR_RANGE);
- * AEF_ERR_NULL. */
-aef_status_t aef_monitor_init(aef_monitor_t *m, double window);
+ * AEF_ERR_NULL; AEF_ERR_CONFIG (m's type from a build with other
+ * compile-time maxima: nothing written). A macro over aef_monitor_init_cfg
+ * (aefin/rt/config.h, "Init functions"). */
+#define aef_monitor_init(m, window) \
+    aef_monitor_init_cfg(AEF_CONFIG_ARGS(aef_monitor_t), (m), (window))
+aef_status_t aef_monitor_init_cfg(unsigned long signature, size_t size,
+                                  aef_monitor_t *m, double window);
 
 /*
  * aef_monitor_update: one sample x at time t (s; non-decreasing). The

@@ -4,33 +4,64 @@
  *
  * Method. Between joint switches the system is affine with constant
  * inputs over a step (zero-order hold), so each step is exact:
- *   x(t + h) = Phi_c x(t) + Gamma_c v,  Phi_c = exp(A_c h),
- *   Gamma_c = int_0^h exp(A_c s) ds Bv,  v = [u; f0(regions)],
- * with one [Phi_c | Gamma_c] per gap/contact configuration c, computed by
- * aef_sim_set_condition. A step whose end state lies in another region
- * for some joint, or whose cubic Hermite interpolant of a joint's motion
- * (end values and rates, O(h^4)) crosses a threshold in between (a graze),
- * is redone by exact Taylor segments (aef_ssm_taylor): each joint's
- * displacement is then a polynomial in time, the earliest threshold
- * crossing is located on it by sampling (8 points per segment) and
- * regula falsi (Illinois) to 1e-14 of the segment, the configuration is
- * switched there and the step is finished in the new one. A crossing of a
- * whole gap within one step is two switches in that step. At most
- * AEF_MAX_SWITCHES_PER_STEP switches are located per step; a step needing
- * more finishes in its last configuration and is counted in
- * switch_overflows (chattering at a threshold is the only way to get there).
+ *   x(t + tau) = Phi_c(tau) x(t) + Gamma_c(tau) v,  Phi_c = exp(A_c tau),
+ *   Gamma_c = int_0^tau exp(A_c s) ds Bv,  v = [u; f0(regions)].
+ * The step h is divided into a grid of N sub-intervals dt = h / N, with N
+ * the smallest that makes rho = ||A_c|| dt <= 1 for every configuration
+ * c (N <= AEF_SIM_MAX_GRID). aef_sim_set_condition keeps, for every
+ * configuration c (a bit mask of the joints in contact):
+ *   - the transitions P_c(i) = [Phi_c | Gamma_c](i dt), i = 1..N;
+ *   - each joint's rows of them, eps_j and its rate at i dt as a row on
+ *     [x; v] (O(nx) per evaluation);
+ *   - each joint's Taylor rows over one sub-interval: eps_j(t0 + s dt) =
+ *     sum_m (T_jm . [x(t0); v]) s^m, m = 0..K, in normalized time s;
+ *   - the switch-correction vectors G_jk = dt (A_c dt)^k g_j / k!, with
+ *     g_j the acceleration per unit force of joint j.
+ * A step predicts each joint's end values from its rows; when a joint ends
+ * in another region, or the cubic Hermite interpolant of its motion (end
+ * values and rates) leaves its region in between (a graze), the step is a
+ * switch step:
+ *   1. scan the grid points (rows) for the first sub-interval that changes
+ *      region or grazes;
+ *   2. propagate to its start (one product with P_c(i));
+ *   3. locate the crossing s* on the joint's Taylor polynomial (sampling,
+ *      then Illinois regula falsi to 1e-14 of the sub-interval);
+ *   4. switch exactly at s* without propagating to it: the state at the
+ *      sub-interval's start is corrected to the one whose flow in the new
+ *      configuration c' passes through the true state after the switch,
+ *        y = x - int_0^{s* dt} exp(-A_c' u) g_j dF_j(u) du,
+ *      dF_j the change of the joint's force law (affine in eps_j), as the
+ *      series sum_{k+m<K} (-1)^k G_jk S_m s*^(k+m+1) / (k+m+1) (O(K nx));
+ *   5. go on scanning in c' from s*; at the end, one product with
+ *      P_c'(N - i) gives the state at t + h.
+ * The series is exact to its truncation, rho^(K+1)/(K+1)! <= 2^-53 (K <=
+ * AEF_SIM_MAX_TERMS); no Taylor propagation runs inside a step. At most
+ * AEF_MAX_SWITCHES_PER_STEP located crossings (or Hermite alarms that the
+ * exact search clears) are handled per step; a step needing more finishes
+ * in its last configuration and is counted in switch_overflows
+ * (chattering at a threshold is the only way to get there).
  *
- * Cost. aef_sim_set_condition: for each of the 2^nj configurations,
- * (nx + nv) exact propagations of m_c AEF_TAYLOR_TERMS applies each, with
- * m_c = ceil(h aef_ssm_norm(A_c) / AEF_TAYLOR_THETA): O(2^nj m_c 16 (nx + nv)
- * n nx) flops plus the O(n^3) state-space build. aef_sim_step without a
- * switch: one (nx) x (nx + nv) matrix-vector product plus O(nj n); with
- * switches at most (AEF_MAX_SWITCHES_PER_STEP + 1) segments, each of
- * m_c (2 AEF_TAYLOR_TERMS) applies. No allocation, no factorization in the
- * step; no function pointers.
+ * Work. Counted in multiply-adds (MAC) by aef_sim_t.ops_last (the last
+ * step) and ops_max (the largest since init), with r = nx + nv (row
+ * length), S = AEF_MAX_SWITCHES_PER_STEP, E = AEF_SIM_ROOT_EVALS and
+ * pad(m) = m rounded up to a multiple of AEF_SIM_BLOCK:
+ *   a step without a switch:  nx r + 2 nj r;
+ *   any step, at most (AEF_SIM_WORK_BOUND):
+ *     (S + 1) (nx r + nj pad(2 N) r) + 2 nj r
+ *       + S [nj (pad(K + 1) r + (K + 1) E) + pad(nx) K + K (K + 1) / 2]
+ *   (products with the transitions and the grid rows, the prediction,
+ *   then per handled crossing the Taylor rows and the root search of each
+ *   joint, the correction). O(nj) scalar bookkeeping is not counted.
+ * On the bundled fin's tables this is 7 to 8 normal steps per located
+ * switch (README, "Firmware"). aef_sim_set_condition: per configuration,
+ * (nx + nv) exact Taylor propagations over dt (O(16 n nx) each), N - 1
+ * compositions of nx^2 r each, and O((K + N) nj r nx) for the rows: no
+ * allocation, no factorization in the step, no function pointers.
  *
  * Memory: aef_sim_t is the caller's (static storage is fine) and holds
- * everything; it keeps a pointer to the model, which must outlive it.
+ * everything; it keeps a pointer to the model, which must outlive it. Its
+ * size is dominated by the transitions: AEF_MAX_CONFIGS AEF_SIM_MAX_GRID
+ * AEF_SIM_ROWS_PAD AEF_SIM_ROW doubles (config.h).
  */
 #ifndef AEFIN_RT_SIM_H
 #define AEFIN_RT_SIM_H
@@ -52,14 +83,58 @@ extern "C" {
 #define AEF_SIM_BLOCK 8
 #define AEF_SIM_ROWS_PAD \
     ((AEF_MAX_STATES + AEF_SIM_BLOCK - 1) / AEF_SIM_BLOCK * AEF_SIM_BLOCK)
+#define AEF_SIM_MAT (AEF_SIM_ROWS_PAD * AEF_SIM_ROW)
+
+/* Rows padded to whole blocks: r rows take AEF_SIM_PAD(r). */
+#define AEF_SIM_PAD(r) (((r) + AEF_SIM_BLOCK - 1) / AEF_SIM_BLOCK * AEF_SIM_BLOCK)
+
+/* Locating one crossing on a joint's Taylor polynomial: 8 samples, then
+ * safeguarded Newton, at most 50 iterations (it converges in 3 to 5).
+ * AEF_SIM_ROOT_EVALS: polynomial evaluations, a Newton iteration (value
+ * and derivative) counting two. */
+#define AEF_SIM_SAMPLES 8
+#define AEF_SIM_ROOT_ITERS 50
+#define AEF_SIM_ROOT_EVALS (AEF_SIM_SAMPLES + 1 + 2 * AEF_SIM_ROOT_ITERS)
+
+/* The work bound of any step (multiply-adds) for state dimensions nx, nv,
+ * nj and the grid's N and K: see "Work" above. */
+#define AEF_SIM_WORK_BOUND(nx, nv, nj, N, K)                                   \
+    ((unsigned long)(AEF_MAX_SWITCHES_PER_STEP + 1) *                          \
+         ((unsigned long)(nx) * ((nx) + (nv)) +                                \
+          (unsigned long)(nj) * AEF_SIM_PAD(2 * (N)) * ((nx) + (nv))) +        \
+     2ul * (nj) * ((nx) + (nv)) +                                              \
+     (unsigned long)AEF_MAX_SWITCHES_PER_STEP *                                \
+         ((unsigned long)(nj) * (AEF_SIM_PAD((K) + 1) * ((nx) + (nv)) +        \
+                                 ((K) + 1) * AEF_SIM_ROOT_EVALS) +             \
+          (unsigned long)AEF_SIM_PAD(nx) * (K) + (unsigned long)(K) * ((K) + 1) / 2))
+
+/* What a configuration keeps (aef_sim_set_condition). Row sets are
+ * matrices on [x; v] in the blocked layout, so that one product gives
+ * them all. */
+typedef struct aef_sim_conf {
+    double norm;  /* balanced ||A_c||_inf, 1/s */
+    double pg[AEF_SIM_MAX_GRID][AEF_SIM_MAT]; /* P_c(i), i = 1..N */
+    /* joint j's eps and rate at each grid point i = 1..N: rows 2 (i-1)
+     * and 2 (i-1) + 1 */
+    double grid[AEF_MAX_JOINTS][AEF_SIM_PAD(2 * AEF_SIM_MAX_GRID) * AEF_SIM_ROW];
+    /* the same two rows at i = N, contiguous, for the step's prediction */
+    double last[AEF_MAX_JOINTS][2][AEF_SIM_ROW];
+    /* joint j's Taylor rows m = 0..K over one sub-interval */
+    double taylor[AEF_MAX_JOINTS][AEF_SIM_PAD(AEF_SIM_MAX_TERMS + 1) * AEF_SIM_ROW];
+    /* joint j's correction vectors G_k as the columns k = 0..K-1 of an
+     * nx x K blocked matrix */
+    double gcorr[AEF_MAX_JOINTS][AEF_SIM_ROWS_PAD * AEF_SIM_MAX_TERMS];
+} aef_sim_conf_t;
 
 typedef struct aef_sim {
     aef_ssm_t ssm;
-    double h;       /* step, s */
-    unsigned nconf; /* 2^nj */
-    unsigned sub[AEF_MAX_CONFIGS];  /* Taylor substeps per full step */
-    double norm[AEF_MAX_CONFIGS];   /* balanced ||A_c||_inf, 1/s */
-    double pg[AEF_MAX_CONFIGS][AEF_SIM_ROWS_PAD * AEF_SIM_ROW]; /* [Phi|Gamma] */
+    double h;        /* step, s */
+    double dt;       /* grid sub-interval h / ngrid, s */
+    double rho;      /* largest ||A_c|| dt */
+    unsigned nconf;  /* 2^nj */
+    unsigned ngrid;  /* N, sub-intervals per step */
+    unsigned nterms; /* K, Taylor terms over a sub-interval */
+    aef_sim_conf_t conf[AEF_MAX_CONFIGS];
     double x[AEF_MAX_STATES]; /* state */
     double t;                 /* time, s */
     int region[AEF_MAX_JOINTS];
@@ -68,12 +143,18 @@ typedef struct aef_sim {
     double bound_joint; /* |eps_j| limit (m or rad), 0: none */
     double bound_state; /* max |x_i| limit, 0: none */
     unsigned long steps, switches, slow_steps, switch_overflows;
+    unsigned long ops_last, ops_max; /* multiply-adds per step (see Work) */
     /* scratch of the step (kept here so the stack stays small) */
     double v[AEF_MAX_FORCING];
     double x1[AEF_MAX_STATES];
+    double xa[AEF_MAX_STATES];
     double seg[AEF_MAX_STATES];
     double work[2 * AEF_MAX_STATES];
-    double coef[AEF_MAX_JOINTS * (AEF_TAYLOR_TERMS + 1)];
+    double coef[AEF_MAX_JOINTS][AEF_SIM_PAD(AEF_SIM_MAX_TERMS + 1)];
+    double gvals[AEF_MAX_JOINTS][AEF_SIM_PAD(2 * AEF_SIM_MAX_GRID)];
+    double rowbuf[2][AEF_SIM_ROW];
+    double inv[AEF_SIM_MAX_TERMS + 1]; /* 1 / q, q = 1..K, at [q - 1] */
+    double cw[3][AEF_SIM_MAX_TERMS + 1]; /* the correction's series */
     double acc[AEF_MAX_DOFS];
     int ready;
 } aef_sim_t;
@@ -81,11 +162,18 @@ typedef struct aef_sim {
 /*
  * aef_sim_init: set up for model (checked) at airspeed U > 0 (m/s), density
  * rho >= 0 (kg/m^3), step h > 0 (s); state zero, t = 0, no divergence
- * bound. Statuses of aef_ssm_build, AEF_ERR_RANGE for h <= 0 or a step so
- * long that a configuration would need more than 10^6 Taylor substeps.
+ * bound. Statuses of aef_ssm_build, AEF_ERR_RANGE for h <= 0 or a step too
+ * long for the grid (||A_c|| h / AEF_SIM_MAX_GRID needs more than
+ * AEF_SIM_MAX_TERMS Taylor terms: shorten h or raise AEF_SIM_MAX_GRID),
+ * AEF_ERR_CONFIG (sim's type from a build with other compile-time maxima:
+ * nothing written). A macro over aef_sim_init_cfg (aefin/rt/config.h,
+ * "Init functions").
  */
-aef_status_t aef_sim_init(aef_sim_t *sim, const aef_model_t *model, double U,
-                          double rho, double h);
+#define aef_sim_init(sim, model, U, rho, h)                                  \
+    aef_sim_init_cfg(AEF_CONFIG_ARGS(aef_sim_t), (sim), (model), (U), (rho), (h))
+aef_status_t aef_sim_init_cfg(unsigned long signature, size_t size,
+                              aef_sim_t *sim, const aef_model_t *model,
+                              double U, double rho, double h);
 
 /* aef_sim_set_condition: new U, rho, h; keeps the state and time. Cost as
  * documented above. On failure the simulator is unusable until a

@@ -56,12 +56,18 @@ typedef struct aef_ssm {
 /*
  * aef_ssm_build: form the state space of a checked model (aef_model_check
  * is run again here) at airspeed U > 0 (m/s) and density rho >= 0 (kg/m^3).
- * Errors: AEF_ERR_NULL, AEF_ERR_NONFINITE, AEF_ERR_RANGE (U <= 0, rho < 0),
- * AEF_ERR_SINGULAR (Mbar singular or pivots spanning more than
- * 1/AEF_SSM_PIVOT_RTOL), or the model's check status. Cost O(n^3 + n^2 nx).
+ * Errors: AEF_ERR_CONFIG (ssm's type from a build with other compile-time
+ * maxima: nothing written), AEF_ERR_NULL, AEF_ERR_NONFINITE, AEF_ERR_RANGE
+ * (U <= 0, rho < 0), AEF_ERR_SINGULAR (Mbar singular or pivots spanning
+ * more than 1/AEF_SSM_PIVOT_RTOL), or the model's check status. Cost
+ * O(n^3 + n^2 nx). A macro over aef_ssm_build_cfg (aefin/rt/config.h,
+ * "Init functions").
  */
-aef_status_t aef_ssm_build(aef_ssm_t *ssm, const aef_model_t *model, double U,
-                           double rho);
+#define aef_ssm_build(ssm, model, U, rho)                                    \
+    aef_ssm_build_cfg(AEF_CONFIG_ARGS(aef_ssm_t), (ssm), (model), (U), (rho))
+aef_status_t aef_ssm_build_cfg(unsigned long signature, size_t size,
+                               aef_ssm_t *ssm, const aef_model_t *model,
+                               double U, double rho);
 
 /* Relative displacement eps_j = c_j . q (m or rad) and its rate of joint j
  * at state x; j < nj (not checked: internal use by validated callers). */

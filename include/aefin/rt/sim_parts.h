@@ -1,0 +1,73 @@
+/*
+ * aefin runtime: the parts of the real-time integrator (aefin/rt/sim.h)
+ * that its three sources share: the step grid's precomputation
+ * (src/rt/sim_grid.c), the switch step (src/rt/sim_switch.c) and the
+ * kernels of the step (src/rt/sim.c). Applications use sim.h; these are
+ * for the integrator and its tests. None of them checks its arguments:
+ * callers are the validated paths of sim.h.
+ */
+#ifndef AEFIN_RT_SIM_PARTS_H
+#define AEFIN_RT_SIM_PARTS_H
+
+#include "aefin/rt/sim.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/*
+ * aef_sim_grid_build: for the condition in sim->ssm (built) and step
+ * sim->h, choose the grid (ngrid, dt, nterms) and fill every
+ * configuration's transitions, joint rows, Taylor rows and correction
+ * vectors. AEF_ERR_RANGE when the step is too long for the grid (see
+ * sim.h). Work as in sim.h ("Work").
+ */
+aef_status_t aef_sim_grid_build(aef_sim_t *sim);
+
+/*
+ * aef_sim_switch_step: the step from sim->x in configuration sim->region
+ * with inputs u (nu entries or NULL), where the prediction found a switch:
+ * the end state goes to sim->x1, the regions to sim->region. Adds its
+ * multiply-adds to sim->ops_last.
+ */
+void aef_sim_switch_step(aef_sim_t *sim, const double *u);
+
+/*
+ * aef_sim_matvec: y = P [x; v] for a matrix P of `rows` rows and nx + nv
+ * columns in the blocked layout of sim.h (a transition: rows = nx; a row
+ * set). Returns the sum of y's entries, which is not finite when some
+ * entry is not (or they overflow).
+ */
+double aef_sim_matvec(const double *p, unsigned rows, unsigned nx, unsigned nv,
+                      const double *x, const double *v, double *y);
+
+/* aef_sim_blk: index of element (r, k) in the blocked layout of a matrix
+ * with `cols` columns. */
+static inline size_t aef_sim_blk(unsigned r, unsigned k, unsigned cols)
+{
+    return (size_t)(r / AEF_SIM_BLOCK) * cols * AEF_SIM_BLOCK +
+           (size_t)k * AEF_SIM_BLOCK + r % AEF_SIM_BLOCK;
+}
+
+/* aef_sim_rowdot: row . [x; v], row of nx + nv entries. */
+double aef_sim_rowdot(const double *row, unsigned nx, unsigned nv,
+                      const double *x, const double *v);
+
+/* aef_sim_forcing: v = [u (nu, NULL for zero); f0_j(regions[j]) (nj)]. */
+void aef_sim_forcing(const aef_ssm_t *ssm, const double *u, const int *regions,
+                     double *v);
+
+/*
+ * aef_sim_grazes: does the cubic Hermite interpolant of a joint's
+ * displacement y (relative to the gap centre: values y0, y1, rates d0, d1
+ * over a time len) leave region r (|y| <= delta for r = 0, y >= delta for
+ * r > 0, y <= -delta for r < 0) at an interior extremum?
+ */
+int aef_sim_grazes(double y0, double d0, double y1, double d1, double len,
+                   double delta, int r);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* AEFIN_RT_SIM_PARTS_H */
