@@ -14,44 +14,52 @@ static double sign_of(double mag, double s)
     return s >= 0.0 ? fabs(mag) : -fabs(mag);
 }
 
-/* Scale rows and columns by powers of 2 so that their norms are close. */
-void aef_eig_balance(double *a, unsigned n)
+/* Scale row and column i (1-based) by a power of 2 that brings their
+ * norms close; 1 when it scaled. */
+int aef_eig_balance_row(double *a, unsigned n, unsigned i)
 {
     const double radix = 2.0, sqrdx = 4.0;
-    int done = 0;
-    unsigned i, j;
-    while (!done) {
-        done = 1;
-        for (i = 1; i <= n; ++i) {
-            double r = 0.0, c = 0.0;
+    double r = 0.0, c = 0.0;
+    unsigned j;
+    for (j = 1; j <= n; ++j) {
+        if (j != i) {
+            c += fabs(A(j, i));
+            r += fabs(A(i, j));
+        }
+    }
+    if (c > 0.0 && r > 0.0) {
+        double g = r / radix, f = 1.0, s = c + r;
+        while (c < g) {
+            f *= radix;
+            c *= sqrdx;
+        }
+        g = r * radix;
+        while (c > g) {
+            f /= radix;
+            c /= sqrdx;
+        }
+        if ((c + r) / f < 0.95 * s) {
+            g = 1.0 / f;
             for (j = 1; j <= n; ++j) {
-                if (j != i) {
-                    c += fabs(A(j, i));
-                    r += fabs(A(i, j));
-                }
+                A(i, j) *= g;
             }
-            if (c > 0.0 && r > 0.0) {
-                double g = r / radix, f = 1.0, s = c + r;
-                while (c < g) {
-                    f *= radix;
-                    c *= sqrdx;
-                }
-                g = r * radix;
-                while (c > g) {
-                    f /= radix;
-                    c /= sqrdx;
-                }
-                if ((c + r) / f < 0.95 * s) {
-                    done = 0;
-                    g = 1.0 / f;
-                    for (j = 1; j <= n; ++j) {
-                        A(i, j) *= g;
-                    }
-                    for (j = 1; j <= n; ++j) {
-                        A(j, i) *= f;
-                    }
-                }
+            for (j = 1; j <= n; ++j) {
+                A(j, i) *= f;
             }
+            return 1;
+        }
+    }
+    return 0;
+}
+
+void aef_eig_balance(double *a, unsigned n)
+{
+    int scaled = 1;
+    unsigned i;
+    while (scaled) {
+        scaled = 0;
+        for (i = 1; i <= n; ++i) {
+            scaled |= aef_eig_balance_row(a, n, i);
         }
     }
 }

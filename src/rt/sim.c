@@ -8,49 +8,104 @@
 #include <math.h>
 #include <string.h>
 
+#define BANK(sim) (&(sim)->bank[(sim)->active])
+
 /* Regions, displacements and rates of the joints at the current state. */
 static void update_regions(aef_sim_t *sim)
 {
+    const aef_ssm_t *s = &BANK(sim)->ssm;
     unsigned j;
-    for (j = 0; j < sim->ssm.nj; ++j) {
-        sim->jeps[j] = aef_ssm_joint_eps(&sim->ssm, j, sim->x);
-        sim->jrate[j] = aef_ssm_joint_rate(&sim->ssm, j, sim->x);
-        sim->region[j] = aef_ssm_region(&sim->ssm, j, sim->jeps[j]);
+    for (j = 0; j < s->nj; ++j) {
+        sim->jeps[j] = aef_ssm_joint_eps(s, j, sim->x);
+        sim->jrate[j] = aef_ssm_joint_rate(s, j, sim->x);
+        sim->region[j] = aef_ssm_region(s, j, sim->jeps[j]);
     }
+}
+
+/* The bank a new condition goes to: the spare one, or the only one. */
+static unsigned spare_bank(const aef_sim_t *sim)
+{
+    return AEF_SIM_BANKS > 1 ? 1u - sim->active : 0u;
 }
 
 aef_status_t aef_sim_set_condition(aef_sim_t *sim, double U, double rho,
                                    double h)
 {
+    unsigned bank;
     aef_status_t st;
+    int done = 0;
     if (sim == NULL) {
         return AEF_ERR_NULL;
     }
-    if (!isfinite(h)) {
-        return AEF_ERR_NONFINITE;
-    }
-    if (!(h > 0.0)) {
+    bank = spare_bank(sim);
+    if (sim->model == NULL) {
         return AEF_ERR_RANGE;
     }
-    sim->ready = 0;
-    st = aef_ssm_build(&sim->ssm, sim->ssm.model, U, rho);
+    st = aef_sim_grid_begin(sim, bank, U, rho, h);
+    if (st == AEF_OK) {
+        if (AEF_SIM_BANKS == 1) {
+            sim->ready = 0; /* the one bank is being rewritten */
+        }
+        st = aef_sim_grid_run(sim, ~0ul, &done);
+    }
     if (st != AEF_OK) {
         return st;
     }
-    sim->h = h;
-    st = aef_sim_grid_build(sim);
-    if (st != AEF_OK) {
-        return st;
+    sim->active = bank;
+    if (sim->ready == 0) {
+        sim->ready = 1;
     }
-    sim->ready = 1;
     return AEF_OK;
+}
+
+aef_status_t aef_sim_prepare(aef_sim_t *sim, double U, double rho, double h)
+{
+    if (sim == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (AEF_SIM_BANKS == 1 || !sim->ready) {
+        return AEF_ERR_RANGE;
+    }
+    return aef_sim_grid_begin(sim, spare_bank(sim), U, rho, h);
+}
+
+aef_status_t aef_sim_prepare_run(aef_sim_t *sim, unsigned long budget, int *done)
+{
+    aef_status_t st;
+    if (sim == NULL || done == NULL) {
+        return AEF_ERR_NULL;
+    }
+    *done = 0;
+    if (AEF_SIM_BANKS == 1 || !sim->ready) {
+        return AEF_ERR_RANGE;
+    }
+    st = aef_sim_grid_run(sim, budget, done);
+    if (st == AEF_OK && *done) {
+        sim->active = sim->prep.bank; /* between two steps */
+    }
+    return st;
+}
+
+unsigned long aef_sim_step_work(const aef_sim_t *sim)
+{
+    const aef_ssm_t *s;
+    if (sim == NULL) {
+        return 0;
+    }
+    s = &BANK(sim)->ssm;
+    return ((unsigned long)s->nx + 2ul * s->nj) * (s->nx + s->nv);
+}
+
+const aef_sim_bank_t *aef_sim_active(const aef_sim_t *sim)
+{
+    return sim != NULL ? BANK(sim) : NULL;
 }
 
 aef_status_t aef_sim_init_cfg(unsigned long signature, size_t size,
                               aef_sim_t *sim, const aef_model_t *model,
                               double U, double rho, double h)
 {
-    const aef_status_t st = aef_config_check(signature, size, sizeof(aef_sim_t));
+    aef_status_t st = aef_config_check(signature, size, sizeof(aef_sim_t));
     if (st != AEF_OK) {
         return st;
     }
@@ -58,7 +113,12 @@ aef_status_t aef_sim_init_cfg(unsigned long signature, size_t size,
         return AEF_ERR_NULL;
     }
     memset(sim, 0, sizeof *sim);
-    sim->ssm.model = model;
+    st = aef_model_check(model);
+    if (st != AEF_OK) {
+        return st;
+    }
+    sim->model = model;
+    sim->active = spare_bank(sim); /* so that the first goes to bank 0 */
     return aef_sim_set_condition(sim, U, rho, h);
 }
 
@@ -74,12 +134,12 @@ aef_status_t aef_sim_set_state(aef_sim_t *sim, const double *x, double t)
     if (!isfinite(t)) {
         return AEF_ERR_NONFINITE;
     }
-    for (i = 0; i < sim->ssm.nx; ++i) {
+    for (i = 0; i < BANK(sim)->ssm.nx; ++i) {
         if (!isfinite(x[i])) {
             return AEF_ERR_NONFINITE;
         }
     }
-    memcpy(sim->x, x, sim->ssm.nx * sizeof sim->x[0]);
+    memcpy(sim->x, x, BANK(sim)->ssm.nx * sizeof sim->x[0]);
     sim->t = t;
     update_regions(sim);
     sim->ready = 1; /* clears a divergence */
@@ -195,6 +255,7 @@ double aef_sim_rowdot(const double *row, unsigned nx, unsigned nv,
 
 aef_status_t aef_sim_step(aef_sim_t *sim, const double *u)
 {
+    const aef_sim_bank_t *b;
     const aef_ssm_t *s;
     const aef_model_t *m;
     const aef_sim_conf_t *cf;
@@ -208,7 +269,8 @@ aef_status_t aef_sim_step(aef_sim_t *sim, const double *u)
     if (!sim->ready) {
         return AEF_ERR_RANGE;
     }
-    s = &sim->ssm;
+    b = BANK(sim);
+    s = &b->ssm;
     m = s->model;
     nx = s->nx;
     nv = s->nv;
@@ -225,7 +287,7 @@ aef_status_t aef_sim_step(aef_sim_t *sim, const double *u)
     }
     /* prediction: each joint's end values from its rows of the full step */
     aef_sim_forcing(s, u, sim->region, sim->v);
-    cf = &sim->conf[aef_ssm_config(s, sim->region)];
+    cf = &b->conf[aef_ssm_config(s, sim->region)];
     sim->ops_last = 0;
     for (j = 0; j < s->nj && !slow; ++j) {
         const double off = m->joint_offset[j];
@@ -234,7 +296,7 @@ aef_status_t aef_sim_step(aef_sim_t *sim, const double *u)
         sim->ops_last += 2 * row;
         slow = aef_ssm_region(s, j, jeps1[j]) != sim->region[j] ||
                aef_sim_grazes(sim->jeps[j] - off, sim->jrate[j], jeps1[j] - off,
-                              jrate1[j], sim->h, m->joint_delta[j],
+                              jrate1[j], b->h, m->joint_delta[j],
                               sim->region[j]);
     }
     if (slow) {
@@ -246,7 +308,7 @@ aef_status_t aef_sim_step(aef_sim_t *sim, const double *u)
         }
     } else {
         /* fast path: one product with the full step's [Phi | Gamma] */
-        finite = isfinite(aef_sim_matvec(cf->pg[sim->ngrid - 1], nx, nx, nv,
+        finite = isfinite(aef_sim_matvec(cf->pg[b->ngrid - 1], nx, nx, nv,
                                          sim->x, sim->v, sim->x1));
         sim->ops_last += (unsigned long)nx * row;
     }
@@ -260,7 +322,7 @@ aef_status_t aef_sim_step(aef_sim_t *sim, const double *u)
             sim->jrate[j] = jrate1[j];
         }
     }
-    sim->t += sim->h;
+    sim->t += b->h;
     ++sim->steps;
     /* divergence guard */
     if (!finite) {
@@ -296,7 +358,7 @@ aef_status_t aef_sim_joint(const aef_sim_t *sim, unsigned j, double *eps)
     if (sim == NULL || eps == NULL) {
         return AEF_ERR_NULL;
     }
-    if (j >= sim->ssm.nj) {
+    if (j >= BANK(sim)->ssm.nj) {
         return AEF_ERR_RANGE;
     }
     *eps = sim->jeps[j];
@@ -311,8 +373,8 @@ aef_status_t aef_sim_root_pitch(const aef_sim_t *sim, double *theta)
     if (sim == NULL || theta == NULL) {
         return AEF_ERR_NULL;
     }
-    r = sim->ssm.model->root_row;
-    for (i = 0; i < sim->ssm.n; ++i) {
+    r = sim->model->root_row;
+    for (i = 0; i < BANK(sim)->ssm.n; ++i) {
         a += r[i] * sim->x[i];
     }
     *theta = a;

@@ -1,15 +1,32 @@
-/* aefin runtime: the integrator's step grid, made at a condition change
- * (sim_parts.h, sim.h "Method"). */
+/* aefin runtime: the integrator's per-condition data (sim_parts.h, sim.h
+ * "Method"), made by a preparation that runs in units of bounded work, so
+ * that it can be sliced between the steps of a running loop
+ * (aef_sim_prepare) or run at once (aef_sim_set_condition). */
 #include "aefin/rt/sim_parts.h"
 
 #include <math.h>
 #include <string.h>
 
+#include "aefin/rt/eig.h"
+
 /* rho = ||A_c|| dt the grid aims at; 2^-53, the truncation the Taylor
- * terms must reach (relative, in the balanced norm). */
+ * terms must reach (relative, in the balanced norm); balancing sweeps
+ * (Parlett-Reinsch converges in a few; a cap keeps the work bounded, and
+ * a norm of a partly balanced matrix still bounds the series). */
 #define GRID_RHO 1.0
 #define TRUNC_TOL 1.1102230246251565e-16
-#define MAX_SUBSTEPS 1000000.0
+#define MAX_SWEEPS 32u
+#define MAX_STEP_NORM 1e6 /* ||A_c|| h beyond which a step is refused */
+
+/* The preparation's phases, in order (prep.phase; 0: none). Each unit of
+ * a phase does a bounded piece and moves the cursors. */
+enum {
+    PH_NONE, PH_ROWS, PH_FACTOR, PH_SOLVE, PH_FINISH, /* the state space */
+    PH_NDENSE, PH_NBAL, PH_NSUM,                      /* per c: its norm */
+    PH_GRID,                                          /* N and K */
+    PH_TDENSE, PH_TAYLOR, PH_GCORR, PH_DISC, PH_COMPOSE, PH_JROWS, /* per c */
+    PH_DONE
+};
 
 /* K: the fewest terms (at least 8) with rho^(K+1) / (K+1)! <= 2^-53, or 0
  * when more than AEF_SIM_MAX_TERMS would be needed. */
@@ -26,109 +43,33 @@ static unsigned terms_for(double rho)
     return 0;
 }
 
-/* P_c(dt) into p by exact Taylor propagation of every column. */
-static void discretize(aef_sim_t *sim, unsigned c, double *p)
+/* Zero the padding rows (nx .. pad) of a blocked matrix of `cols`
+ * columns: the rows below are all written. */
+static void zero_padding(double *p, unsigned nx, unsigned cols)
 {
-    const aef_ssm_t *s = &sim->ssm;
-    const unsigned nx = s->nx, nv = s->nv, cols = nx + nv;
-    const double m = ceil(sim->conf[c].norm * sim->dt / AEF_TAYLOR_THETA);
-    const unsigned sub = m < 1.0 ? 1u : (unsigned)m;
-    unsigned k, i;
-    memset(p, 0, AEF_SIM_MAT * sizeof *p); /* padding rows stay zero */
-    for (k = 0; k < cols; ++k) {
-        memset(sim->seg, 0, nx * sizeof sim->seg[0]);
-        if (k < nx) { /* column k of Phi: response to the unit state e_k */
-            sim->seg[k] = 1.0;
-            aef_ssm_taylor(s, c, sim->seg, NULL, sim->dt, sub, sim->x1, NULL,
-                           sim->work);
-        } else { /* column of Gamma: unit forcing from rest */
-            for (i = 0; i < s->n; ++i) {
-                sim->acc[i] = s->Bv[i * nv + (k - nx)];
-            }
-            aef_ssm_taylor(s, c, sim->seg, sim->acc, sim->dt, sub, sim->x1,
-                           NULL, sim->work);
-        }
-        for (i = 0; i < nx; ++i) {
-            p[aef_sim_blk(i, k, cols)] = sim->x1[i];
-        }
-    }
-}
-
-/* out = p1 o prev: [Phi1 Phi | Phi1 Gamma + Gamma1], column by column as
- * products of p1 with [column of prev; 0] or [column of Gamma; e_k]. */
-static void compose(aef_sim_t *sim, const double *p1, const double *prev, double *out)
-{
-    const unsigned nx = sim->ssm.nx, nv = sim->ssm.nv, cols = nx + nv;
-    double *col = sim->seg, *y = sim->x1, *e = sim->rowbuf[0];
-    unsigned k, l;
-    memset(out, 0, AEF_SIM_MAT * sizeof *out);
-    memset(e, 0, nv * sizeof *e);
-    for (k = 0; k < cols; ++k) {
-        for (l = 0; l < nx; ++l) {
-            col[l] = prev[aef_sim_blk(l, k, cols)];
-        }
-        if (k >= nx) {
-            e[k - nx] = 1.0;
-        }
-        aef_sim_matvec(p1, nx, nx, nv, col, e, y);
-        if (k >= nx) {
-            e[k - nx] = 0.0;
-        }
-        for (l = 0; l < nx; ++l) {
-            out[aef_sim_blk(l, k, cols)] = y[l];
-        }
-    }
-}
-
-/* Joint j's rows of transition p (eps_j and its rate after it, on
- * [x; v]) into rows 2 i and 2 i + 1 of its grid row set, and into `last`
- * for the final transition. */
-static void joint_rows(const aef_ssm_t *s, unsigned j, const double *p, unsigned i,
-                       int final, aef_sim_conf_t *cf)
-{
-    const unsigned n = s->n, cols = s->nx + s->nv;
-    const double *cj = s->model->joint_c + (size_t)j * n;
     unsigned r, k;
-    for (k = 0; k < cols; ++k) {
-        double e = 0.0, d = 0.0;
-        for (r = 0; r < n; ++r) {
-            e += cj[r] * p[aef_sim_blk(r, k, cols)];
-            d += cj[r] * p[aef_sim_blk(n + r, k, cols)];
-        }
-        cf->grid[j][aef_sim_blk(2 * i, k, cols)] = e;
-        cf->grid[j][aef_sim_blk(2 * i + 1, k, cols)] = d;
-        if (final) {
-            cf->last[j][0][k] = e;
-            cf->last[j][1][k] = d;
+    for (r = nx; r < AEF_SIM_PAD(nx); ++r) {
+        for (k = 0; k < cols; ++k) {
+            p[aef_sim_blk(r, k, cols)] = 0.0;
         }
     }
 }
 
-/*
- * Taylor rows of joint j in configuration c over one sub-interval: with
- * the augmented Abar = [A_c, Bf; 0, 0] on z = [x; v] (v constant),
- * eps_j(s dt) = [c_j; 0] . exp(Abar s dt) z, so T_0 = [c_j; 0] and
- * T_m = T_(m-1) Abar dt / m, into the blocked row set t. a: A_c dense
- * (nx x nx).
- */
-static void taylor_rows(aef_sim_t *sim, unsigned j, const double *a, double *t)
+/* Row m of joint j's Taylor rows: T_0 = [c_j; 0], T_m = T_(m-1) Abar dt / m
+ * with the augmented Abar = [A_c, Bf; 0, 0] on z = [x; v] (v constant), so
+ * eps_j(s dt) = sum_m (T_m . z) s^m. a: A_c dense; prev/cur: the rows. */
+static void taylor_row(const aef_sim_bank_t *b, unsigned j, unsigned m,
+                       const double *a, double *prev, double *cur, double *t)
 {
-    const aef_ssm_t *s = &sim->ssm;
+    const aef_ssm_t *s = &b->ssm;
     const unsigned n = s->n, nx = s->nx, nv = s->nv, cols = nx + nv;
-    const double *cj = s->model->joint_c + (size_t)j * n;
-    double *prev = sim->rowbuf[0], *cur = sim->rowbuf[1];
-    unsigned m, k, i;
-    memset(t, 0, sizeof sim->conf[0].taylor[0]);
-    memset(prev, 0, cols * sizeof *prev);
-    memcpy(prev, cj, n * sizeof *cj);
-    for (m = 0;; ++m) {
-        const double f = sim->dt / (double)(m + 1);
-        for (k = 0; k < cols; ++k) {
-            t[aef_sim_blk(m, k, cols)] = prev[k];
-        }
-        if (m == sim->nterms) {
-            break;
-        }
+    unsigned k, i;
+    if (m == 0) {
+        memset(t, 0, sizeof b->conf[0].taylor[0]);
+        memset(cur, 0, cols * sizeof *cur);
+        memcpy(cur, s->model->joint_c + (size_t)j * n, n * sizeof *cur);
+    } else {
+        const double f = b->dt / (double)m;
         for (k = 0; k < nx; ++k) {
             double acc = 0.0;
             for (i = 0; i < nx; ++i) {
@@ -143,91 +84,345 @@ static void taylor_rows(aef_sim_t *sim, unsigned j, const double *a, double *t)
             }
             cur[nx + k] = f * acc;
         }
-        {
-            double *sw = prev;
-            prev = cur;
-            cur = sw;
+    }
+    for (k = 0; k < cols; ++k) {
+        t[aef_sim_blk(m, k, cols)] = cur[k];
+    }
+}
+
+/* Joint j's rows of transition p (eps_j and its rate after it, on [x; v])
+ * into rows 2 i and 2 i + 1 of its grid row set, and into `last` for the
+ * full step. */
+static void joint_rows(const aef_sim_bank_t *b, unsigned j, unsigned i,
+                       aef_sim_conf_t *cf)
+{
+    const aef_ssm_t *s = &b->ssm;
+    const unsigned n = s->n, cols = s->nx + s->nv;
+    const double *cj = s->model->joint_c + (size_t)j * n, *p = cf->pg[i];
+    unsigned r, k;
+    for (k = 0; k < cols; ++k) {
+        double e = 0.0, d = 0.0;
+        for (r = 0; r < n; ++r) {
+            e += cj[r] * p[aef_sim_blk(r, k, cols)];
+            d += cj[r] * p[aef_sim_blk(n + r, k, cols)];
+        }
+        cf->grid[j][aef_sim_blk(2 * i, k, cols)] = e;
+        cf->grid[j][aef_sim_blk(2 * i + 1, k, cols)] = d;
+        if (i + 1 == b->ngrid) {
+            cf->last[j][0][k] = e;
+            cf->last[j][1][k] = d;
         }
     }
 }
 
-/* Correction vectors of joint j into configuration c: G_0 = dt g_j,
- * G_k = (dt / k) A_c G_(k-1), g_j = [0; Bv column of joint j; 0], as the
- * columns of the nx x K blocked matrix g. */
-static void correction_vectors(aef_sim_t *sim, unsigned c, unsigned j, double *g)
+/* Move to the next configuration's `phase`, or to `next` after the last. */
+static void next_conf(aef_sim_prep_t *p, const aef_sim_bank_t *b, int phase, int next)
 {
-    const aef_ssm_t *s = &sim->ssm;
-    const unsigned n = s->n, nx = s->nx, K = sim->nterms;
-    double *prev = sim->seg, *cur = sim->x1;
-    unsigned k, i;
-    memset(g, 0, sizeof sim->conf[0].gcorr[0]);
-    memset(prev, 0, nx * sizeof *prev);
-    for (i = 0; i < n; ++i) {
-        prev[n + i] = sim->dt * s->Bv[i * s->nv + s->nu + j];
-    }
-    for (k = 0;; ++k) {
-        for (i = 0; i < nx; ++i) {
-            g[aef_sim_blk(i, k, K)] = prev[i];
-        }
-        if (k + 1 == K) {
-            break;
-        }
-        aef_ssm_apply(s, c, prev, NULL, cur);
-        for (i = 0; i < nx; ++i) {
-            cur[i] *= sim->dt / (double)(k + 1);
-        }
-        {
-            double *sw = prev;
-            prev = cur;
-            cur = sw;
-        }
+    p->i = p->j = p->k = 0;
+    if (++p->c < b->nconf) {
+        p->phase = phase;
+    } else {
+        p->c = 0;
+        p->phase = next;
     }
 }
 
-aef_status_t aef_sim_grid_build(aef_sim_t *sim)
+/*
+ * One unit of the preparation: at most AEF_SIM_UNIT_MAX(nx, nv)
+ * multiply-adds, returned (its nominal count). Errors go to p->status and
+ * end the preparation (phase PH_NONE).
+ */
+static unsigned long unit(aef_sim_t *sim)
 {
-    const aef_ssm_t *s = &sim->ssm;
-    double nmax = 0.0, ngrid;
-    unsigned c, i, j;
-    sim->nconf = 1u << s->nj;
-    for (c = 0; c < sim->nconf; ++c) {
-        /* the configuration's first transition slot is the scratch */
-        sim->conf[c].norm = aef_ssm_norm(s, c, sim->conf[c].pg[0]);
-        if (!(sim->conf[c].norm * sim->h / AEF_TAYLOR_THETA < MAX_SUBSTEPS)) {
-            return AEF_ERR_RANGE;
+    aef_sim_prep_t *p = &sim->prep;
+    aef_sim_bank_t *b = &sim->bank[p->bank];
+    aef_ssm_t *s = &b->ssm;
+    const unsigned n = s->n, nx = s->nx, nv = s->nv, cols = nx + nv;
+    const unsigned long apply = (unsigned long)n * nx + (unsigned long)s->nl * s->nm;
+    aef_sim_conf_t *cf = &b->conf[p->c];
+    aef_status_t st = AEF_OK;
+    unsigned long cost = 0;
+    unsigned k;
+    switch (p->phase) {
+    case PH_ROWS:
+        aef_ssm_form_row(s, p->i);
+        cost = (unsigned long)n * nx;
+        if (++p->i == n) {
+            p->i = 0;
+            p->phase = PH_FACTOR;
         }
-        nmax = sim->conf[c].norm > nmax ? sim->conf[c].norm : nmax;
-    }
-    ngrid = ceil(nmax * sim->h / GRID_RHO);
-    ngrid = ngrid < 1.0 ? 1.0 : ngrid > AEF_SIM_MAX_GRID ? AEF_SIM_MAX_GRID : ngrid;
-    sim->ngrid = (unsigned)ngrid;
-    sim->dt = sim->h / ngrid;
-    sim->rho = nmax * sim->dt;
-    sim->nterms = terms_for(sim->rho);
-    if (sim->nterms == 0) {
-        return AEF_ERR_RANGE;
-    }
-    for (i = 0; i < sim->nterms; ++i) {
-        sim->inv[i] = 1.0 / (double)(i + 1);
-    }
-    for (c = 0; c < sim->nconf; ++c) {
-        aef_sim_conf_t *cf = &sim->conf[c];
-        double *a = cf->pg[sim->ngrid - 1]; /* scratch until composed */
-        aef_ssm_dense(s, c, a);
-        for (j = 0; j < s->nj; ++j) {
-            taylor_rows(sim, j, a, cf->taylor[j]);
-            correction_vectors(sim, c, j, cf->gcorr[j]);
+        break;
+    case PH_FACTOR:
+        st = aef_ssm_factor_step(s, p->i);
+        cost = (unsigned long)(n - p->i) * (n - p->i);
+        if (++p->i == n) {
+            p->i = 0;
+            p->phase = PH_SOLVE;
         }
-        discretize(sim, c, cf->pg[0]);
-        for (i = 1; i < sim->ngrid; ++i) {
-            compose(sim, cf->pg[0], cf->pg[i - 1], cf->pg[i]);
+        break;
+    case PH_SOLVE:
+        aef_ssm_solve_column(s, p->i);
+        cost = (unsigned long)n * n;
+        if (++p->i == cols) {
+            p->i = 0;
+            p->phase = PH_FINISH;
         }
-        for (j = 0; j < s->nj; ++j) {
-            memset(cf->grid[j], 0, sizeof cf->grid[j]);
-            for (i = 0; i < sim->ngrid; ++i) {
-                joint_rows(s, j, cf->pg[i], i, i + 1 == sim->ngrid, cf);
+        break;
+    case PH_FINISH:
+        st = aef_ssm_finish(s);
+        b->nconf = 1u << s->nj;
+        cost = (unsigned long)n * nx;
+        p->c = 0;
+        p->phase = PH_NDENSE;
+        break;
+    case PH_NDENSE: /* the configuration's first transition is the scratch */
+        aef_ssm_dense(s, p->c, cf->pg[0]);
+        cost = (unsigned long)nx * nx;
+        p->i = 1;
+        p->sweeps = 0;
+        p->scaled = 0;
+        p->phase = PH_NBAL;
+        break;
+    case PH_NBAL: /* one row of a balancing sweep */
+        p->scaled |= aef_eig_balance_row(cf->pg[0], nx, p->i);
+        cost = 2ul * nx;
+        if (++p->i > nx) {
+            p->i = 1;
+            if (!p->scaled || ++p->sweeps == MAX_SWEEPS) {
+                p->phase = PH_NSUM;
+            }
+            p->scaled = 0;
+        }
+        break;
+    case PH_NSUM: {
+        double norm = 0.0;
+        unsigned i;
+        for (i = 0; i < nx; ++i) {
+            double r = 0.0;
+            for (k = 0; k < nx; ++k) {
+                r += fabs(cf->pg[0][i * nx + k]);
+            }
+            norm = r > norm ? r : norm;
+        }
+        cf->norm = norm;
+        cost = (unsigned long)nx * nx;
+        if (!(norm * b->h < MAX_STEP_NORM)) {
+            st = AEF_ERR_RANGE;
+        }
+        next_conf(p, b, PH_NDENSE, PH_GRID);
+        break;
+    }
+    case PH_GRID: {
+        double nmax = 0.0, ngrid;
+        unsigned c;
+        for (c = 0; c < b->nconf; ++c) {
+            nmax = b->conf[c].norm > nmax ? b->conf[c].norm : nmax;
+        }
+        ngrid = ceil(nmax * b->h / GRID_RHO);
+        ngrid = ngrid < 1.0 ? 1.0 : ngrid > AEF_SIM_MAX_GRID ? AEF_SIM_MAX_GRID : ngrid;
+        b->ngrid = (unsigned)ngrid;
+        b->dt = b->h / ngrid;
+        b->rho = nmax * b->dt;
+        b->nterms = terms_for(b->rho);
+        if (b->nterms == 0) {
+            st = AEF_ERR_RANGE;
+        }
+        for (k = 0; k < b->nterms; ++k) {
+            b->inv[k] = 1.0 / (double)(k + 1);
+        }
+        cost = b->nterms;
+        p->c = 0;
+        p->phase = PH_TDENSE;
+        break;
+    }
+    case PH_TDENSE: /* A_c into the last transition, the scratch until composed */
+        aef_ssm_dense(s, p->c, cf->pg[b->ngrid - 1]);
+        cost = (unsigned long)nx * nx;
+        p->j = p->k = 0;
+        p->phase = s->nj > 0 ? PH_TAYLOR : PH_GCORR;
+        break;
+    case PH_TAYLOR: { /* Taylor row k of joint j */
+        double *prev = p->rowbuf[p->k % 2], *cur = p->rowbuf[(p->k + 1) % 2];
+        taylor_row(b, p->j, p->k, cf->pg[b->ngrid - 1], prev, cur, cf->taylor[p->j]);
+        cost = (unsigned long)nx * nx + (unsigned long)n * nv;
+        if (++p->k > b->nterms) {
+            p->k = 0;
+            if (++p->j == s->nj) {
+                p->j = 0;
+                p->phase = PH_GCORR;
             }
         }
+        break;
+    }
+    case PH_GCORR: /* correction vector k of joint j: G_k = (dt/k) A_c G_(k-1) */
+        if (s->nj == 0) {
+            p->phase = PH_DISC;
+            break;
+        }
+        if (p->k == 0) {
+            memset(cf->gcorr[p->j], 0, sizeof cf->gcorr[p->j]);
+            memset(p->tv, 0, nx * sizeof p->tv[0]);
+            for (k = 0; k < n; ++k) {
+                p->tv[n + k] = b->dt * s->Bv[k * nv + s->nu + p->j];
+            }
+        } else {
+            aef_ssm_apply(s, p->c, p->tv, NULL, p->tw);
+            for (k = 0; k < nx; ++k) {
+                p->tv[k] = p->tw[k] * b->dt / (double)p->k;
+            }
+            cost = apply + nx;
+        }
+        for (k = 0; k < nx; ++k) {
+            cf->gcorr[p->j][aef_sim_blk(k, p->k, b->nterms)] = p->tv[k];
+        }
+        if (++p->k == b->nterms) {
+            p->k = 0;
+            if (++p->j == s->nj) {
+                p->j = 0;
+                p->phase = PH_DISC;
+            }
+        }
+        break;
+    case PH_DISC: /* term k of column i of P_c(dt): x_e = sum_k (A dt)^k / k! z */
+        if (p->k == 0) {
+            memset(p->xe, 0, nx * sizeof p->xe[0]);
+            memset(p->acc, 0, n * sizeof p->acc[0]);
+            if (p->i < nx) { /* column i of Phi: from the unit state e_i */
+                p->xe[p->i] = 1.0;
+            } else { /* a column of Gamma: unit forcing from rest */
+                for (k = 0; k < n; ++k) {
+                    p->acc[k] = s->Bv[k * nv + (p->i - nx)];
+                }
+            }
+            aef_ssm_apply(s, p->c, p->xe, p->acc, p->tv); /* dt (A x + acc) */
+            for (k = 0; k < nx; ++k) {
+                p->tv[k] *= b->dt;
+                p->xe[k] += p->tv[k];
+            }
+        } else {
+            aef_ssm_apply(s, p->c, p->tv, NULL, p->tw);
+            for (k = 0; k < nx; ++k) {
+                p->tv[k] = p->tw[k] * b->dt / (double)(p->k + 1);
+                p->xe[k] += p->tv[k];
+            }
+        }
+        cost = apply + 2ul * nx;
+        if (++p->k == b->nterms) {
+            if (p->i == 0) {
+                zero_padding(cf->pg[0], nx, cols);
+            }
+            for (k = 0; k < nx; ++k) {
+                cf->pg[0][aef_sim_blk(k, p->i, cols)] = p->xe[k];
+            }
+            p->k = 0;
+            if (++p->i == cols) {
+                p->i = 1; /* the next transition to compose */
+                p->phase = b->ngrid > 1 ? PH_COMPOSE : PH_JROWS;
+                if (b->ngrid == 1) {
+                    p->i = 0;
+                }
+            }
+        }
+        break;
+    case PH_COMPOSE: { /* column k of P(i + 1) = P(1) o P(i) */
+        const double *prev = cf->pg[p->i - 1];
+        double *out = cf->pg[p->i];
+        for (k = 0; k < nx; ++k) {
+            p->col[k] = prev[aef_sim_blk(k, p->k, cols)];
+        }
+        memset(p->e, 0, nv * sizeof p->e[0]);
+        if (p->k >= nx) {
+            p->e[p->k - nx] = 1.0;
+        }
+        aef_sim_matvec(cf->pg[0], nx, nx, nv, p->col, p->e, p->y);
+        if (p->k == 0) {
+            zero_padding(out, nx, cols);
+        }
+        for (k = 0; k < nx; ++k) {
+            out[aef_sim_blk(k, p->k, cols)] = p->y[k];
+        }
+        cost = (unsigned long)nx * cols + 2ul * nx;
+        if (++p->k == cols) {
+            p->k = 0;
+            if (++p->i == b->ngrid) {
+                p->i = 0;
+                p->phase = PH_JROWS;
+            }
+        }
+        break;
+    }
+    case PH_JROWS: /* joint j's rows at grid point i */
+        if (s->nj == 0) {
+            next_conf(p, b, PH_TDENSE, PH_DONE);
+            break;
+        }
+        if (p->i == 0) {
+            memset(cf->grid[p->j], 0, sizeof cf->grid[p->j]);
+        }
+        joint_rows(b, p->j, p->i, cf);
+        cost = 2ul * n * cols;
+        if (++p->i == b->ngrid) {
+            p->i = 0;
+            if (++p->j == s->nj) {
+                next_conf(p, b, PH_TDENSE, PH_DONE);
+            }
+        }
+        break;
+    default:
+        break;
+    }
+    if (st != AEF_OK) {
+        p->status = st;
+        p->phase = PH_NONE;
+    }
+    return cost;
+}
+
+aef_status_t aef_sim_grid_begin(aef_sim_t *sim, unsigned bank, double U,
+                                double rho, double h)
+{
+    aef_sim_prep_t *p = &sim->prep;
+    aef_sim_bank_t *b = &sim->bank[bank];
+    aef_status_t st;
+    if (!isfinite(h)) {
+        return AEF_ERR_NONFINITE;
+    }
+    if (!(h > 0.0)) {
+        return AEF_ERR_RANGE;
+    }
+    st = aef_ssm_begin(&b->ssm, sim->model, U, rho);
+    if (st != AEF_OK) {
+        return st;
+    }
+    b->h = h;
+    p->bank = bank;
+    p->c = p->i = p->j = p->k = 0;
+    p->work = 0;
+    p->slices = 0;
+    p->status = AEF_OK;
+    p->phase = PH_ROWS;
+    return AEF_OK;
+}
+
+aef_status_t aef_sim_grid_run(aef_sim_t *sim, unsigned long budget, int *done)
+{
+    aef_sim_prep_t *p = &sim->prep;
+    unsigned long spent = 0;
+    *done = 0;
+    if (p->phase == PH_NONE) {
+        return p->status != AEF_OK ? p->status : AEF_ERR_RANGE;
+    }
+    ++p->slices;
+    while (p->phase != PH_DONE && p->phase != PH_NONE && spent < budget) {
+        spent += unit(sim);
+    }
+    p->work += spent;
+    if (p->phase == PH_NONE) {
+        return p->status;
+    }
+    if (p->phase == PH_DONE) {
+        p->phase = PH_NONE;
+        *done = 1;
     }
     return AEF_OK;
 }

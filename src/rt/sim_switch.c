@@ -174,8 +174,9 @@ static void hermite(double y0, double d0, double y1, double d1, double len,
 static void correct(aef_sim_t *sim, unsigned cn, unsigned j, int r, int rn,
                     const double *coef, double s, double *x)
 {
-    const aef_ssm_t *ss = &sim->ssm;
-    const unsigned K = sim->nterms, nx = ss->nx;
+    const aef_sim_bank_t *bk = &sim->bank[sim->active];
+    const aef_ssm_t *ss = &bk->ssm;
+    const unsigned K = bk->nterms, nx = ss->nx;
     const double a = ss->dk[j] * (double)((rn != 0) - (r != 0));
     const double b0 = aef_ssm_joint_constant(ss, j, rn) -
                       aef_ssm_joint_constant(ss, j, r);
@@ -185,7 +186,7 @@ static void correct(aef_sim_t *sim, unsigned cn, unsigned j, int r, int rn,
     unsigned k, q, i;
     for (q = 1; q <= K; ++q) {
         pw *= s;
-        u[q] = pw * sim->inv[q - 1];
+        u[q] = pw * bk->inv[q - 1];
     }
     sm[0] = a * coef[0] + b0;
     for (k = 1; k < K; ++k) {
@@ -198,7 +199,7 @@ static void correct(aef_sim_t *sim, unsigned cn, unsigned j, int r, int rn,
         }
         w[k] = (k % 2 == 1) ? -acc : acc;
     }
-    aef_sim_matvec(sim->conf[cn].gcorr[j], nx, K, 0, w, NULL, dx);
+    aef_sim_matvec(bk->conf[cn].gcorr[j], nx, K, 0, w, NULL, dx);
     for (i = 0; i < nx; ++i) {
         x[i] -= dx[i];
     }
@@ -207,10 +208,11 @@ static void correct(aef_sim_t *sim, unsigned cn, unsigned j, int r, int rn,
 
 void aef_sim_switch_step(aef_sim_t *sim, const double *u)
 {
-    const aef_ssm_t *ss = &sim->ssm;
+    const aef_sim_bank_t *bk = &sim->bank[sim->active];
+    const aef_ssm_t *ss = &bk->ssm;
     const aef_model_t *m = ss->model;
-    const unsigned nx = ss->nx, nv = ss->nv, nj = ss->nj, K = sim->nterms;
-    const unsigned ng = AEF_SIM_PAD(2 * sim->ngrid), nt = AEF_SIM_PAD(K + 1);
+    const unsigned nx = ss->nx, nv = ss->nv, nj = ss->nj, K = bk->nterms;
+    const unsigned ng = AEF_SIM_PAD(2 * bk->ngrid), nt = AEF_SIM_PAD(K + 1);
     const unsigned long row = nx + nv, mat = (unsigned long)nx * row;
     double e0[AEF_MAX_JOINTS], d0[AEF_MAX_JOINTS];
     double e1[AEF_MAX_JOINTS], d1[AEF_MAX_JOINTS];
@@ -224,18 +226,18 @@ void aef_sim_switch_step(aef_sim_t *sim, const double *u)
     }
     aef_sim_forcing(ss, u, sim->region, sim->v);
     for (;;) {
-        const unsigned R = sim->ngrid - a;
+        const unsigned R = bk->ngrid - a;
         unsigned i, found = 0, flagged = 0, evals, jb = 0;
         int side = 0, side_b = 0;
         double best = 2.0, sstart;
         /* 1. every joint at every grid point from the base, then the first
          * sub-interval that changes region or grazes */
         for (j = 0; j < nj; ++j) {
-            aef_sim_matvec(sim->conf[c].grid[j], ng, nx, nv, base, sim->v, sim->gvals[j]);
+            aef_sim_matvec(bk->conf[c].grid[j], ng, nx, nv, base, sim->v, sim->gvals[j]);
         }
         sim->ops_last += nj * ng * row;
         for (i = i0; i <= R && !flagged; ++i) {
-            const double len = (i == 1 ? 1.0 - s0 : 1.0) * sim->dt;
+            const double len = (i == 1 ? 1.0 - s0 : 1.0) * bk->dt;
             for (j = 0; j < nj; ++j) {
                 const double off = m->joint_offset[j];
                 e1[j] = sim->gvals[j][2 * (i - 1)];
@@ -257,7 +259,7 @@ void aef_sim_switch_step(aef_sim_t *sim, const double *u)
             if (found) {
                 ++sim->switch_overflows; /* regions refreshed from the end */
             }
-            aef_sim_matvec(sim->conf[c].pg[R - 1], nx, nx, nv, base, sim->v, sim->x1);
+            aef_sim_matvec(bk->conf[c].pg[R - 1], nx, nx, nv, base, sim->v, sim->x1);
             sim->ops_last += mat;
             return;
         }
@@ -266,7 +268,7 @@ void aef_sim_switch_step(aef_sim_t *sim, const double *u)
         sstart = found == 1 ? s0 : 0.0;
         if (found > 1) {
             double *t = base;
-            aef_sim_matvec(sim->conf[c].pg[found - 2], nx, nx, nv, base, sim->v, other);
+            aef_sim_matvec(bk->conf[c].pg[found - 2], nx, nx, nv, base, sim->v, other);
             sim->ops_last += mat;
             base = other;
             other = t;
@@ -276,7 +278,7 @@ void aef_sim_switch_step(aef_sim_t *sim, const double *u)
         for (j = 0; j < nj; ++j) {
             if (flagged & (1u << j)) {
                 double sc;
-                aef_sim_matvec(sim->conf[c].taylor[j], nt, nx, nv, base, sim->v,
+                aef_sim_matvec(bk->conf[c].taylor[j], nt, nx, nv, base, sim->v,
                                sim->coef[j]);
                 sc = first_crossing(sim->coef[j], K, m->joint_offset[j],
                                     m->joint_delta[j], sim->region[j], sstart,
@@ -306,9 +308,9 @@ void aef_sim_switch_step(aef_sim_t *sim, const double *u)
             for (j = 0; j < nj; ++j) {
                 if (flagged & (1u << j)) {
                     e0[j] = poly2(sim->coef[j], K, best, &d0[j]);
-                    d0[j] /= sim->dt;
+                    d0[j] /= bk->dt;
                 } else {
-                    const double len = (1.0 - sstart) * sim->dt;
+                    const double len = (1.0 - sstart) * bk->dt;
                     hermite(e0[j], d0[j], e1[j], d1[j], len,
                             (best - sstart) / (1.0 - sstart), &e0[j], &d0[j]);
                 }

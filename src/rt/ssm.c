@@ -6,84 +6,10 @@
 
 #include "aefin/rt/eig.h"
 
-/* LU with partial pivoting of the n x n row-major a, in place. */
-static aef_status_t lu_factor(double *a, unsigned n, unsigned *piv)
+aef_status_t aef_ssm_begin(aef_ssm_t *s, const aef_model_t *m, double U,
+                           double rho)
 {
-    double pmax = 0.0, pmin = HUGE_VAL;
-    unsigned i, j, k;
-    for (k = 0; k < n; ++k) {
-        unsigned p = k;
-        double best = fabs(a[k * n + k]);
-        for (i = k + 1; i < n; ++i) {
-            if (fabs(a[i * n + k]) > best) {
-                best = fabs(a[i * n + k]);
-                p = i;
-            }
-        }
-        piv[k] = p;
-        if (!(best > 0.0)) {
-            return AEF_ERR_SINGULAR;
-        }
-        if (p != k) {
-            for (j = 0; j < n; ++j) {
-                double t = a[k * n + j];
-                a[k * n + j] = a[p * n + j];
-                a[p * n + j] = t;
-            }
-        }
-        pmax = best > pmax ? best : pmax;
-        pmin = best < pmin ? best : pmin;
-        for (i = k + 1; i < n; ++i) {
-            double f = a[i * n + k] / a[k * n + k];
-            a[i * n + k] = f;
-            for (j = k + 1; j < n; ++j) {
-                a[i * n + j] -= f * a[k * n + j];
-            }
-        }
-    }
-    return (pmin < AEF_SSM_PIVOT_RTOL * pmax) ? AEF_ERR_SINGULAR : AEF_OK;
-}
-
-/* Solve (LU) X = B in place for ncols columns of b (row stride `stride`). */
-static void lu_solve(const double *lu, const unsigned *piv, unsigned n,
-                     double *b, unsigned stride, unsigned ncols)
-{
-    unsigned c, i, k;
-    for (c = 0; c < ncols; ++c) {
-        for (k = 0; k < n; ++k) {
-            if (piv[k] != k) {
-                double t = b[k * stride + c];
-                b[k * stride + c] = b[piv[k] * stride + c];
-                b[piv[k] * stride + c] = t;
-            }
-        }
-        for (i = 1; i < n; ++i) {
-            double s = b[i * stride + c];
-            for (k = 0; k < i; ++k) {
-                s -= lu[i * n + k] * b[k * stride + c];
-            }
-            b[i * stride + c] = s;
-        }
-        for (i = n; i-- > 0;) {
-            double s = b[i * stride + c];
-            for (k = i + 1; k < n; ++k) {
-                s -= lu[i * n + k] * b[k * stride + c];
-            }
-            b[i * stride + c] = s / lu[i * n + i];
-        }
-    }
-}
-
-aef_status_t aef_ssm_build_cfg(unsigned long signature, size_t size,
-                               aef_ssm_t *s, const aef_model_t *m, double U,
-                               double rho)
-{
-    aef_status_t st = aef_config_check(signature, size, sizeof(aef_ssm_t));
-    unsigned n, nm, nx, nv, i, k, j;
-    double half_rho_b2, half_rho_ub, qdyn;
-    if (st != AEF_OK) {
-        return st;
-    }
+    double qdyn;
     if (s == NULL || m == NULL) {
         return AEF_ERR_NULL;
     }
@@ -93,77 +19,184 @@ aef_status_t aef_ssm_build_cfg(unsigned long signature, size_t size,
     if (!(U > 0.0) || rho < 0.0) {
         return AEF_ERR_RANGE;
     }
-    st = aef_model_check(m);
-    if (st != AEF_OK) {
-        return st;
-    }
-    nm = m->nm;
-    n = m->nm + m->na;
-    nx = 2 * n + m->nl;
-    nv = m->nu + m->nj;
     qdyn = 0.5 * rho * U * U;
-    half_rho_b2 = 0.5 * rho * m->b_ref * m->b_ref; /* q_dyn (b/U)^2 */
-    half_rho_ub = 0.5 * rho * U * m->b_ref;        /* q_dyn (b/U) */
     if (!isfinite(qdyn)) {
         return AEF_ERR_RANGE;
     }
     s->model = m;
-    s->n = n;
-    s->nm = nm;
+    s->nm = m->nm;
+    s->n = m->nm + m->na;
     s->nl = m->nl;
     s->nj = m->nj;
     s->nu = m->nu;
-    s->nx = nx;
-    s->nv = nv;
+    s->nx = 2 * s->n + m->nl;
+    s->nv = m->nu + m->nj;
     s->U = U;
     s->rho = rho;
     s->qdyn = qdyn;
     s->u_over_b = U / m->b_ref;
+    s->pmax = 0.0;
+    s->pmin = HUGE_VAL;
+    return AEF_OK;
+}
 
-    /* Mbar, and the right-hand sides [-Kbar, -Cbar, q_dyn D] -> Z and
-     * [B, -c_j^T] -> Bv, solved in place. */
-    for (i = 0; i < n; ++i) {
-        for (k = 0; k < n; ++k) {
-            double mb = m->M[i * n + k], cb = m->C[i * n + k];
-            double kb = m->K[i * n + k];
-            if (i < nm && k < nm) {
-                mb -= half_rho_b2 * m->A2[i * nm + k];
-                cb -= half_rho_ub * m->A1[i * nm + k];
-                kb -= qdyn * m->A0[i * nm + k];
-            }
-            for (j = 0; j < m->nj; ++j) {
-                kb += m->joint_k_gap[j] * m->joint_c[j * n + i] *
-                      m->joint_c[j * n + k];
-            }
-            s->lu[i * n + k] = mb;
-            s->Z[i * nx + k] = -kb;
-            s->Z[i * nx + n + k] = -cb;
-        }
-        for (k = 0; k < m->nl; ++k) {
-            s->Z[i * nx + 2 * n + k] = (i < nm) ? qdyn * m->D[i * m->nl + k] : 0.0;
-        }
-        for (k = 0; k < m->nu; ++k) {
-            s->Bv[i * nv + k] = m->B[i * m->nu + k];
+/* Row i of Mbar (into lu), of the right-hand sides [-Kbar, -Cbar,
+ * q_dyn D] (into Z) and [B, -c_j^T] (into Bv), solved in place later. */
+void aef_ssm_form_row(aef_ssm_t *s, unsigned i)
+{
+    const aef_model_t *m = s->model;
+    const unsigned n = s->n, nm = s->nm, nx = s->nx, nv = s->nv;
+    const double half_rho_b2 = 0.5 * s->rho * m->b_ref * m->b_ref; /* q (b/U)^2 */
+    const double half_rho_ub = 0.5 * s->rho * s->U * m->b_ref;     /* q (b/U) */
+    unsigned k, j;
+    for (k = 0; k < n; ++k) {
+        double mb = m->M[i * n + k], cb = m->C[i * n + k];
+        double kb = m->K[i * n + k];
+        if (i < nm && k < nm) {
+            mb -= half_rho_b2 * m->A2[i * nm + k];
+            cb -= half_rho_ub * m->A1[i * nm + k];
+            kb -= s->qdyn * m->A0[i * nm + k];
         }
         for (j = 0; j < m->nj; ++j) {
-            s->Bv[i * nv + m->nu + j] = -m->joint_c[j * n + i];
+            kb += m->joint_k_gap[j] * m->joint_c[j * n + i] * m->joint_c[j * n + k];
         }
+        s->lu[i * n + k] = mb;
+        s->Z[i * nx + k] = -kb;
+        s->Z[i * nx + n + k] = -cb;
+    }
+    for (k = 0; k < m->nl; ++k) {
+        s->Z[i * nx + 2 * n + k] = (i < nm) ? s->qdyn * m->D[i * m->nl + k] : 0.0;
+    }
+    for (k = 0; k < m->nu; ++k) {
+        s->Bv[i * nv + k] = m->B[i * m->nu + k];
     }
     for (j = 0; j < m->nj; ++j) {
-        s->dk[j] = m->joint_k[j] - m->joint_k_gap[j];
+        s->Bv[i * nv + m->nu + j] = -m->joint_c[j * n + i];
     }
-    st = lu_factor(s->lu, n, s->piv);
-    if (st != AEF_OK) {
-        return st;
+    if (i == 0) {
+        for (j = 0; j < m->nj; ++j) {
+            s->dk[j] = m->joint_k[j] - m->joint_k_gap[j];
+        }
     }
-    lu_solve(s->lu, s->piv, n, s->Z, nx, nx);
-    lu_solve(s->lu, s->piv, n, s->Bv, nv, nv);
-    for (i = 0; i < n * nx; ++i) {
+}
+
+/* Step k of the LU factorization of Mbar with partial pivoting. */
+aef_status_t aef_ssm_factor_step(aef_ssm_t *s, unsigned k)
+{
+    double *a = s->lu;
+    const unsigned n = s->n;
+    unsigned p = k, i, j;
+    double best = fabs(a[k * n + k]);
+    for (i = k + 1; i < n; ++i) {
+        if (fabs(a[i * n + k]) > best) {
+            best = fabs(a[i * n + k]);
+            p = i;
+        }
+    }
+    s->piv[k] = p;
+    if (!(best > 0.0)) {
+        return AEF_ERR_SINGULAR;
+    }
+    if (p != k) {
+        for (j = 0; j < n; ++j) {
+            double t = a[k * n + j];
+            a[k * n + j] = a[p * n + j];
+            a[p * n + j] = t;
+        }
+    }
+    s->pmax = best > s->pmax ? best : s->pmax;
+    s->pmin = best < s->pmin ? best : s->pmin;
+    for (i = k + 1; i < n; ++i) {
+        double f = a[i * n + k] / a[k * n + k];
+        a[i * n + k] = f;
+        for (j = k + 1; j < n; ++j) {
+            a[i * n + j] -= f * a[k * n + j];
+        }
+    }
+    if (k + 1 == n && s->pmin < AEF_SSM_PIVOT_RTOL * s->pmax) {
+        return AEF_ERR_SINGULAR;
+    }
+    return AEF_OK;
+}
+
+/* Solve (LU) X = B in place for column c of b (row stride `stride`). */
+static void lu_solve_column(const aef_ssm_t *s, double *b, unsigned stride,
+                            unsigned c)
+{
+    const double *lu = s->lu;
+    const unsigned n = s->n;
+    unsigned i, k;
+    for (k = 0; k < n; ++k) {
+        if (s->piv[k] != k) {
+            double t = b[k * stride + c];
+            b[k * stride + c] = b[s->piv[k] * stride + c];
+            b[s->piv[k] * stride + c] = t;
+        }
+    }
+    for (i = 1; i < n; ++i) {
+        double acc = b[i * stride + c];
+        for (k = 0; k < i; ++k) {
+            acc -= lu[i * n + k] * b[k * stride + c];
+        }
+        b[i * stride + c] = acc;
+    }
+    for (i = n; i-- > 0;) {
+        double acc = b[i * stride + c];
+        for (k = i + 1; k < n; ++k) {
+            acc -= lu[i * n + k] * b[k * stride + c];
+        }
+        b[i * stride + c] = acc / lu[i * n + i];
+    }
+}
+
+void aef_ssm_solve_column(aef_ssm_t *s, unsigned k)
+{
+    if (k < s->nx) {
+        lu_solve_column(s, s->Z, s->nx, k);
+    } else {
+        lu_solve_column(s, s->Bv, s->nv, k - s->nx);
+    }
+}
+
+aef_status_t aef_ssm_finish(const aef_ssm_t *s)
+{
+    unsigned i;
+    for (i = 0; i < s->n * s->nx; ++i) {
         if (!isfinite(s->Z[i])) {
             return AEF_ERR_SINGULAR;
         }
     }
     return AEF_OK;
+}
+
+aef_status_t aef_ssm_build_cfg(unsigned long signature, size_t size,
+                               aef_ssm_t *s, const aef_model_t *m, double U,
+                               double rho)
+{
+    aef_status_t st = aef_config_check(signature, size, sizeof(aef_ssm_t));
+    unsigned i;
+    if (st == AEF_OK) {
+        st = aef_ssm_begin(s, m, U, rho);
+    }
+    if (st == AEF_OK) {
+        st = aef_model_check(m);
+    }
+    if (st != AEF_OK) {
+        return st;
+    }
+    for (i = 0; i < s->n; ++i) {
+        aef_ssm_form_row(s, i);
+    }
+    for (i = 0; i < s->n && st == AEF_OK; ++i) {
+        st = aef_ssm_factor_step(s, i);
+    }
+    if (st != AEF_OK) {
+        return st;
+    }
+    for (i = 0; i < s->nx + s->nv; ++i) {
+        aef_ssm_solve_column(s, i);
+    }
+    return aef_ssm_finish(s);
 }
 
 double aef_ssm_joint_eps(const aef_ssm_t *s, unsigned j, const double *x)

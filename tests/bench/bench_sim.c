@@ -90,7 +90,7 @@ int main(int argc, char **argv)
             aef_sim_step(&sim, NULL);
         }
         printf("%lu steps, %lu with a switch, nx %u\n", sim.steps, sim.slow_steps,
-               sim.ssm.nx);
+               aef_sim_active(&sim)->ssm.nx);
         return 0;
     }
 
@@ -116,7 +116,7 @@ int main(int argc, char **argv)
     printf("  %-40s %6s %10s %12s %10s\n", "model", "nx", "ns/step", "sim s/wall s",
            "switch %");
     printf("  %-40s %6u %10.1f %12.0f %10.2f\n", "section, freeplay LCO, h 1 ms",
-           sim.ssm.nx, ns_sec, 1e-3 / (ns_sec * 1e-9),
+           aef_sim_active(&sim)->ssm.nx, ns_sec, 1e-3 / (ns_sec * 1e-9),
            100.0 * (double)sim.slow_steps / (double)sim.steps);
     setup_synth();
     n = 200000;
@@ -126,10 +126,10 @@ int main(int argc, char **argv)
     }
     ns_syn = 1e9 * (aef_bench_now() - t0) / (double)n;
     printf("  %-40s %6u %10.1f %12.0f %10.2f\n", "synthetic 12+4 DOF, 6 lags, h 0.1 ms",
-           sim.ssm.nx, ns_syn, 1e-4 / (ns_syn * 1e-9),
+           aef_sim_active(&sim)->ssm.nx, ns_syn, 1e-4 / (ns_syn * 1e-9),
            100.0 * (double)sim.slow_steps / (double)sim.steps);
     printf("  synthetic / nx^2 = %.2f ns per nx^2\n",
-           ns_syn / (double)(sim.ssm.nx * sim.ssm.nx));
+           ns_syn / (double)(aef_sim_active(&sim)->ssm.nx * aef_sim_active(&sim)->ssm.nx));
 
     /* CVODE on the same LCO: tighten until its amplitude matches ours */
     printf("CVODE (Adams, rootfinding on the gap, restart at each switch), same "

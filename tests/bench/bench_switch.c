@@ -69,10 +69,10 @@ static int run(const char *dir, const char *name, double U)
     }
     qsort(ops, STEPS, sizeof ops[0], cmp_ul);
     qsort(wall, STEPS, sizeof wall[0], cmp_d);
-    printf("  %-9s %3u %5u %3u %3u %9lu %9lu %9lu %7.2f %9lu %8.0f %8.0f %7.2f\n", name, sim.ssm.nx,
-           (unsigned)nslow, sim.ngrid, sim.nterms, ops[STEPS / 2], ops[STEPS * 99 / 100], ops_sw,
+    printf("  %-9s %3u %5u %3u %3u %9lu %9lu %9lu %7.2f %9lu %8.0f %8.0f %7.2f\n", name, aef_sim_active(&sim)->ssm.nx,
+           (unsigned)nslow, aef_sim_active(&sim)->ngrid, aef_sim_active(&sim)->nterms, ops[STEPS / 2], ops[STEPS * 99 / 100], ops_sw,
            (double)ops_sw / (double)ops[STEPS / 2],
-           AEF_SIM_WORK_BOUND(sim.ssm.nx, sim.ssm.nv, sim.ssm.nj, sim.ngrid, sim.nterms),
+           AEF_SIM_WORK_BOUND(aef_sim_active(&sim)->ssm.nx, aef_sim_active(&sim)->ssm.nv, aef_sim_active(&sim)->ssm.nj, aef_sim_active(&sim)->ngrid, aef_sim_active(&sim)->nterms),
            1e9 * wall[STEPS / 2], 1e9 * (nslow ? sw_sum / (double)nslow : 0.0),
            sw_max / wall[STEPS / 2]);
     free(blob);

@@ -125,7 +125,7 @@ int main(void)
     {
         double wr[AEF_MAX_STATES], wi[AEF_MAX_STATES];
         probe_begin();
-        aef_ssm_eigenvalues(&sim.ssm, 1, wr, wi, eig_work);
+        aef_ssm_eigenvalues(&aef_sim_active(&sim)->ssm, 1, wr, wi, eig_work);
         probe_end("aef_ssm_eigenvalues");
     }
     {

@@ -248,9 +248,9 @@ static aef_status_t fly(const steps_case_t *c, uint32_t empty)
     st = aef_sim_init(&sim, c->model, c->U, c->rho, c->h);
     b = timer_now();
     init = ticks_between(a, b);
-    if (st == AEF_OK && sim.ssm.nx != c->nx0) {
+    if (st == AEF_OK && aef_sim_active(&sim)->ssm.nx != c->nx0) {
         printf("error %s: %u states settled, the table has %u\n", c->name, c->nx0,
-               sim.ssm.nx);
+               aef_sim_active(&sim)->ssm.nx);
         st = AEF_ERR_RANGE;
     }
     if (st == AEF_OK) {
@@ -258,7 +258,7 @@ static aef_status_t fly(const steps_case_t *c, uint32_t empty)
     }
     printf("# steps %s: nx %u at %g m/s, %g kg/m^3, h %g s, from the host's state after %g s "
            "(a limit cycle of %.4g half-gaps at %.4g Hz)\n",
-           c->name, sim.ssm.nx, c->U, c->rho, c->h, c->t0, c->amp, c->freq);
+           c->name, aef_sim_active(&sim)->ssm.nx, c->U, c->rho, c->h, c->t0, c->amp, c->freq);
     slow0 = sim.slow_steps;
     sw0 = sim.switches;
     for (k = 0; k < STEPS_MEASURED && st == AEF_OK; ++k) {
@@ -285,7 +285,7 @@ static aef_status_t fly(const steps_case_t *c, uint32_t empty)
         printf("error %s: %s after %u steps\n", c->name, aef_status_str(st), k);
         return st;
     }
-    report(c, sim.ssm.nx, init);
+    report(c, aef_sim_active(&sim)->ssm.nx, init);
     return AEF_OK;
 }
 

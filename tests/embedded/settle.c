@@ -49,7 +49,7 @@ static int settle(FILE *out, const char *name, const aef_model_t *m, double U, d
         fprintf(stderr, "settle: %s: %s after %lu steps\n", name, aef_status_str(st), k);
         return 1;
     }
-    memcpy(xs, sim.x, sim.ssm.nx * sizeof xs[0]);
+    memcpy(xs, sim.x, aef_sim_active(&sim)->ssm.nx * sizeof xs[0]);
     slow0 = sim.slow_steps;
     for (k = 0; k < STEPS_MEASURED && st == AEF_OK; ++k) {
         st = aef_sim_step(&sim, NULL);
@@ -73,18 +73,18 @@ static int settle(FILE *out, const char *name, const aef_model_t *m, double U, d
             "\n/* %s: nx %u, U %.17g m/s, rho %.17g kg/m^3, h %.17g s; %lu steps from %g "
             "half-gaps;\n * then %u steps: a limit cycle of period %u, %.6g half-gaps, %.6g Hz, "
             "%lu steps with a switch */\n",
-            name, sim.ssm.nx, U, rho, h, n_settle, STEPS_START_HALF_GAPS, STEPS_MEASURED,
+            name, aef_sim_active(&sim)->ssm.nx, U, rho, h, n_settle, STEPS_START_HALF_GAPS, STEPS_MEASURED,
             ex.period_count, ex.amplitude, ex.frequency, sim.slow_steps - slow0);
     fprintf(out, "#define STEPS_T0_%s %a\n#define STEPS_AMP_%s %a\n#define STEPS_FREQ_%s %a\n",
             name, (double)n_settle * h, name, ex.amplitude, name, ex.frequency);
-    fprintf(out, "static const double steps_x0_%s[%u] = {", name, sim.ssm.nx);
-    for (i = 0; i < sim.ssm.nx; ++i) {
-        fprintf(out, "%s%a%s", i % 4 == 0 ? "\n    " : " ", xs[i], i + 1 < sim.ssm.nx ? "," : "");
+    fprintf(out, "static const double steps_x0_%s[%u] = {", name, aef_sim_active(&sim)->ssm.nx);
+    for (i = 0; i < aef_sim_active(&sim)->ssm.nx; ++i) {
+        fprintf(out, "%s%a%s", i % 4 == 0 ? "\n    " : " ", xs[i], i + 1 < aef_sim_active(&sim)->ssm.nx ? "," : "");
     }
     fprintf(out, "\n};\n");
     printf("settle: %s: nx %u, %lu steps to a limit cycle of %.4g half-gaps at %.4g Hz "
            "(%lu of the next %u steps with a switch)\n",
-           name, sim.ssm.nx, n_settle, ex.amplitude, ex.frequency, sim.slow_steps - slow0,
+           name, aef_sim_active(&sim)->ssm.nx, n_settle, ex.amplitude, ex.frequency, sim.slow_steps - slow0,
            STEPS_MEASURED);
     return 0;
 }

@@ -46,7 +46,7 @@ static void check_linear(const aef_model_t *m, double U, double rho, double h,
     double x0[NX], ref[NX], g[NX], err = 0.0, scale = 0.0;
     unsigned i, k;
     assert_int_equal(aef_sim_init(&sim, m, U, rho, h), AEF_OK);
-    for (i = 0; i < sim.ssm.nx; ++i) {
+    for (i = 0; i < aef_sim_active(&sim)->ssm.nx; ++i) {
         x0[i] = 0.01 * uniform();
     }
     assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
@@ -54,20 +54,20 @@ static void check_linear(const aef_model_t *m, double U, double rho, double h,
         assert_int_equal(aef_sim_step(&sim, u), AEF_OK);
     }
     assert_int_equal(aef_ref_state_matrix(m, U, rho, 0, Aref, Gref), 0);
-    for (i = 0; i < sim.ssm.nx; ++i) {
+    for (i = 0; i < aef_sim_active(&sim)->ssm.nx; ++i) {
         g[i] = 0.0;
-        for (k = 0; k < sim.ssm.nu; ++k) {
-            g[i] += Gref[i * sim.ssm.nv + k] * u[k];
+        for (k = 0; k < aef_sim_active(&sim)->ssm.nu; ++k) {
+            g[i] += Gref[i * aef_sim_active(&sim)->ssm.nv + k] * u[k];
         }
     }
-    assert_int_equal(aef_ref_solution(Aref, sim.ssm.nx, x0, g, h * steps, ref), 0);
-    for (i = 0; i < sim.ssm.nx; ++i) {
+    assert_int_equal(aef_ref_solution(Aref, aef_sim_active(&sim)->ssm.nx, x0, g, h * steps, ref), 0);
+    for (i = 0; i < aef_sim_active(&sim)->ssm.nx; ++i) {
         err = fmax(err, fabs(sim.x[i] - ref[i]));
         scale = fmax(scale, fabs(ref[i]));
     }
     print_message("linear, nx = %u, %u steps of %g s: max error %.2e of max %.2e "
                   "(relative %.2e)\n",
-                  sim.ssm.nx, steps, h, err, scale, err / scale);
+                  aef_sim_active(&sim)->ssm.nx, steps, h, err, scale, err / scale);
     /* issue target: 1e-8 relative */
     assert_true(err <= 1e-8 * scale);
 }
@@ -231,7 +231,7 @@ static void test_graze_is_located(void **state)
     print_message("graze: %lu switches in one 0.1 s step, %lu in 100 fine steps "
                   "(relative difference %.2e)\n", sim.switches, sim2.switches, err);
     assert_int_equal(sim2.switches, 2);
-    assert_true(aef_ssm_region(&sim.ssm, 0, sim.x[1]) == 0);
+    assert_true(aef_ssm_region(&aef_sim_active(&sim)->ssm, 0, sim.x[1]) == 0);
     assert_int_equal(sim.switches, sim2.switches);
     assert_true(err < 1e-9);
 }
@@ -239,10 +239,10 @@ static void test_graze_is_located(void **state)
 /* The work of every step of sim so far is under the header's bound. */
 static void assert_work_bounded(const aef_sim_t *si)
 {
-    const unsigned long bound = AEF_SIM_WORK_BOUND(si->ssm.nx, si->ssm.nv, si->ssm.nj,
-                                                   si->ngrid, si->nterms);
-    const unsigned long normal = (unsigned long)si->ssm.nx * (si->ssm.nx + si->ssm.nv) +
-                                 2ul * si->ssm.nj * (si->ssm.nx + si->ssm.nv);
+    const unsigned long bound = AEF_SIM_WORK_BOUND(aef_sim_active(si)->ssm.nx, aef_sim_active(si)->ssm.nv, aef_sim_active(si)->ssm.nj,
+                                                   aef_sim_active(si)->ngrid, aef_sim_active(si)->nterms);
+    const unsigned long normal = (unsigned long)aef_sim_active(si)->ssm.nx * (aef_sim_active(si)->ssm.nx + aef_sim_active(si)->ssm.nv) +
+                                 2ul * aef_sim_active(si)->ssm.nj * (aef_sim_active(si)->ssm.nx + aef_sim_active(si)->ssm.nv);
     print_message("work: largest step %lu multiply-adds = %.2f normal steps "
                   "(bound %lu = %.2f)\n", si->ops_max,
                   (double)si->ops_max / (double)normal, bound,
@@ -436,6 +436,76 @@ static void test_condition_change(void **state)
     aef_assert_close(sim.t, sim2.t, 1e-15, 0.0);
 }
 
+/*
+ * A condition prepared in slices while the loop runs: every slice with
+ * the budget of one normal step costs at most two; the loop keeps
+ * stepping on the old condition meanwhile; the bank made in slices is the
+ * one aef_sim_set_condition makes at once (bit for bit), and from the
+ * swap on the motion is the one of a simulator set to the new condition.
+ */
+static void test_prepare_in_slices(void **state)
+{
+    double x0[6] = {0.001, 0.02, 0.0, 0.1, 0.0, 0.0};
+    unsigned long step_work, largest = 0, slices = 0, before;
+    int done = 0;
+    unsigned k;
+    (void)state;
+    section(SEC_DELTA);
+    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(4.0), SEC_RHO, 1e-3),
+                     AEF_OK);
+    assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
+    for (k = 0; k < 300; ++k) {
+        assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
+    }
+    step_work = aef_sim_step_work(&sim);
+    assert_int_equal(aef_sim_prepare_run(&sim, step_work, &done), AEF_ERR_RANGE);
+    assert_int_equal(aef_sim_prepare(&sim, sec_speed(5.5), 1.0, 2e-3), AEF_OK);
+    while (!done) {
+        before = sim.prep.work;
+        assert_int_equal(aef_sim_prepare_run(&sim, step_work, &done), AEF_OK);
+        largest = sim.prep.work - before > largest ? sim.prep.work - before : largest;
+        ++slices;
+        if (!done) { /* the loop runs on the old condition meanwhile */
+            assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
+            aef_assert_close(aef_sim_active(&sim)->h, 1e-3, 0.0, 0.0);
+        }
+        assert_true(slices < 100000);
+    }
+    print_message("prepared in %lu slices of at most %lu multiply-adds (a normal "
+                  "step %lu, the unit bound %lu); %lu in all\n", slices, largest,
+                  step_work, AEF_SIM_UNIT_MAX(6ul, 3ul), sim.prep.work);
+    assert_true(slices == sim.prep.slices);
+    assert_true(largest <= step_work + AEF_SIM_UNIT_MAX(6ul, 3ul));
+    assert_true(AEF_SIM_UNIT_MAX(6ul, 3ul) <= step_work);
+    aef_assert_close(aef_sim_active(&sim)->h, 2e-3, 0.0, 0.0);
+    /* the same condition at once, from the state at the swap */
+    assert_int_equal(aef_sim_init(&sim2, &sec.model, sec_speed(5.5), 1.0, 2e-3),
+                     AEF_OK);
+    assert_memory_equal(aef_sim_active(&sim)->conf, aef_sim_active(&sim2)->conf,
+                        sizeof aef_sim_active(&sim)->conf);
+    assert_int_equal(aef_sim_set_state(&sim2, sim.x, sim.t), AEF_OK);
+    for (k = 0; k < 300; ++k) {
+        assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
+        assert_int_equal(aef_sim_step(&sim2, NULL), AEF_OK);
+    }
+    assert_memory_equal(sim.x, sim2.x, 6 * sizeof(double));
+    /* a preparation that fails leaves the old condition in force */
+    assert_int_equal(aef_sim_prepare(&sim, sec_speed(5.5), 1.0, 1.0), AEF_OK);
+    done = 0;
+    {
+        aef_status_t st = AEF_OK;
+        while (st == AEF_OK && !done) {
+            st = aef_sim_prepare_run(&sim, step_work, &done);
+        }
+        assert_int_equal(st, AEF_ERR_RANGE); /* too long a step for the grid */
+    }
+    aef_assert_close(aef_sim_active(&sim)->h, 2e-3, 0.0, 0.0);
+    assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
+    assert_int_equal(aef_sim_prepare(&sim, -1.0, 1.0, 1e-3), AEF_ERR_RANGE);
+    assert_int_equal(aef_sim_prepare(&sim, sec_speed(5.5), (double)NAN, 1e-3),
+                     AEF_ERR_NONFINITE);
+}
+
 /* A second integrator: CVODE (Adams, rootfinding on the thresholds,
  * rtol 1e-12) on the same right-hand side agrees with the runtime. */
 static int keep_last(double t, const double *x, void *ctx)
@@ -493,6 +563,7 @@ int main(void)
         cmocka_unit_test(test_divergence_guard),
         cmocka_unit_test(test_bad_inputs),
         cmocka_unit_test(test_condition_change),
+        cmocka_unit_test(test_prepare_in_slices),
         cmocka_unit_test(test_agrees_with_cvode),
     };
     return cmocka_run_group_tests_name("sim", tests, NULL, NULL);

@@ -15,6 +15,7 @@
 
 #include <stddef.h>
 
+#include "aefin/rt/real.h"
 #include "aefin/rt/status.h"
 
 /* Structural (fin) modes in the modal block, nm. */
@@ -67,6 +68,13 @@
 #define AEF_SIM_MAX_TERMS 24
 #endif
 
+/* Banks of the integrator's per-condition data: 2 lets a new condition be
+ * prepared in slices while the loop runs on the old (aef_sim_prepare); 1
+ * halves the RAM and makes every condition change blocking. */
+#ifndef AEF_SIM_BANKS
+#define AEF_SIM_BANKS 2
+#endif
+
 /* Points of one LCO monitoring branch table. */
 #ifndef AEF_MAX_LCO_POINTS
 #define AEF_MAX_LCO_POINTS 64
@@ -84,16 +92,9 @@
 #if AEF_MAX_MODES < 1 || AEF_MAX_EXTRA_DOFS < 0 || AEF_MAX_LAGS < 0 || \
     AEF_MAX_JOINTS < 0 || AEF_MAX_JOINTS > 8 || AEF_MAX_INPUTS < 0 ||     \
     AEF_MAX_LCO_POINTS < 2 || AEF_MAX_SWITCHES_PER_STEP < 1 ||            \
-    AEF_SIM_MAX_GRID < 1 || AEF_SIM_MAX_TERMS < 8
+    AEF_SIM_MAX_GRID < 1 || AEF_SIM_MAX_TERMS < 8 || AEF_SIM_BANKS < 1 ||  \
+    AEF_SIM_BANKS > 2
 #error "aefin: invalid compile-time maxima in aefin/rt/config.h"
-#endif
-
-/* The runtime's real type as the size of the type in bytes: 8, double, the
- * only one here. A slot of the configuration signature, so that a float
- * build (DESIGN.md) is told apart from a double one; a header choosing the
- * real type defines it first (the same value for double). */
-#ifndef AEF_REAL_ID
-#define AEF_REAL_ID 8u
 #endif
 
 /*
@@ -114,16 +115,18 @@
 #define AEF_CONFIG_MIX_(h, v) \
     ((((h) ^ (unsigned long)(v)) * 16777619ul) & 0xFFFFFFFFul)
 #define AEF_CONFIG_SIGNATURE_OF(modes, extra, lags, joints, inputs, switches, \
-                                lco, grid, terms, real)                       \
+                                lco, grid, terms, banks, real)                \
     AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(           \
     AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(           \
-    AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(2166136261ul, modes), extra), lags),      \
-    joints), inputs), switches), lco), grid), terms), real)
+    AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(2166136261ul, modes),     \
+    extra), lags), joints), inputs), switches), lco), grid), terms), banks),  \
+    real)
 #define AEF_CONFIG_SIGNATURE                                                  \
     AEF_CONFIG_SIGNATURE_OF(AEF_MAX_MODES, AEF_MAX_EXTRA_DOFS, AEF_MAX_LAGS,   \
                             AEF_MAX_JOINTS, AEF_MAX_INPUTS,                   \
                             AEF_MAX_SWITCHES_PER_STEP, AEF_MAX_LCO_POINTS,    \
-                            AEF_SIM_MAX_GRID, AEF_SIM_MAX_TERMS, AEF_REAL_ID)
+                            AEF_SIM_MAX_GRID, AEF_SIM_MAX_TERMS,              \
+                            AEF_SIM_BANKS, AEF_REAL_ID)
 
 /*
  * Init functions. Every runtime function that initializes an object of the

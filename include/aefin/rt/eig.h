@@ -31,6 +31,11 @@ aef_status_t aef_eig_real(double *a, unsigned n, double *wr, double *wi);
  */
 void aef_eig_balance(double *a, unsigned n);
 
+/* aef_eig_balance_row: one row i (1..n) of a balancing sweep, O(n): 1 when
+ * it scaled row and column i; aef_eig_balance repeats sweeps of rows 1..n
+ * until none scales (a preparation in slices runs them one by one). */
+int aef_eig_balance_row(double *a, unsigned n, unsigned i);
+
 #ifdef __cplusplus
 }
 #endif

@@ -85,6 +85,9 @@ extern "C" {
     ((AEF_MAX_STATES + AEF_SIM_BLOCK - 1) / AEF_SIM_BLOCK * AEF_SIM_BLOCK)
 #define AEF_SIM_MAT (AEF_SIM_ROWS_PAD * AEF_SIM_ROW)
 
+/* The largest unit of work of a preparation (multiply-adds). */
+#define AEF_SIM_UNIT_MAX(nx, nv) ((unsigned long)(nx) * ((nx) + (nv)) + 2ul * (nx))
+
 /* Rows padded to whole blocks: r rows take AEF_SIM_PAD(r). */
 #define AEF_SIM_PAD(r) (((r) + AEF_SIM_BLOCK - 1) / AEF_SIM_BLOCK * AEF_SIM_BLOCK)
 
@@ -126,15 +129,42 @@ typedef struct aef_sim_conf {
     double gcorr[AEF_MAX_JOINTS][AEF_SIM_ROWS_PAD * AEF_SIM_MAX_TERMS];
 } aef_sim_conf_t;
 
-typedef struct aef_sim {
-    aef_ssm_t ssm;
+/* Everything that depends on the flight condition: the step reads the
+ * active bank while a preparation fills the other. */
+typedef struct aef_sim_bank {
+    aef_ssm_t ssm;   /* the condition's state space */
     double h;        /* step, s */
     double dt;       /* grid sub-interval h / ngrid, s */
     double rho;      /* largest ||A_c|| dt */
     unsigned nconf;  /* 2^nj */
     unsigned ngrid;  /* N, sub-intervals per step */
     unsigned nterms; /* K, Taylor terms over a sub-interval */
+    double inv[AEF_SIM_MAX_TERMS + 1]; /* 1 / q, q = 1..K, at [q - 1] */
     aef_sim_conf_t conf[AEF_MAX_CONFIGS];
+} aef_sim_bank_t;
+
+/* A preparation of a condition in slices (aef_sim_prepare): where it
+ * stands, and its own scratch (the step's is in use meanwhile). */
+typedef struct aef_sim_prep {
+    int phase;             /* 0: none in progress (sim_grid.c) */
+    unsigned bank;         /* the bank it fills */
+    unsigned c, j, i, k;   /* its cursors */
+    unsigned sweeps;       /* balancing sweeps of the configuration */
+    int scaled;            /* the sweep so far scaled a row */
+    aef_status_t status;   /* of the last preparation */
+    unsigned long work;    /* multiply-adds of the last (or current) one */
+    unsigned long slices;  /* aef_sim_prepare_run calls it took */
+    double xe[AEF_MAX_STATES], tv[AEF_MAX_STATES], tw[AEF_MAX_STATES];
+    double col[AEF_MAX_STATES], y[AEF_MAX_STATES];
+    double e[AEF_MAX_FORCING], acc[AEF_MAX_DOFS];
+    double rowbuf[2][AEF_SIM_ROW];
+} aef_sim_prep_t;
+
+typedef struct aef_sim {
+    const aef_model_t *model;
+    aef_sim_bank_t bank[AEF_SIM_BANKS];
+    unsigned active; /* the bank the step reads */
+    aef_sim_prep_t prep;
     double x[AEF_MAX_STATES]; /* state */
     double t;                 /* time, s */
     int region[AEF_MAX_JOINTS];
@@ -149,13 +179,9 @@ typedef struct aef_sim {
     double x1[AEF_MAX_STATES];
     double xa[AEF_MAX_STATES];
     double seg[AEF_MAX_STATES];
-    double work[2 * AEF_MAX_STATES];
     double coef[AEF_MAX_JOINTS][AEF_SIM_PAD(AEF_SIM_MAX_TERMS + 1)];
     double gvals[AEF_MAX_JOINTS][AEF_SIM_PAD(2 * AEF_SIM_MAX_GRID)];
-    double rowbuf[2][AEF_SIM_ROW];
-    double inv[AEF_SIM_MAX_TERMS + 1]; /* 1 / q, q = 1..K, at [q - 1] */
     double cw[3][AEF_SIM_MAX_TERMS + 1]; /* the correction's series */
-    double acc[AEF_MAX_DOFS];
     int ready;
 } aef_sim_t;
 
@@ -175,11 +201,46 @@ aef_status_t aef_sim_init_cfg(unsigned long signature, size_t size,
                               aef_sim_t *sim, const aef_model_t *model,
                               double U, double rho, double h);
 
-/* aef_sim_set_condition: new U, rho, h; keeps the state and time. Cost as
- * documented above. On failure the simulator is unusable until a
- * successful call (aef_sim_step returns AEF_ERR_RANGE). */
+/* aef_sim_set_condition: new U, rho, h; keeps the state and time. Runs
+ * a whole preparation (below) at once: it blocks for its work, about
+ * aef_sim_t.prep.work multiply-adds. On failure the condition before it
+ * stays in force (with AEF_SIM_BANKS 1, the simulator is unusable until a
+ * successful call: aef_sim_step returns AEF_ERR_RANGE). Statuses of
+ * aef_sim_init. */
 aef_status_t aef_sim_set_condition(aef_sim_t *sim, double U, double rho,
                                    double h);
+
+/*
+ * Changing the condition while the loop runs. aef_sim_prepare starts a
+ * preparation of (U, rho, h) in the spare bank (it replaces one in
+ * progress); each aef_sim_prepare_run then does a slice of it, units of
+ * work until `budget` multiply-adds are spent (a unit is at most
+ * AEF_SIM_UNIT_MAX(nx, nv) = nx (nx + nv) + 2 nx, at most one normal
+ * step's work: with budget = aef_sim_step_work(sim), a slice costs at most
+ * two normal steps). The slice that completes it makes the new condition
+ * the active one before it returns, so the switch falls between two steps
+ * (*done = 1). Meanwhile aef_sim_step runs on the old condition. The work
+ * of a preparation (aef_sim_t.prep.work after it) is, per configuration,
+ * K (nx + nv) applies of the state space for the sub-interval's
+ * transition, N - 1 compositions of nx (nx + nv)^2, and O((K + N) nj nx r)
+ * for the rows, plus O(n^2 (n + nx)) for the state space; the bundled
+ * fin's tables take 400 to 600 thousand. RAM: the second bank,
+ * sizeof(aef_sim_bank_t) (AEF_SIM_BANKS 2, the default; 1 saves it and
+ * makes aef_sim_prepare return AEF_ERR_RANGE).
+ * aef_sim_prepare: AEF_ERR_NULL, AEF_ERR_RANGE (not initialized, one bank,
+ * U <= 0, rho < 0, h <= 0), AEF_ERR_NONFINITE. aef_sim_prepare_run:
+ * AEF_ERR_NULL, AEF_ERR_RANGE (none in progress), or the status of a
+ * preparation that failed (aef_sim_init's: the old condition stays).
+ */
+aef_status_t aef_sim_prepare(aef_sim_t *sim, double U, double rho, double h);
+aef_status_t aef_sim_prepare_run(aef_sim_t *sim, unsigned long budget, int *done);
+
+/* The multiply-adds of a normal step at the active condition,
+ * nx (nx + nv) + 2 nj (nx + nv): the natural slice budget. 0 for NULL. */
+unsigned long aef_sim_step_work(const aef_sim_t *sim);
+
+/* The active bank (its state space: aef_sim_active(sim)->ssm). */
+const aef_sim_bank_t *aef_sim_active(const aef_sim_t *sim);
 
 /* aef_sim_set_state: x (nx entries, finite) and time t (s). */
 aef_status_t aef_sim_set_state(aef_sim_t *sim, const double *x, double t);

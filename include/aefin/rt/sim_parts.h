@@ -16,13 +16,17 @@ extern "C" {
 #endif
 
 /*
- * aef_sim_grid_build: for the condition in sim->ssm (built) and step
- * sim->h, choose the grid (ngrid, dt, nterms) and fill every
- * configuration's transitions, joint rows, Taylor rows and correction
- * vectors. AEF_ERR_RANGE when the step is too long for the grid (see
- * sim.h). Work as in sim.h ("Work").
+ * aef_sim_grid_begin: start a preparation of (U, rho, h) into bank `bank`
+ * of sim (its model checked): statuses of aef_ssm_begin, AEF_ERR_RANGE for
+ * h <= 0, AEF_ERR_NONFINITE. aef_sim_grid_run: units of it until budget
+ * multiply-adds are spent (the last may pass it by AEF_SIM_UNIT_MAX); *done
+ * = 1 when the bank is complete. AEF_ERR_RANGE when none is in progress,
+ * or the status it failed with (AEF_ERR_SINGULAR, AEF_ERR_RANGE for a step
+ * too long for the grid). Work as in sim.h.
  */
-aef_status_t aef_sim_grid_build(aef_sim_t *sim);
+aef_status_t aef_sim_grid_begin(aef_sim_t *sim, unsigned bank, double U,
+                                double rho, double h);
+aef_status_t aef_sim_grid_run(aef_sim_t *sim, unsigned long budget, int *done);
 
 /*
  * aef_sim_switch_step: the step from sim->x in configuration sim->region

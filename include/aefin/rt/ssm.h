@@ -51,6 +51,7 @@ typedef struct aef_ssm {
     double dk[AEF_MAX_JOINTS]; /* k_j - k_gap_j */
     double lu[AEF_MAX_DOFS * AEF_MAX_DOFS]; /* LU of Mbar, row-major */
     unsigned piv[AEF_MAX_DOFS];
+    double pmax, pmin; /* largest and smallest LU pivot magnitudes */
 } aef_ssm_t;
 
 /*
@@ -68,6 +69,24 @@ typedef struct aef_ssm {
 aef_status_t aef_ssm_build_cfg(unsigned long signature, size_t size,
                                aef_ssm_t *ssm, const aef_model_t *model,
                                double U, double rho);
+
+/*
+ * The build in pieces, for a preparation that runs in slices
+ * (aefin/rt/sim.h, aef_sim_prepare): aef_ssm_begin checks U and rho as
+ * aef_ssm_build does and records the dimensions (the model is not checked
+ * again: its caller has checked it); then aef_ssm_form_row for i = 0..n-1
+ * (O(n nx) each), aef_ssm_factor_step for k = 0..n-1 (O((n - k)^2);
+ * AEF_ERR_SINGULAR, at the last step also for pivots spanning more than
+ * 1/AEF_SSM_PIVOT_RTOL), aef_ssm_solve_column for k = 0..nx+nv-1 (O(n^2))
+ * and aef_ssm_finish (AEF_ERR_SINGULAR for a non-finite Z). aef_ssm_build
+ * is these in order, after aef_model_check.
+ */
+aef_status_t aef_ssm_begin(aef_ssm_t *ssm, const aef_model_t *model, double U,
+                           double rho);
+void aef_ssm_form_row(aef_ssm_t *ssm, unsigned i);
+aef_status_t aef_ssm_factor_step(aef_ssm_t *ssm, unsigned k);
+void aef_ssm_solve_column(aef_ssm_t *ssm, unsigned k);
+aef_status_t aef_ssm_finish(const aef_ssm_t *ssm);
 
 /* Relative displacement eps_j = c_j . q (m or rad) and its rate of joint j
  * at state x; j < nj (not checked: internal use by validated callers). */
