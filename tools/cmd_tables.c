@@ -42,7 +42,7 @@ static void usage(FILE *fp)
     fprintf(fp,
             "usage: aefin tables CASE.ini [--modes FILE] [--rfa FILE] [--actuator]\n"
             "                    [--freeplay ANGLE] [--lco FILE [--lco-set N]] [--symbol NAME]\n"
-            "                    [-o DIR]\n"
+            "                    [--real double|float] [-o DIR]\n"
             "  --modes FILE     modes file (default out/modes/fm_basis.bin)\n"
             "  --rfa FILE       fit from aefin rfa (default out/rfa/rfa.bin)\n"
             "  --actuator       hold the root by the case's [actuator] drive train (its\n"
@@ -52,6 +52,9 @@ static void usage(FILE *fp)
             "  --lco FILE       lco.csv of aefin lco: its branch as monitoring points\n"
             "  --lco-set N      which branch (1 K_theta, 2 dynamic stiffness; default 1)\n"
             "  --symbol NAME    the C table's name (default aef_table_fin)\n"
+            "  --real T         the runtime's real type the table is for: double (default)\n"
+            "                   or float (libaefin_rt_f32.a, -DAEF_REAL_FLOAT): every number\n"
+            "                   rounded to float; the flutter point printed is the double one\n"
             "  -o DIR           output directory (default out/tables; created)\n");
 }
 
@@ -113,6 +116,7 @@ int aef_cmd_tables(int argc, char **argv)
     const char *lco = NULL, *symbol = "aef_table_fin", *dir = "out/tables", *freeplay = NULL;
     long lco_set = 1;
     int a, rc = 1, actuator = 0;
+    unsigned es = 8;
     aef_modes_file_t mf;
     aef_rfa_t r;
     aef_rfa_meta_t meta;
@@ -148,6 +152,14 @@ int aef_cmd_tables(int argc, char **argv)
             freeplay = argv[++a];
         } else if (strcmp(argv[a], "--actuator") == 0) {
             actuator = 1;
+        } else if (strcmp(argv[a], "--real") == 0 && a + 1 < argc) {
+            ++a;
+            if (strcmp(argv[a], "double") == 0 || strcmp(argv[a], "float") == 0) {
+                es = argv[a][0] == 'f' ? 4u : 8u;
+            } else {
+                aef_cli_error(cmd, "--real: '%s' is neither double nor float", argv[a]);
+                return 2;
+            }
         } else if (argv[a][0] == '-' || case_path != NULL) {
             aef_cli_error(cmd, "unexpected argument '%s'", argv[a]);
             usage(stderr);
@@ -221,8 +233,8 @@ int aef_cmd_tables(int argc, char **argv)
                       lco != NULL ? ", " : "", lco != NULL ? lco : "");
         return 1;
     }
-    snprintf(opts, sizeof opts, "actuator %d delta %.17g k_theta %.17g lco_set %ld symbol %s",
-             actuator, o.delta, o.k_theta, lco_set, symbol);
+    snprintf(opts, sizeof opts, "actuator %d delta %.17g k_theta %.17g lco_set %ld symbol %s%s",
+             actuator, o.delta, o.k_theta, lco_set, symbol, es == 4 ? " real float" : "");
     aef_sha256_update(&h, opts, strlen(opts));
     aef_sha256_final(&h, hash);
     o.input_hash = hash;
@@ -259,10 +271,10 @@ int aef_cmd_tables(int argc, char **argv)
     if (st == AEF_OK) {
         st = c_path == NULL || h_path == NULL || b_path == NULL
                  ? AEF_ERR_NOMEM
-                 : aef_table_write_c(&t.model, symbol, c_path, h_path);
+                 : aef_table_write_c_as(&t.model, es, symbol, c_path, h_path);
     }
     if (st == AEF_OK) {
-        st = aef_table_write_blob(&t.model, b_path);
+        st = aef_table_write_blob_as(&t.model, es, b_path);
     }
     if (st != AEF_OK) {
         aef_cli_error(cmd, "%s: %s", dir, aef_status_str(st));

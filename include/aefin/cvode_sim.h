@@ -76,7 +76,7 @@ void aef_cvode_opts_default(aef_cvode_opts_t *o);
  * at a fixed density the right-hand side is quadratic in U, so it is
  * combined from three state spaces built at nearby speeds (three
  * right-hand sides per evaluation, exact to rounding): a speed ramp runs
- * in ~1.1 times the fixed condition's time. A callback returning the
+ * in ~1.1 to 1.3 times the fixed condition's time. A callback returning the
  * fixed condition gives the fixed-condition run bit for bit.
  *
  * Statuses of aef_ssm_build, AEF_ERR_NULL, AEF_ERR_RANGE for bad options,

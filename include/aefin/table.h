@@ -4,7 +4,7 @@
  * as a binary blob (test computers; read with aef_model_from_blob) and as
  * C source (firmware; compiled in as const data).
  *
- * Both forms are exact (blob: the doubles' bytes; C: hex floating
+ * Both forms are exact (blob: the numbers' bytes; C: hex floating
  * literals) and deterministic: the same model gives byte-identical output.
  * Every writer validates the model first (aef_model_check, crc included: a
  * model built in memory must be sealed, aef_model_seal) and returns its
@@ -27,6 +27,22 @@ aef_status_t aef_table_blob(const aef_model_t *model, void **blob,
 
 /* aef_table_write_blob: aef_table_blob, written to path. */
 aef_status_t aef_table_write_blob(const aef_model_t *model, const char *path);
+
+/*
+ * The same for the runtime of either real type (aefin/rt/real.h): es = 8,
+ * double (the functions above), or es = 4, float: every array element and
+ * scalar rounded to the nearest float (the blob's flags say
+ * AEF_BLOB_FLAG_FLOAT, its header scalars are those floats as doubles; the
+ * C source's arrays are float, its crc that of the rounded contents), for
+ * a runtime built with -DAEF_REAL_FLOAT. AEF_ERR_RANGE for another es.
+ */
+aef_status_t aef_table_blob_as(const aef_model_t *model, unsigned es, void **blob,
+                               size_t *len);
+aef_status_t aef_table_write_blob_as(const aef_model_t *model, unsigned es,
+                                     const char *path);
+aef_status_t aef_table_write_c_as(const aef_model_t *model, unsigned es,
+                                  const char *symbol, const char *c_path,
+                                  const char *h_path);
 
 /*
  * aef_table_write_c: C source defining `const aef_model_t <symbol>` (and

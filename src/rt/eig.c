@@ -9,26 +9,26 @@
 
 #define A(i, j) a[((size_t)(i) - 1) * n + ((size_t)(j) - 1)]
 
-static double sign_of(double mag, double s)
+static aef_real_t sign_of(aef_real_t mag, aef_real_t s)
 {
-    return s >= 0.0 ? fabs(mag) : -fabs(mag);
+    return s >= AEF_R(0.0) ? AEF_FABS(mag) : -AEF_FABS(mag);
 }
 
 /* Scale row and column i (1-based) by a power of 2 that brings their
  * norms close; 1 when it scaled. */
-int aef_eig_balance_row(double *a, unsigned n, unsigned i)
+int aef_eig_balance_row(aef_real_t *a, unsigned n, unsigned i)
 {
-    const double radix = 2.0, sqrdx = 4.0;
-    double r = 0.0, c = 0.0;
+    const aef_real_t radix = AEF_R(2.0), sqrdx = AEF_R(4.0);
+    aef_real_t r = AEF_R(0.0), c = AEF_R(0.0);
     unsigned j;
     for (j = 1; j <= n; ++j) {
         if (j != i) {
-            c += fabs(A(j, i));
-            r += fabs(A(i, j));
+            c += AEF_FABS(A(j, i));
+            r += AEF_FABS(A(i, j));
         }
     }
-    if (c > 0.0 && r > 0.0) {
-        double g = r / radix, f = 1.0, s = c + r;
+    if (c > AEF_R(0.0) && r > AEF_R(0.0)) {
+        aef_real_t g = r / radix, f = AEF_R(1.0), s = c + r;
         while (c < g) {
             f *= radix;
             c *= sqrdx;
@@ -38,8 +38,8 @@ int aef_eig_balance_row(double *a, unsigned n, unsigned i)
             f /= radix;
             c /= sqrdx;
         }
-        if ((c + r) / f < 0.95 * s) {
-            g = 1.0 / f;
+        if ((c + r) / f < AEF_R(0.95) * s) {
+            g = AEF_R(1.0) / f;
             for (j = 1; j <= n; ++j) {
                 A(i, j) *= g;
             }
@@ -52,7 +52,7 @@ int aef_eig_balance_row(double *a, unsigned n, unsigned i)
     return 0;
 }
 
-void aef_eig_balance(double *a, unsigned n)
+void aef_eig_balance(aef_real_t *a, unsigned n)
 {
     int scaled = 1;
     unsigned i;
@@ -66,34 +66,34 @@ void aef_eig_balance(double *a, unsigned n)
 
 /* Reduce to upper Hessenberg form (Gaussian elimination with pivoting);
  * the part below the subdiagonal is zeroed. */
-static void hessenberg(double *a, unsigned n)
+static void hessenberg(aef_real_t *a, unsigned n)
 {
     unsigned m, i, j;
     for (m = 2; m < n; ++m) {
-        double x = 0.0;
+        aef_real_t x = AEF_R(0.0);
         unsigned p = m;
         for (j = m; j <= n; ++j) {
-            if (fabs(A(j, m - 1)) > fabs(x)) {
+            if (AEF_FABS(A(j, m - 1)) > AEF_FABS(x)) {
                 x = A(j, m - 1);
                 p = j;
             }
         }
         if (p != m) {
             for (j = m - 1; j <= n; ++j) {
-                double t = A(p, j);
+                aef_real_t t = A(p, j);
                 A(p, j) = A(m, j);
                 A(m, j) = t;
             }
             for (j = 1; j <= n; ++j) {
-                double t = A(j, p);
+                aef_real_t t = A(j, p);
                 A(j, p) = A(j, m);
                 A(j, m) = t;
             }
         }
-        if (x != 0.0) {
+        if (x != AEF_R(0.0)) {
             for (i = m + 1; i <= n; ++i) {
-                double y = A(i, m - 1);
-                if (y != 0.0) {
+                aef_real_t y = A(i, m - 1);
+                if (y != AEF_R(0.0)) {
                     y /= x;
                     A(i, m - 1) = y;
                     for (j = m; j <= n; ++j) {
@@ -108,56 +108,56 @@ static void hessenberg(double *a, unsigned n)
     }
     for (i = 3; i <= n; ++i) {
         for (j = 1; j + 1 < i; ++j) {
-            A(i, j) = 0.0;
+            A(i, j) = AEF_R(0.0);
         }
     }
 }
 
 /* Francis double-shift QR on an upper Hessenberg matrix. */
-static aef_status_t hqr(double *a, unsigned n, double *wr, double *wi)
+static aef_status_t hqr(aef_real_t *a, unsigned n, aef_real_t *wr, aef_real_t *wi)
 {
     int nn, m, l, k, j, its, i, mmin;
-    double z = 0.0, y, x, w, v, u, t, s, r = 0.0, q = 0.0, p = 0.0, anorm = 0.0;
+    aef_real_t z = AEF_R(0.0), y, x, w, v, u, t, s, r = AEF_R(0.0), q = AEF_R(0.0), p = AEF_R(0.0), anorm = AEF_R(0.0);
     for (i = 1; i <= (int)n; ++i) {
         for (j = (i > 1 ? i - 1 : 1); j <= (int)n; ++j) {
-            anorm += fabs(A(i, j));
+            anorm += AEF_FABS(A(i, j));
         }
     }
     nn = (int)n;
-    t = 0.0;
+    t = AEF_R(0.0);
     while (nn >= 1) {
         its = 0;
         do {
             for (l = nn; l >= 2; --l) {
-                s = fabs(A(l - 1, l - 1)) + fabs(A(l, l));
-                if (s == 0.0) {
+                s = AEF_FABS(A(l - 1, l - 1)) + AEF_FABS(A(l, l));
+                if (s == AEF_R(0.0)) {
                     s = anorm;
                 }
-                if (fabs(A(l, l - 1)) + s == s) {
-                    A(l, l - 1) = 0.0;
+                if (AEF_FABS(A(l, l - 1)) + s == s) {
+                    A(l, l - 1) = AEF_R(0.0);
                     break;
                 }
             }
             x = A(nn, nn);
             if (l == nn) { /* one root */
                 wr[nn - 1] = x + t;
-                wi[nn - 1] = 0.0;
+                wi[nn - 1] = AEF_R(0.0);
                 --nn;
             } else {
                 y = A(nn - 1, nn - 1);
                 w = A(nn, nn - 1) * A(nn - 1, nn);
                 if (l == nn - 1) { /* two roots */
-                    p = 0.5 * (y - x);
+                    p = AEF_R(0.5) * (y - x);
                     q = p * p + w;
-                    z = sqrt(fabs(q));
+                    z = AEF_SQRT(AEF_FABS(q));
                     x += t;
-                    if (q >= 0.0) {
+                    if (q >= AEF_R(0.0)) {
                         z = p + sign_of(z, p);
                         wr[nn - 2] = wr[nn - 1] = x + z;
-                        if (z != 0.0) {
+                        if (z != AEF_R(0.0)) {
                             wr[nn - 1] = x - w / z;
                         }
-                        wi[nn - 2] = wi[nn - 1] = 0.0;
+                        wi[nn - 2] = wi[nn - 1] = AEF_R(0.0);
                     } else {
                         wr[nn - 2] = wr[nn - 1] = x + p;
                         wi[nn - 2] = z;
@@ -173,9 +173,9 @@ static aef_status_t hqr(double *a, unsigned n, double *wr, double *wi)
                         for (i = 1; i <= nn; ++i) {
                             A(i, i) -= x;
                         }
-                        s = fabs(A(nn, nn - 1)) + fabs(A(nn - 1, nn - 2));
-                        y = x = 0.75 * s;
-                        w = -0.4375 * s * s;
+                        s = AEF_FABS(A(nn, nn - 1)) + AEF_FABS(A(nn - 1, nn - 2));
+                        y = x = AEF_R(0.75) * s;
+                        w = -AEF_R(0.4375) * s * s;
                     }
                     ++its;
                     for (m = nn - 2; m >= l; --m) {
@@ -185,43 +185,43 @@ static aef_status_t hqr(double *a, unsigned n, double *wr, double *wi)
                         p = (r * s - w) / A(m + 1, m) + A(m, m + 1);
                         q = A(m + 1, m + 1) - z - r - s;
                         r = A(m + 2, m + 1);
-                        s = fabs(p) + fabs(q) + fabs(r);
+                        s = AEF_FABS(p) + AEF_FABS(q) + AEF_FABS(r);
                         p /= s;
                         q /= s;
                         r /= s;
                         if (m == l) {
                             break;
                         }
-                        u = fabs(A(m, m - 1)) * (fabs(q) + fabs(r));
-                        v = fabs(p) * (fabs(A(m - 1, m - 1)) + fabs(z) +
-                                       fabs(A(m + 1, m + 1)));
+                        u = AEF_FABS(A(m, m - 1)) * (AEF_FABS(q) + AEF_FABS(r));
+                        v = AEF_FABS(p) * (AEF_FABS(A(m - 1, m - 1)) + AEF_FABS(z) +
+                                       AEF_FABS(A(m + 1, m + 1)));
                         if (u + v == v) {
                             break;
                         }
                     }
                     for (i = m + 2; i <= nn; ++i) {
-                        A(i, i - 2) = 0.0;
+                        A(i, i - 2) = AEF_R(0.0);
                         if (i != m + 2) {
-                            A(i, i - 3) = 0.0;
+                            A(i, i - 3) = AEF_R(0.0);
                         }
                     }
                     for (k = m; k <= nn - 1; ++k) {
                         if (k != m) {
                             p = A(k, k - 1);
                             q = A(k + 1, k - 1);
-                            r = 0.0;
+                            r = AEF_R(0.0);
                             if (k != nn - 1) {
                                 r = A(k + 2, k - 1);
                             }
-                            x = fabs(p) + fabs(q) + fabs(r);
-                            if (x != 0.0) {
+                            x = AEF_FABS(p) + AEF_FABS(q) + AEF_FABS(r);
+                            if (x != AEF_R(0.0)) {
                                 p /= x;
                                 q /= x;
                                 r /= x;
                             }
                         }
-                        s = sign_of(sqrt(p * p + q * q + r * r), p);
-                        if (s != 0.0) {
+                        s = sign_of(AEF_SQRT(p * p + q * q + r * r), p);
+                        if (s != AEF_R(0.0)) {
                             if (k == m) {
                                 if (l != m) {
                                     A(k, k - 1) = -A(k, k - 1);
@@ -263,7 +263,7 @@ static aef_status_t hqr(double *a, unsigned n, double *wr, double *wi)
     return AEF_OK;
 }
 
-aef_status_t aef_eig_real(double *a, unsigned n, double *wr, double *wi)
+aef_status_t aef_eig_real(aef_real_t *a, unsigned n, aef_real_t *wr, aef_real_t *wi)
 {
     size_t i;
     if (a == NULL || wr == NULL || wi == NULL) {

@@ -84,16 +84,16 @@ static const size_t section_offset[AEF_BLOB_NSECTIONS] = {
     offsetof(aef_model_t, lco_freq),
 };
 
-const double *aef_model_section(const aef_model_t *model, aef_blob_section_t s)
+const aef_real_t *aef_model_section(const aef_model_t *model, aef_blob_section_t s)
 {
-    const double *p = NULL;
+    const aef_real_t *p = NULL;
     if (model != NULL && (unsigned)s < AEF_BLOB_NSECTIONS) {
         memcpy(&p, (const char *)model + section_offset[s], sizeof p);
     }
     return p;
 }
 
-static void set_section(aef_model_t *model, unsigned s, const double *p)
+static void set_section(aef_model_t *model, unsigned s, const aef_real_t *p)
 {
     memcpy((char *)model + section_offset[s], &p, sizeof p);
 }
@@ -134,13 +134,13 @@ static uint32_t model_crc(const aef_model_t *m)
     const uint32_t dims[6] = {(uint32_t)m->nm, (uint32_t)m->na,
                               (uint32_t)m->nl, (uint32_t)m->nj,
                               (uint32_t)m->nu, (uint32_t)m->n_lco};
-    double scalars[4];
+    double scalars[4]; /* as a blob's header holds them */
     uint32_t crc;
     unsigned s;
-    scalars[0] = m->b_ref;
-    scalars[1] = m->mach;
-    scalars[2] = m->k_min;
-    scalars[3] = m->k_max;
+    scalars[0] = (double)m->b_ref;
+    scalars[1] = (double)m->mach;
+    scalars[2] = (double)m->k_min;
+    scalars[3] = (double)m->k_max;
     crc = aef_crc32(0, dims, sizeof dims);
     crc = aef_crc32(crc, m->tool_version, sizeof m->tool_version);
     crc = aef_crc32(crc, m->input_hash, sizeof m->input_hash);
@@ -149,7 +149,7 @@ static uint32_t model_crc(const aef_model_t *m)
         size_t count = aef_model_section_count(m, (aef_blob_section_t)s);
         if (count > 0) {
             crc = aef_crc32(crc, aef_model_section(m, (aef_blob_section_t)s),
-                            count * sizeof(double));
+                            count * sizeof(aef_real_t));
         }
     }
     return crc;
@@ -168,17 +168,18 @@ aef_status_t aef_model_seal(aef_model_t *m)
 /* Symmetry to 1e-12 of the largest magnitude (rounding of a symmetric
  * assembly is ~1e-16 relative; 1e-12 leaves room for a user's matrices
  * printed with 13 digits). */
-static aef_status_t check_symmetric(const double *a, unsigned n)
+static aef_status_t check_symmetric(const aef_real_t *a, unsigned n)
 {
-    double amax = 0.0;
+    aef_real_t amax = AEF_R(0.0);
     unsigned i, j;
     for (i = 0; i < n * n; ++i) {
-        double v = fabs(a[i]);
+        aef_real_t v = AEF_FABS(a[i]);
         amax = v > amax ? v : amax;
     }
     for (i = 0; i < n; ++i) {
         for (j = 0; j < i; ++j) {
-            if (fabs(a[i * n + j] - a[j * n + i]) > 1e-12 * amax) {
+            if (AEF_FABS(a[i * n + j] - a[j * n + i]) >
+                (AEF_R(1e-12) + AEF_R(4.0) * AEF_REAL_EPS) * amax) {
                 return AEF_ERR_ASYMMETRIC;
             }
         }
@@ -187,23 +188,23 @@ static aef_status_t check_symmetric(const double *a, unsigned n)
 }
 
 /* Positive definiteness by Cholesky, packed lower triangle on the stack. */
-static aef_status_t check_pd(const double *a, unsigned n)
+static aef_status_t check_pd(const aef_real_t *a, unsigned n)
 {
-    double l[AEF_MAX_DOFS * (AEF_MAX_DOFS + 1) / 2];
+    aef_real_t l[AEF_MAX_DOFS * (AEF_MAX_DOFS + 1) / 2];
     unsigned i, j, k;
 #define L_(r, c) l[(size_t)(r) * ((r) + 1) / 2 + (c)]
     for (i = 0; i < n; ++i) {
         for (j = 0; j <= i; ++j) {
-            double s = a[i * n + j];
+            aef_real_t s = a[i * n + j];
             for (k = 0; k < j; ++k) {
                 s -= L_(i, k) * L_(j, k);
             }
             if (i == j) {
                 /* relative floor: a pivot lost to rounding is not PD */
-                if (!(s > 1e-14 * fabs(a[i * n + i]))) {
+                if (!(s > AEF_R(100.0) * AEF_REAL_EPS * AEF_FABS(a[i * n + i]))) {
                     return AEF_ERR_NOT_PD;
                 }
-                L_(i, i) = sqrt(s);
+                L_(i, i) = AEF_SQRT(s);
             } else {
                 L_(i, j) = s / L_(j, j);
             }
@@ -226,7 +227,7 @@ aef_status_t aef_model_check(const aef_model_t *m)
     }
     for (s = 0; s < AEF_BLOB_NSECTIONS; ++s) {
         size_t count = aef_model_section_count(m, (aef_blob_section_t)s);
-        const double *p = aef_model_section(m, (aef_blob_section_t)s);
+        const aef_real_t *p = aef_model_section(m, (aef_blob_section_t)s);
         for (i = 0; i < count; ++i) {
             if (!isfinite(p[i])) {
                 return AEF_ERR_NONFINITE;
@@ -237,13 +238,13 @@ aef_status_t aef_model_check(const aef_model_t *m)
         !isfinite(m->k_max)) {
         return AEF_ERR_NONFINITE;
     }
-    if (!(m->b_ref > 0.0) || m->mach < 0.0 || m->mach >= 1.0 ||
-        m->k_min < 0.0 || m->k_max < m->k_min ||
+    if (!(m->b_ref > AEF_R(0.0)) || m->mach < AEF_R(0.0) || m->mach >= AEF_R(1.0) ||
+        m->k_min < AEF_R(0.0) || m->k_max < m->k_min ||
         memchr(m->tool_version, '\0', sizeof m->tool_version) == NULL) {
         return AEF_ERR_RANGE;
     }
     for (j = 0; j < m->nl; ++j) {
-        if (!(m->R[j] < 0.0)) {
+        if (!(m->R[j] < AEF_R(0.0))) {
             return AEF_ERR_RANGE;
         }
     }
@@ -277,11 +278,12 @@ static uint32_t get_u32(const unsigned char *p)
     return v;
 }
 
-static double get_f64(const unsigned char *p)
+/* A header scalar: an IEEE double in the blob whatever the real type. */
+static aef_real_t get_f64(const unsigned char *p)
 {
     double v;
     memcpy(&v, p, sizeof v);
-    return v;
+    return (aef_real_t)v;
 }
 
 aef_status_t aef_model_provenance(const aef_model_t *m,
@@ -359,8 +361,9 @@ aef_status_t aef_model_from_blob_cfg(unsigned long signature, size_t size,
     if (crc != get_u32(b + OFF_CRC)) {
         return AEF_ERR_CRC;
     }
-    if (get_u32(b + OFF_FLAGS) != 0) {
-        return AEF_ERR_LAYOUT;
+    if (get_u32(b + OFF_FLAGS) != (AEF_REAL_ID == 4u ? AEF_BLOB_FLAG_FLOAT : 0u)) {
+        return (get_u32(b + OFF_FLAGS) & ~AEF_BLOB_FLAG_FLOAT) != 0 ? AEF_ERR_LAYOUT
+                                                                   : AEF_ERR_REAL;
     }
     memset(&m, 0, sizeof m);
     m.nm = get_u32(b + OFF_DIMS);
@@ -379,8 +382,9 @@ aef_status_t aef_model_from_blob_cfg(unsigned long signature, size_t size,
     m.mach = get_f64(b + OFF_SCALARS + 8);
     m.k_min = get_f64(b + OFF_SCALARS + 16);
     m.k_max = get_f64(b + OFF_SCALARS + 24);
-    /* Sections: stored in order, aligned, no overlap, inside the blob. The
-     * dimensions were bounded above, so count * 8 cannot overflow. */
+    /* Sections: stored in order, aligned to the element, no overlap, inside
+     * the blob. The dimensions were bounded above, so count * AEF_REAL_ID
+     * cannot overflow. */
     next_free = AEF_BLOB_HEADER_SIZE;
     for (s = 0; s < AEF_BLOB_NSECTIONS; ++s) {
         uint32_t off = get_u32(b + OFF_SECTIONS + 8 * s);
@@ -396,12 +400,12 @@ aef_status_t aef_model_from_blob_cfg(unsigned long signature, size_t size,
             set_section(&m, s, NULL);
             continue;
         }
-        if ((off & 7u) != 0 || off < next_free || (size_t)off > len ||
-            (size_t)count > (len - off) / 8) {
+        if ((off % AEF_REAL_ID) != 0 || off < next_free || (size_t)off > len ||
+            (size_t)count > (len - off) / AEF_REAL_ID) {
             return AEF_ERR_LAYOUT;
         }
-        set_section(&m, s, (const double *)(const void *)(b + off));
-        next_free = off + 8u * count;
+        set_section(&m, s, (const aef_real_t *)(const void *)(b + off));
+        next_free = off + AEF_REAL_ID * count;
     }
     if ((size_t)next_free != len) {
         return AEF_ERR_LAYOUT; /* trailing bytes nobody accounts for */

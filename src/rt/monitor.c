@@ -2,13 +2,13 @@
 #include "aefin/rt/monitor.h"
 
 /* x - x is 0 for finite x, NaN for NaN and infinities: no libm needed */
-static int finite(double x)
+static int finite(aef_real_t x)
 {
-    return x - x == 0.0;
+    return x - x == AEF_R(0.0);
 }
 
 aef_status_t aef_monitor_init_cfg(unsigned long signature, size_t size,
-                                  aef_monitor_t *m, double window)
+                                  aef_monitor_t *m, aef_real_t window)
 {
     const aef_status_t st =
         aef_config_check(signature, size, sizeof(aef_monitor_t));
@@ -18,19 +18,19 @@ aef_status_t aef_monitor_init_cfg(unsigned long signature, size_t size,
     if (m == 0) {
         return AEF_ERR_NULL;
     }
-    if (!finite(window) || !(window > 0.0)) {
+    if (!finite(window) || !(window > AEF_R(0.0))) {
         return AEF_ERR_RANGE;
     }
     m->window = window;
-    m->t_end = 0.0;
-    m->lo = m->hi = 0.0;
-    m->amp = m->bias = 0.0;
+    m->t_end = AEF_R(0.0);
+    m->lo = m->hi = AEF_R(0.0);
+    m->amp = m->bias = AEF_R(0.0);
     m->windows = 0;
     m->started = 0;
     return AEF_OK;
 }
 
-aef_status_t aef_monitor_update(aef_monitor_t *m, double t, double x)
+aef_status_t aef_monitor_update(aef_monitor_t *m, aef_real_t t, aef_real_t x)
 {
     if (m == 0) {
         return AEF_ERR_NULL;
@@ -48,8 +48,8 @@ aef_status_t aef_monitor_update(aef_monitor_t *m, double t, double x)
         return AEF_ERR_RANGE; /* before the current window began */
     }
     if (t >= m->t_end) {
-        m->amp = 0.5 * (m->hi - m->lo);
-        m->bias = 0.5 * (m->hi + m->lo);
+        m->amp = AEF_R(0.5) * (m->hi - m->lo);
+        m->bias = AEF_R(0.5) * (m->hi + m->lo);
         ++m->windows;
         m->t_end += m->window;
         if (t >= m->t_end) { /* a gap: start afresh at t */
@@ -67,7 +67,7 @@ aef_status_t aef_monitor_update(aef_monitor_t *m, double t, double x)
     return AEF_OK;
 }
 
-aef_status_t aef_monitor_amplitude(const aef_monitor_t *m, double *amp, double *bias)
+aef_status_t aef_monitor_amplitude(const aef_monitor_t *m, aef_real_t *amp, aef_real_t *bias)
 {
     if (m == 0) {
         return AEF_ERR_NULL;

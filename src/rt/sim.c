@@ -28,8 +28,8 @@ static unsigned spare_bank(const aef_sim_t *sim)
     return AEF_SIM_BANKS > 1 ? 1u - sim->active : 0u;
 }
 
-aef_status_t aef_sim_set_condition(aef_sim_t *sim, double U, double rho,
-                                   double h)
+aef_status_t aef_sim_set_condition(aef_sim_t *sim, aef_real_t U, aef_real_t rho,
+                                   aef_real_t h)
 {
     unsigned bank;
     aef_status_t st;
@@ -58,7 +58,7 @@ aef_status_t aef_sim_set_condition(aef_sim_t *sim, double U, double rho,
     return AEF_OK;
 }
 
-aef_status_t aef_sim_prepare(aef_sim_t *sim, double U, double rho, double h)
+aef_status_t aef_sim_prepare(aef_sim_t *sim, aef_real_t U, aef_real_t rho, aef_real_t h)
 {
     if (sim == NULL) {
         return AEF_ERR_NULL;
@@ -103,7 +103,7 @@ const aef_sim_bank_t *aef_sim_active(const aef_sim_t *sim)
 
 aef_status_t aef_sim_init_cfg(unsigned long signature, size_t size,
                               aef_sim_t *sim, const aef_model_t *model,
-                              double U, double rho, double h)
+                              aef_real_t U, aef_real_t rho, aef_real_t h)
 {
     aef_status_t st = aef_config_check(signature, size, sizeof(aef_sim_t));
     if (st != AEF_OK) {
@@ -122,7 +122,7 @@ aef_status_t aef_sim_init_cfg(unsigned long signature, size_t size,
     return aef_sim_set_condition(sim, U, rho, h);
 }
 
-aef_status_t aef_sim_set_state(aef_sim_t *sim, const double *x, double t)
+aef_status_t aef_sim_set_state(aef_sim_t *sim, const aef_real_t *x, aef_real_t t)
 {
     unsigned i;
     if (sim == NULL || x == NULL) {
@@ -146,8 +146,8 @@ aef_status_t aef_sim_set_state(aef_sim_t *sim, const double *x, double t)
     return AEF_OK;
 }
 
-aef_status_t aef_sim_set_bounds(aef_sim_t *sim, double max_joint,
-                                double max_state)
+aef_status_t aef_sim_set_bounds(aef_sim_t *sim, aef_real_t max_joint,
+                                aef_real_t max_state)
 {
     if (sim == NULL) {
         return AEF_ERR_NULL;
@@ -155,7 +155,7 @@ aef_status_t aef_sim_set_bounds(aef_sim_t *sim, double max_joint,
     if (!isfinite(max_joint) || !isfinite(max_state)) {
         return AEF_ERR_NONFINITE;
     }
-    if (max_joint < 0.0 || max_state < 0.0) {
+    if (max_joint < AEF_R(0.0) || max_state < AEF_R(0.0)) {
         return AEF_ERR_RANGE;
     }
     sim->bound_joint = max_joint;
@@ -163,12 +163,12 @@ aef_status_t aef_sim_set_bounds(aef_sim_t *sim, double max_joint,
     return AEF_OK;
 }
 
-void aef_sim_forcing(const aef_ssm_t *ssm, const double *u, const int *regions,
-                     double *v)
+void aef_sim_forcing(const aef_ssm_t *ssm, const aef_real_t *u, const int *regions,
+                     aef_real_t *v)
 {
     unsigned k, j;
     for (k = 0; k < ssm->nu; ++k) {
-        v[k] = u != NULL ? u[k] : 0.0;
+        v[k] = u != NULL ? u[k] : AEF_R(0.0);
     }
     for (j = 0; j < ssm->nj; ++j) {
         v[ssm->nu + j] = aef_ssm_joint_constant(ssm, j, regions[j]);
@@ -194,18 +194,18 @@ void aef_sim_forcing(const aef_ssm_t *ssm, const double *u, const int *regions,
  * on every target), four columns per pass. Returns the sum of the outputs,
  * which is not finite when some output is not (or they overflow).
  */
-double aef_sim_matvec(const double *a, unsigned rows, unsigned nx, unsigned nv,
-                      const double *x, const double *v, double *y)
+aef_real_t aef_sim_matvec(const aef_real_t *a, unsigned rows, unsigned nx, unsigned nv,
+                      const aef_real_t *x, const aef_real_t *v, aef_real_t *y)
 {
     const unsigned cols = nx + nv;
-    double total = 0.0;
+    aef_real_t total = AEF_R(0.0);
     unsigned i, k, r;
     for (i = 0; i < rows; i += AEF_SIM_BLOCK) {
-        const double *c = a + (size_t)i * cols;
-        double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-        double s4 = 0.0, s5 = 0.0, s6 = 0.0, s7 = 0.0;
+        const aef_real_t *c = a + (size_t)i * cols;
+        aef_real_t s0 = AEF_R(0.0), s1 = AEF_R(0.0), s2 = AEF_R(0.0), s3 = AEF_R(0.0);
+        aef_real_t s4 = AEF_R(0.0), s5 = AEF_R(0.0), s6 = AEF_R(0.0), s7 = AEF_R(0.0);
         for (k = 0; k + 4 <= nx; k += 4, c += 4 * AEF_SIM_BLOCK) {
-            const double x0 = x[k], x1 = x[k + 1], x2 = x[k + 2], x3 = x[k + 3];
+            const aef_real_t x0 = x[k], x1 = x[k + 1], x2 = x[k + 2], x3 = x[k + 3];
             ACC8(c, x0);
             ACC8(c + AEF_SIM_BLOCK, x1);
             ACC8(c + 2 * AEF_SIM_BLOCK, x2);
@@ -228,7 +228,7 @@ double aef_sim_matvec(const double *a, unsigned rows, unsigned nx, unsigned nv,
             y[i + 7] = s7;
             total += ((s0 + s1) + (s2 + s3)) + ((s4 + s5) + (s6 + s7));
         } else { /* the last, partial block */
-            const double sum[AEF_SIM_BLOCK] = {s0, s1, s2, s3, s4, s5, s6, s7};
+            const aef_real_t sum[AEF_SIM_BLOCK] = {s0, s1, s2, s3, s4, s5, s6, s7};
             for (r = 0; i + r < rows; ++r) {
                 y[i + r] = sum[r];
                 total += sum[r];
@@ -239,10 +239,10 @@ double aef_sim_matvec(const double *a, unsigned rows, unsigned nx, unsigned nv,
 }
 #undef ACC8
 
-double aef_sim_rowdot(const double *row, unsigned nx, unsigned nv,
-                      const double *x, const double *v)
+aef_real_t aef_sim_rowdot(const aef_real_t *row, unsigned nx, unsigned nv,
+                      const aef_real_t *x, const aef_real_t *v)
 {
-    double acc = 0.0;
+    aef_real_t acc = AEF_R(0.0);
     unsigned i;
     for (i = 0; i < nx; ++i) {
         acc += row[i] * x[i];
@@ -253,7 +253,7 @@ double aef_sim_rowdot(const double *row, unsigned nx, unsigned nv,
     return acc;
 }
 
-aef_status_t aef_sim_step(aef_sim_t *sim, const double *u)
+aef_status_t aef_sim_step(aef_sim_t *sim, const aef_real_t *u)
 {
     const aef_sim_bank_t *b;
     const aef_ssm_t *s;
@@ -262,7 +262,7 @@ aef_status_t aef_sim_step(aef_sim_t *sim, const double *u)
     unsigned nx, nv, i, k, j;
     unsigned long row;
     int slow = 0, finite;
-    double jeps1[AEF_MAX_JOINTS + 1], jrate1[AEF_MAX_JOINTS + 1];
+    aef_real_t jeps1[AEF_MAX_JOINTS + 1], jrate1[AEF_MAX_JOINTS + 1];
     if (sim == NULL) {
         return AEF_ERR_NULL;
     }
@@ -290,7 +290,7 @@ aef_status_t aef_sim_step(aef_sim_t *sim, const double *u)
     cf = &b->conf[aef_ssm_config(s, sim->region)];
     sim->ops_last = 0;
     for (j = 0; j < s->nj && !slow; ++j) {
-        const double off = m->joint_offset[j];
+        const aef_real_t off = m->joint_offset[j];
         jeps1[j] = aef_sim_rowdot(cf->last[j][0], nx, nv, sim->x, sim->v);
         jrate1[j] = aef_sim_rowdot(cf->last[j][1], nx, nv, sim->x, sim->v);
         sim->ops_last += 2 * row;
@@ -329,17 +329,17 @@ aef_status_t aef_sim_step(aef_sim_t *sim, const double *u)
         sim->ready = 2;
         return AEF_DIVERGED;
     }
-    if (sim->bound_state > 0.0) {
+    if (sim->bound_state > AEF_R(0.0)) {
         for (i = 0; i < nx; ++i) {
-            if (fabs(sim->x[i]) > sim->bound_state) {
+            if (AEF_FABS(sim->x[i]) > sim->bound_state) {
                 sim->ready = 2;
                 return AEF_DIVERGED;
             }
         }
     }
-    if (sim->bound_joint > 0.0) {
+    if (sim->bound_joint > AEF_R(0.0)) {
         for (j = 0; j < s->nj; ++j) {
-            if (fabs(sim->jeps[j]) > sim->bound_joint) {
+            if (AEF_FABS(sim->jeps[j]) > sim->bound_joint) {
                 sim->ready = 2;
                 return AEF_DIVERGED;
             }
@@ -348,12 +348,12 @@ aef_status_t aef_sim_step(aef_sim_t *sim, const double *u)
     return AEF_OK;
 }
 
-const double *aef_sim_state(const aef_sim_t *sim)
+const aef_real_t *aef_sim_state(const aef_sim_t *sim)
 {
     return sim != NULL ? sim->x : NULL;
 }
 
-aef_status_t aef_sim_joint(const aef_sim_t *sim, unsigned j, double *eps)
+aef_status_t aef_sim_joint(const aef_sim_t *sim, unsigned j, aef_real_t *eps)
 {
     if (sim == NULL || eps == NULL) {
         return AEF_ERR_NULL;
@@ -365,10 +365,10 @@ aef_status_t aef_sim_joint(const aef_sim_t *sim, unsigned j, double *eps)
     return AEF_OK;
 }
 
-aef_status_t aef_sim_root_pitch(const aef_sim_t *sim, double *theta)
+aef_status_t aef_sim_root_pitch(const aef_sim_t *sim, aef_real_t *theta)
 {
-    const double *r;
-    double a = 0.0;
+    const aef_real_t *r;
+    aef_real_t a = AEF_R(0.0);
     unsigned i;
     if (sim == NULL || theta == NULL) {
         return AEF_ERR_NULL;

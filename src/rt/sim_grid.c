@@ -9,14 +9,15 @@
 
 #include "aefin/rt/eig.h"
 
-/* rho = ||A_c|| dt the grid aims at; 2^-53, the truncation the Taylor
- * terms must reach (relative, in the balanced norm); balancing sweeps
+/* rho = ||A_c|| dt the grid aims at; the unit roundoff (2^-53, 2^-24 in
+ * float), the truncation the Taylor terms must reach (relative, in the
+ * balanced norm); balancing sweeps
  * (Parlett-Reinsch converges in a few; a cap keeps the work bounded, and
  * a norm of a partly balanced matrix still bounds the series). */
-#define GRID_RHO 1.0
-#define TRUNC_TOL 1.1102230246251565e-16
+#define GRID_RHO AEF_R(1.0)
+#define TRUNC_TOL AEF_REAL_EPS
 #define MAX_SWEEPS 32u
-#define MAX_STEP_NORM 1e6 /* ||A_c|| h beyond which a step is refused */
+#define MAX_STEP_NORM AEF_R(1e6) /* ||A_c|| h beyond which a step is refused */
 
 /* The preparation's phases, in order (prep.phase; 0: none). Each unit of
  * a phase does a bounded piece and moves the cursors. */
@@ -28,14 +29,26 @@ enum {
     PH_DONE
 };
 
+#define INV(q) (AEF_R(1.0) / AEF_R(q))
+const aef_real_t aef_sim_inv[AEF_SIM_INV_LEN] = {
+    INV(1), INV(2), INV(3), INV(4), INV(5), INV(6), INV(7), INV(8),
+    INV(9), INV(10), INV(11), INV(12), INV(13), INV(14), INV(15), INV(16),
+    INV(17), INV(18), INV(19), INV(20), INV(21), INV(22), INV(23), INV(24),
+    INV(25), INV(26), INV(27), INV(28), INV(29), INV(30), INV(31), INV(32),
+    INV(33), INV(34), INV(35), INV(36), INV(37), INV(38), INV(39), INV(40),
+    INV(41), INV(42), INV(43), INV(44), INV(45), INV(46), INV(47), INV(48),
+    INV(49), INV(50), INV(51), INV(52), INV(53), INV(54), INV(55), INV(56),
+    INV(57), INV(58), INV(59), INV(60), INV(61), INV(62), INV(63), INV(64)};
+#undef INV
+
 /* K: the fewest terms (at least 8) with rho^(K+1) / (K+1)! <= 2^-53, or 0
  * when more than AEF_SIM_MAX_TERMS would be needed. */
-static unsigned terms_for(double rho)
+static unsigned terms_for(aef_real_t rho)
 {
-    double t = 1.0;
+    aef_real_t t = AEF_R(1.0);
     unsigned k;
     for (k = 1; k <= AEF_SIM_MAX_TERMS + 1; ++k) {
-        t *= rho / (double)k;
+        t *= rho * aef_sim_inv[k - 1];
         if (k > 8 && t <= TRUNC_TOL) {
             return k - 1;
         }
@@ -43,46 +56,43 @@ static unsigned terms_for(double rho)
     return 0;
 }
 
-/* Zero the padding rows (nx .. pad) of a blocked matrix of `cols`
- * columns: the rows below are all written. */
-static void zero_padding(double *p, unsigned nx, unsigned cols)
-{
-    unsigned r, k;
-    for (r = nx; r < AEF_SIM_PAD(nx); ++r) {
-        for (k = 0; k < cols; ++k) {
-            p[aef_sim_blk(r, k, cols)] = 0.0;
-        }
-    }
-}
-
 /* Row m of joint j's Taylor rows: T_0 = [c_j; 0], T_m = T_(m-1) Abar dt / m
  * with the augmented Abar = [A_c, Bf; 0, 0] on z = [x; v] (v constant), so
- * eps_j(s dt) = sum_m (T_m . z) s^m. a: A_c dense; prev/cur: the rows. */
+ * eps_j(s dt) = sum_m (T_m . z) s^m. a: A_c dense; prev/cur: the rows. The
+ * products run along the rows of A_c (contiguous), each entry summed in
+ * the order of i. */
 static void taylor_row(const aef_sim_bank_t *b, unsigned j, unsigned m,
-                       const double *a, double *prev, double *cur, double *t)
+                       const aef_real_t *a, const aef_real_t *prev, aef_real_t *cur,
+                       aef_real_t *t)
 {
     const aef_ssm_t *s = &b->ssm;
     const unsigned n = s->n, nx = s->nx, nv = s->nv, cols = nx + nv;
     unsigned k, i;
+    for (k = 0; k < cols; ++k) {
+        cur[k] = AEF_R(0.0);
+    }
     if (m == 0) {
-        memset(t, 0, sizeof b->conf[0].taylor[0]);
-        memset(cur, 0, cols * sizeof *cur);
         memcpy(cur, s->model->joint_c + (size_t)j * n, n * sizeof *cur);
     } else {
-        const double f = b->dt / (double)m;
-        for (k = 0; k < nx; ++k) {
-            double acc = 0.0;
-            for (i = 0; i < nx; ++i) {
-                acc += prev[i] * a[i * nx + k];
+        const aef_real_t f = b->dt * aef_sim_inv[m - 1];
+        for (i = 0; i < nx; ++i) {
+            const aef_real_t r = prev[i], *ai = a + (size_t)i * nx;
+            if (r != AEF_R(0.0)) {
+                for (k = 0; k < nx; ++k) {
+                    cur[k] += r * ai[k];
+                }
             }
-            cur[k] = f * acc;
         }
-        for (k = 0; k < nv; ++k) {
-            double acc = 0.0;
-            for (i = 0; i < n; ++i) {
-                acc += prev[n + i] * s->Bv[i * nv + k];
+        for (i = 0; i < n; ++i) {
+            const aef_real_t r = prev[n + i], *bi = s->Bv + (size_t)i * nv;
+            if (r != AEF_R(0.0)) {
+                for (k = 0; k < nv; ++k) {
+                    cur[nx + k] += r * bi[k];
+                }
             }
-            cur[nx + k] = f * acc;
+        }
+        for (k = 0; k < cols; ++k) {
+            cur[k] *= f;
         }
     }
     for (k = 0; k < cols; ++k) {
@@ -90,28 +100,87 @@ static void taylor_row(const aef_sim_bank_t *b, unsigned j, unsigned m,
     }
 }
 
-/* Joint j's rows of transition p (eps_j and its rate after it, on [x; v])
- * into rows 2 i and 2 i + 1 of its grid row set, and into `last` for the
- * full step. */
-static void joint_rows(const aef_sim_bank_t *b, unsigned j, unsigned i,
-                       aef_sim_conf_t *cf)
+/* c . column k of rows r0 .. r0 + nr - 1 of the blocked p (cols columns),
+ * summed in the order of the rows. */
+static aef_real_t column_dot(const aef_real_t *p, unsigned r0, unsigned nr, unsigned k,
+                             unsigned cols, const aef_real_t *c)
+{
+    aef_real_t acc = AEF_R(0.0);
+    unsigned r = r0;
+    while (r < r0 + nr) {
+        const aef_real_t *blk = p + (size_t)(r / AEF_SIM_BLOCK) * cols * AEF_SIM_BLOCK +
+                                (size_t)k * AEF_SIM_BLOCK;
+        unsigned rr;
+        for (rr = r % AEF_SIM_BLOCK; rr < AEF_SIM_BLOCK && r < r0 + nr; ++rr, ++r) {
+            acc += c[r - r0] * blk[rr];
+        }
+    }
+    return acc;
+}
+
+/* Joint j's row of transition p, eps_j (rate 0) or its rate (rate 1)
+ * after it, on [x; v]: into row 2 i + rate of its grid row set, and into
+ * `last` for the full step. */
+static void joint_row(const aef_sim_bank_t *b, unsigned j, unsigned i, unsigned rate,
+                      aef_sim_conf_t *cf)
 {
     const aef_ssm_t *s = &b->ssm;
     const unsigned n = s->n, cols = s->nx + s->nv;
-    const double *cj = s->model->joint_c + (size_t)j * n, *p = cf->pg[i];
-    unsigned r, k;
+    const aef_real_t *cj = s->model->joint_c + (size_t)j * n, *p = cf->pg[i];
+    unsigned k;
     for (k = 0; k < cols; ++k) {
-        double e = 0.0, d = 0.0;
-        for (r = 0; r < n; ++r) {
-            e += cj[r] * p[aef_sim_blk(r, k, cols)];
-            d += cj[r] * p[aef_sim_blk(n + r, k, cols)];
-        }
-        cf->grid[j][aef_sim_blk(2 * i, k, cols)] = e;
-        cf->grid[j][aef_sim_blk(2 * i + 1, k, cols)] = d;
+        const aef_real_t e = column_dot(p, rate * n, n, k, cols, cj);
+        cf->grid[j][aef_sim_blk(2 * i + rate, k, cols)] = e;
         if (i + 1 == b->ngrid) {
-            cf->last[j][0][k] = e;
-            cf->last[j][1][k] = d;
+            cf->last[j][rate][k] = e;
         }
+    }
+}
+
+/*
+ * The weighted cost of the unit the preparation stands at, in multiply-add
+ * equivalents: its multiply-adds times a weight for the instructions a
+ * multiply-add of that unit costs against one of the step's (its
+ * divisions, strided or absolute-value loops, copies), measured on
+ * Cortex-M7 and M4F (README, "Firmware"): a slice of at most one normal
+ * step's weighted work then takes at most two normal steps' instructions.
+ */
+static unsigned long unit_cost(const aef_sim_t *sim)
+{
+    const aef_sim_prep_t *p = &sim->prep;
+    const aef_sim_bank_t *b = &sim->bank[p->bank];
+    const aef_ssm_t *s = &b->ssm;
+    const unsigned long n = s->n, nx = s->nx, cols = s->nx + s->nv;
+    const unsigned long apply = n * nx + (unsigned long)s->nl * s->nm;
+    switch (p->phase) {
+    case PH_ROWS:
+        return 2 * n * nx;
+    case PH_FACTOR:
+        return 3 * (n - p->i) * (n - p->i) + 4 * n;
+    case PH_SOLVE:
+        return 3 * n * n;
+    case PH_FINISH:
+        return n * nx;
+    case PH_NDENSE:
+    case PH_TDENSE:
+        return 3 * nx;
+    case PH_NBAL:
+        return 8 * nx;
+    case PH_NSUM:
+        return 4 * nx;
+    case PH_GRID:
+        return 4ul * (AEF_SIM_MAX_TERMS + AEF_MAX_CONFIGS);
+    case PH_TAYLOR:
+        return (3 * (nx * nx + n * s->nv)) / 2 + 2 * cols;
+    case PH_GCORR:
+    case PH_DISC:
+        return 2 * (apply + 2 * nx);
+    case PH_COMPOSE:
+        return nx * cols + 4 * nx;
+    case PH_JROWS:
+        return 2 * n * cols;
+    default:
+        return 0;
     }
 }
 
@@ -128,25 +197,21 @@ static void next_conf(aef_sim_prep_t *p, const aef_sim_bank_t *b, int phase, int
 }
 
 /*
- * One unit of the preparation: at most AEF_SIM_UNIT_MAX(nx, nv)
- * multiply-adds, returned (its nominal count). Errors go to p->status and
- * end the preparation (phase PH_NONE).
+ * One unit of the preparation (its weighted cost: unit_cost). Errors go to
+ * p->status and end the preparation (phase PH_NONE).
  */
-static unsigned long unit(aef_sim_t *sim)
+static void unit(aef_sim_t *sim)
 {
     aef_sim_prep_t *p = &sim->prep;
     aef_sim_bank_t *b = &sim->bank[p->bank];
     aef_ssm_t *s = &b->ssm;
     const unsigned n = s->n, nx = s->nx, nv = s->nv, cols = nx + nv;
-    const unsigned long apply = (unsigned long)n * nx + (unsigned long)s->nl * s->nm;
     aef_sim_conf_t *cf = &b->conf[p->c];
     aef_status_t st = AEF_OK;
-    unsigned long cost = 0;
     unsigned k;
     switch (p->phase) {
     case PH_ROWS:
         aef_ssm_form_row(s, p->i);
-        cost = (unsigned long)n * nx;
         if (++p->i == n) {
             p->i = 0;
             p->phase = PH_FACTOR;
@@ -154,7 +219,6 @@ static unsigned long unit(aef_sim_t *sim)
         break;
     case PH_FACTOR:
         st = aef_ssm_factor_step(s, p->i);
-        cost = (unsigned long)(n - p->i) * (n - p->i);
         if (++p->i == n) {
             p->i = 0;
             p->phase = PH_SOLVE;
@@ -162,7 +226,6 @@ static unsigned long unit(aef_sim_t *sim)
         break;
     case PH_SOLVE:
         aef_ssm_solve_column(s, p->i);
-        cost = (unsigned long)n * n;
         if (++p->i == cols) {
             p->i = 0;
             p->phase = PH_FINISH;
@@ -171,55 +234,54 @@ static unsigned long unit(aef_sim_t *sim)
     case PH_FINISH:
         st = aef_ssm_finish(s);
         b->nconf = 1u << s->nj;
-        cost = (unsigned long)n * nx;
         p->c = 0;
         p->phase = PH_NDENSE;
         break;
-    case PH_NDENSE: /* the configuration's first transition is the scratch */
-        aef_ssm_dense(s, p->c, cf->pg[0]);
-        cost = (unsigned long)nx * nx;
-        p->i = 1;
-        p->sweeps = 0;
-        p->scaled = 0;
-        p->phase = PH_NBAL;
+    case PH_NDENSE: /* row i of A_c into the first transition, the scratch */
+        aef_ssm_dense_row(s, p->c, p->i, cf->pg[0] + (size_t)p->i * nx);
+        if (++p->i == nx) {
+            p->i = 1;
+            p->sweeps = 0;
+            p->scaled = 0;
+            p->phase = PH_NBAL;
+        }
         break;
     case PH_NBAL: /* one row of a balancing sweep */
         p->scaled |= aef_eig_balance_row(cf->pg[0], nx, p->i);
-        cost = 2ul * nx;
         if (++p->i > nx) {
             p->i = 1;
             if (!p->scaled || ++p->sweeps == MAX_SWEEPS) {
+                p->i = 0;
                 p->phase = PH_NSUM;
             }
             p->scaled = 0;
         }
         break;
-    case PH_NSUM: {
-        double norm = 0.0;
-        unsigned i;
-        for (i = 0; i < nx; ++i) {
-            double r = 0.0;
-            for (k = 0; k < nx; ++k) {
-                r += fabs(cf->pg[0][i * nx + k]);
+    case PH_NSUM: { /* the largest absolute row sum, a row at a time */
+        aef_real_t r = AEF_R(0.0);
+        if (p->i == 0) {
+            cf->norm = AEF_R(0.0);
+        }
+        for (k = 0; k < nx; ++k) {
+            r += AEF_FABS(cf->pg[0][p->i * nx + k]);
+        }
+        cf->norm = r > cf->norm ? r : cf->norm;
+        if (++p->i == nx) {
+            if (!(cf->norm * b->h < MAX_STEP_NORM)) {
+                st = AEF_ERR_RANGE;
             }
-            norm = r > norm ? r : norm;
+            next_conf(p, b, PH_NDENSE, PH_GRID);
         }
-        cf->norm = norm;
-        cost = (unsigned long)nx * nx;
-        if (!(norm * b->h < MAX_STEP_NORM)) {
-            st = AEF_ERR_RANGE;
-        }
-        next_conf(p, b, PH_NDENSE, PH_GRID);
         break;
     }
     case PH_GRID: {
-        double nmax = 0.0, ngrid;
+        aef_real_t nmax = AEF_R(0.0), ngrid;
         unsigned c;
         for (c = 0; c < b->nconf; ++c) {
             nmax = b->conf[c].norm > nmax ? b->conf[c].norm : nmax;
         }
-        ngrid = ceil(nmax * b->h / GRID_RHO);
-        ngrid = ngrid < 1.0 ? 1.0 : ngrid > AEF_SIM_MAX_GRID ? AEF_SIM_MAX_GRID : ngrid;
+        ngrid = AEF_CEIL(nmax * b->h / GRID_RHO);
+        ngrid = ngrid < AEF_R(1.0) ? AEF_R(1.0) : ngrid > AEF_SIM_MAX_GRID ? AEF_SIM_MAX_GRID : ngrid;
         b->ngrid = (unsigned)ngrid;
         b->dt = b->h / ngrid;
         b->rho = nmax * b->dt;
@@ -227,24 +289,22 @@ static unsigned long unit(aef_sim_t *sim)
         if (b->nterms == 0) {
             st = AEF_ERR_RANGE;
         }
-        for (k = 0; k < b->nterms; ++k) {
-            b->inv[k] = 1.0 / (double)(k + 1);
-        }
-        cost = b->nterms;
         p->c = 0;
         p->phase = PH_TDENSE;
         break;
     }
-    case PH_TDENSE: /* A_c into the last transition, the scratch until composed */
-        aef_ssm_dense(s, p->c, cf->pg[b->ngrid - 1]);
-        cost = (unsigned long)nx * nx;
-        p->j = p->k = 0;
-        p->phase = s->nj > 0 ? PH_TAYLOR : PH_GCORR;
+    case PH_TDENSE: /* row i of A_c into the last transition, the scratch
+                     * until composed */
+        aef_ssm_dense_row(s, p->c, p->i, cf->pg[b->ngrid - 1] + (size_t)p->i * nx);
+        if (++p->i == nx) {
+            p->i = 0;
+            p->j = p->k = 0;
+            p->phase = s->nj > 0 ? PH_TAYLOR : PH_GCORR;
+        }
         break;
     case PH_TAYLOR: { /* Taylor row k of joint j */
-        double *prev = p->rowbuf[p->k % 2], *cur = p->rowbuf[(p->k + 1) % 2];
+        aef_real_t *prev = p->rowbuf[p->k % 2], *cur = p->rowbuf[(p->k + 1) % 2];
         taylor_row(b, p->j, p->k, cf->pg[b->ngrid - 1], prev, cur, cf->taylor[p->j]);
-        cost = (unsigned long)nx * nx + (unsigned long)n * nv;
         if (++p->k > b->nterms) {
             p->k = 0;
             if (++p->j == s->nj) {
@@ -260,17 +320,16 @@ static unsigned long unit(aef_sim_t *sim)
             break;
         }
         if (p->k == 0) {
-            memset(cf->gcorr[p->j], 0, sizeof cf->gcorr[p->j]);
             memset(p->tv, 0, nx * sizeof p->tv[0]);
             for (k = 0; k < n; ++k) {
                 p->tv[n + k] = b->dt * s->Bv[k * nv + s->nu + p->j];
             }
         } else {
+            const aef_real_t f = b->dt * aef_sim_inv[p->k - 1];
             aef_ssm_apply(s, p->c, p->tv, NULL, p->tw);
             for (k = 0; k < nx; ++k) {
-                p->tv[k] = p->tw[k] * b->dt / (double)p->k;
+                p->tv[k] = p->tw[k] * f;
             }
-            cost = apply + nx;
         }
         for (k = 0; k < nx; ++k) {
             cf->gcorr[p->j][aef_sim_blk(k, p->k, b->nterms)] = p->tv[k];
@@ -288,7 +347,7 @@ static unsigned long unit(aef_sim_t *sim)
             memset(p->xe, 0, nx * sizeof p->xe[0]);
             memset(p->acc, 0, n * sizeof p->acc[0]);
             if (p->i < nx) { /* column i of Phi: from the unit state e_i */
-                p->xe[p->i] = 1.0;
+                p->xe[p->i] = AEF_R(1.0);
             } else { /* a column of Gamma: unit forcing from rest */
                 for (k = 0; k < n; ++k) {
                     p->acc[k] = s->Bv[k * nv + (p->i - nx)];
@@ -300,17 +359,14 @@ static unsigned long unit(aef_sim_t *sim)
                 p->xe[k] += p->tv[k];
             }
         } else {
+            const aef_real_t f = b->dt * aef_sim_inv[p->k];
             aef_ssm_apply(s, p->c, p->tv, NULL, p->tw);
             for (k = 0; k < nx; ++k) {
-                p->tv[k] = p->tw[k] * b->dt / (double)(p->k + 1);
+                p->tv[k] = p->tw[k] * f;
                 p->xe[k] += p->tv[k];
             }
         }
-        cost = apply + 2ul * nx;
         if (++p->k == b->nterms) {
-            if (p->i == 0) {
-                zero_padding(cf->pg[0], nx, cols);
-            }
             for (k = 0; k < nx; ++k) {
                 cf->pg[0][aef_sim_blk(k, p->i, cols)] = p->xe[k];
             }
@@ -325,23 +381,19 @@ static unsigned long unit(aef_sim_t *sim)
         }
         break;
     case PH_COMPOSE: { /* column k of P(i + 1) = P(1) o P(i) */
-        const double *prev = cf->pg[p->i - 1];
-        double *out = cf->pg[p->i];
+        const aef_real_t *prev = cf->pg[p->i - 1];
+        aef_real_t *out = cf->pg[p->i];
         for (k = 0; k < nx; ++k) {
             p->col[k] = prev[aef_sim_blk(k, p->k, cols)];
         }
         memset(p->e, 0, nv * sizeof p->e[0]);
         if (p->k >= nx) {
-            p->e[p->k - nx] = 1.0;
+            p->e[p->k - nx] = AEF_R(1.0);
         }
         aef_sim_matvec(cf->pg[0], nx, nx, nv, p->col, p->e, p->y);
-        if (p->k == 0) {
-            zero_padding(out, nx, cols);
-        }
         for (k = 0; k < nx; ++k) {
             out[aef_sim_blk(k, p->k, cols)] = p->y[k];
         }
-        cost = (unsigned long)nx * cols + 2ul * nx;
         if (++p->k == cols) {
             p->k = 0;
             if (++p->i == b->ngrid) {
@@ -351,16 +403,16 @@ static unsigned long unit(aef_sim_t *sim)
         }
         break;
     }
-    case PH_JROWS: /* joint j's rows at grid point i */
+    case PH_JROWS: /* joint j's row k (eps, rate) at grid point i */
         if (s->nj == 0) {
             next_conf(p, b, PH_TDENSE, PH_DONE);
             break;
         }
-        if (p->i == 0) {
-            memset(cf->grid[p->j], 0, sizeof cf->grid[p->j]);
+        joint_row(b, p->j, p->i, p->k, cf);
+        if (++p->k < 2) {
+            break;
         }
-        joint_rows(b, p->j, p->i, cf);
-        cost = 2ul * n * cols;
+        p->k = 0;
         if (++p->i == b->ngrid) {
             p->i = 0;
             if (++p->j == s->nj) {
@@ -375,11 +427,10 @@ static unsigned long unit(aef_sim_t *sim)
         p->status = st;
         p->phase = PH_NONE;
     }
-    return cost;
 }
 
-aef_status_t aef_sim_grid_begin(aef_sim_t *sim, unsigned bank, double U,
-                                double rho, double h)
+aef_status_t aef_sim_grid_begin(aef_sim_t *sim, unsigned bank, aef_real_t U,
+                                aef_real_t rho, aef_real_t h)
 {
     aef_sim_prep_t *p = &sim->prep;
     aef_sim_bank_t *b = &sim->bank[bank];
@@ -387,7 +438,7 @@ aef_status_t aef_sim_grid_begin(aef_sim_t *sim, unsigned bank, double U,
     if (!isfinite(h)) {
         return AEF_ERR_NONFINITE;
     }
-    if (!(h > 0.0)) {
+    if (!(h > AEF_R(0.0))) {
         return AEF_ERR_RANGE;
     }
     st = aef_ssm_begin(&b->ssm, sim->model, U, rho);
@@ -413,9 +464,12 @@ aef_status_t aef_sim_grid_run(aef_sim_t *sim, unsigned long budget, int *done)
         return p->status != AEF_OK ? p->status : AEF_ERR_RANGE;
     }
     ++p->slices;
-    while (p->phase != PH_DONE && p->phase != PH_NONE && spent < budget) {
-        spent += unit(sim);
-    }
+    /* units while the next fits the budget, at least one */
+    do {
+        spent += unit_cost(sim);
+        unit(sim);
+    } while (p->phase != PH_DONE && p->phase != PH_NONE &&
+             spent + unit_cost(sim) <= budget);
     p->work += spent;
     if (p->phase == PH_NONE) {
         return p->status;

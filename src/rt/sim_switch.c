@@ -5,41 +5,44 @@
 #include <math.h>
 #include <string.h>
 
-#define ROOT_TOL 1e-14 /* on normalized time within a sub-interval */
+/* On normalized time within a sub-interval: 100 ulps (1.1e-14 in double,
+ * 6e-6 in float). A crossing off by that moves the state by at most the
+ * joint's force change over that time, O(ROOT_TOL dt) of a step. */
+#define ROOT_TOL (AEF_R(100.0) * AEF_REAL_EPS)
 
-int aef_sim_grazes(double y0, double d0, double y1, double d1, double len,
-                   double delta, int r)
+int aef_sim_grazes(aef_real_t y0, aef_real_t d0, aef_real_t y1, aef_real_t d1, aef_real_t len,
+                   aef_real_t delta, int r)
 {
-    double c1 = len * d0, c2 = 3.0 * (y1 - y0) - len * (2.0 * d0 + d1);
-    double c3 = 2.0 * (y0 - y1) + len * (d0 + d1);
-    double qa = 3.0 * c3, qb = 2.0 * c2, qc = c1, roots[2];
+    aef_real_t c1 = len * d0, c2 = AEF_R(3.0) * (y1 - y0) - len * (AEF_R(2.0) * d0 + d1);
+    aef_real_t c3 = AEF_R(2.0) * (y0 - y1) + len * (d0 + d1);
+    aef_real_t qa = AEF_R(3.0) * c3, qb = AEF_R(2.0) * c2, qc = c1, roots[2];
     /* The Hermite basis bounds the interpolant: |H - convex combination of
      * y0, y1| <= (4/27) len (|d0| + |d1|). Far from every threshold, no
      * extremum can cross one: skip the cubic. */
-    const double reach = (4.0 / 27.0) * len * (fabs(d0) + fabs(d1));
-    const double hi = (y0 > y1 ? y0 : y1) + reach, lo = (y0 < y1 ? y0 : y1) - reach;
+    const aef_real_t reach = (AEF_R(4.0) / AEF_R(27.0)) * len * (AEF_FABS(d0) + AEF_FABS(d1));
+    const aef_real_t hi = (y0 > y1 ? y0 : y1) + reach, lo = (y0 < y1 ? y0 : y1) - reach;
     int nroot = 0, i;
     if ((r == 0 && hi <= delta && lo >= -delta) || (r > 0 && lo >= delta) ||
         (r < 0 && hi <= -delta)) {
         return 0;
     }
-    if (qa != 0.0) {
-        double disc = qb * qb - 4.0 * qa * qc;
-        if (disc >= 0.0) {
-            double sq = sqrt(disc);
-            double q = -0.5 * (qb + (qb >= 0.0 ? sq : -sq));
+    if (qa != AEF_R(0.0)) {
+        aef_real_t disc = qb * qb - AEF_R(4.0) * qa * qc;
+        if (disc >= AEF_R(0.0)) {
+            aef_real_t sq = AEF_SQRT(disc);
+            aef_real_t q = -AEF_R(0.5) * (qb + (qb >= AEF_R(0.0) ? sq : -sq));
             roots[nroot++] = q / qa;
-            if (q != 0.0) {
+            if (q != AEF_R(0.0)) {
                 roots[nroot++] = qc / q;
             }
         }
-    } else if (qb != 0.0) {
+    } else if (qb != AEF_R(0.0)) {
         roots[nroot++] = -qc / qb;
     }
     for (i = 0; i < nroot; ++i) {
-        double s = roots[i];
-        if (s > 0.0 && s < 1.0) {
-            double y = y0 + s * (c1 + s * (c2 + s * c3));
+        aef_real_t s = roots[i];
+        if (s > AEF_R(0.0) && s < AEF_R(1.0)) {
+            aef_real_t y = y0 + s * (c1 + s * (c2 + s * c3));
             if ((r == 0 && (y > delta || y < -delta)) || (r > 0 && y < delta) ||
                 (r < 0 && y > -delta)) {
                 return 1;
@@ -51,9 +54,9 @@ int aef_sim_grazes(double y0, double d0, double y1, double d1, double len,
 
 /* The joint's Taylor polynomial sum_m coef[m] s^m, m = 0..k, and its
  * derivative in s. */
-static double poly(const double *coef, unsigned k, double s)
+static aef_real_t poly(const aef_real_t *coef, unsigned k, aef_real_t s)
 {
-    double p = coef[k];
+    aef_real_t p = coef[k];
     while (k-- > 0) {
         p = p * s + coef[k];
     }
@@ -61,9 +64,9 @@ static double poly(const double *coef, unsigned k, double s)
 }
 
 /* The polynomial and its derivative in s, in one pass. */
-static double poly2(const double *coef, unsigned k, double s, double *deriv)
+static aef_real_t poly2(const aef_real_t *coef, unsigned k, aef_real_t s, aef_real_t *deriv)
 {
-    double p = coef[k], d = 0.0;
+    aef_real_t p = coef[k], d = AEF_R(0.0);
     while (k-- > 0) {
         d = d * s + p;
         p = p * s + coef[k];
@@ -74,7 +77,7 @@ static double poly2(const double *coef, unsigned k, double s, double *deriv)
 
 /* > 0 once the joint (y relative to the gap centre) is past the threshold
  * on `side` (+1 the upper, -1 the lower) seen from region r. */
-static double past(double y, double delta, int r, int side)
+static aef_real_t past(aef_real_t y, aef_real_t delta, int r, int side)
 {
     if (r == 0) {
         return side > 0 ? y - delta : -delta - y;
@@ -92,27 +95,27 @@ static double past(double y, double delta, int r, int side)
  * sample. *evals counts polynomial evaluations, a Newton iteration two
  * (at most AEF_SIM_ROOT_EVALS).
  */
-static double first_crossing(const double *coef, unsigned k, double off,
-                             double delta, int r, double s0, int *side,
+static aef_real_t first_crossing(const aef_real_t *coef, unsigned k, aef_real_t off,
+                             aef_real_t delta, int r, aef_real_t s0, int *side,
                              unsigned *evals)
 {
-    double a = s0, b = s0, fa[2], fb = 0.0, fl, c, y;
+    aef_real_t a = s0, b = s0, fa[2], fb = AEF_R(0.0), fl, c, y;
     int i, sd = 0, q, sign;
     y = poly(coef, k, s0) - off;
     *evals = 1;
     for (q = 0; q < 2; ++q) { /* q = 0: the lower threshold, 1: the upper */
         fa[q] = past(y, delta, r, 2 * q - 1);
-        if (fa[q] > 0.0) {
-            fa[q] = 0.0; /* just switched here: the start counts as inside */
+        if (fa[q] > AEF_R(0.0)) {
+            fa[q] = AEF_R(0.0); /* just switched here: the start counts as inside */
         }
     }
     for (i = 1; i <= AEF_SIM_SAMPLES && sd == 0; ++i) {
-        b = s0 + (1.0 - s0) * (double)i / AEF_SIM_SAMPLES;
+        b = s0 + (AEF_R(1.0) - s0) * (aef_real_t)i / AEF_SIM_SAMPLES;
         y = poly(coef, k, b) - off;
         ++*evals;
         for (q = 0; q < 2; ++q) {
-            const double f = past(y, delta, r, 2 * q - 1);
-            if (f > 0.0 && sd == 0) {
+            const aef_real_t f = past(y, delta, r, 2 * q - 1);
+            if (f > AEF_R(0.0) && sd == 0) {
                 sd = 2 * q - 1;
                 fb = f;
             } else {
@@ -124,43 +127,43 @@ static double first_crossing(const double *coef, unsigned k, double off,
         }
     }
     if (sd == 0) {
-        return 2.0;
+        return AEF_R(2.0);
     }
     *side = r == 0 ? sd : -r;
     /* d(past)/dy: +1 for the upper threshold from the gap or the lower
      * contact, -1 otherwise */
     sign = r == 0 ? sd : (r > 0 ? -1 : 1);
     fl = fa[(sd + 1) / 2];
-    c = (fl == fb) ? 0.5 * (a + b) : (a * fb - b * fl) / (fb - fl);
+    c = (fl == fb) ? AEF_R(0.5) * (a + b) : (a * fb - b * fl) / (fb - fl);
     for (i = 0; i < AEF_SIM_ROOT_ITERS; ++i) {
-        double dp, f, df, cn;
+        aef_real_t dp, f, df, cn;
         f = past(poly2(coef, k, c, &dp) - off, delta, r, sd);
-        df = sign * dp;
+        df = (aef_real_t)sign * dp;
         *evals += 2;
-        if (f > 0.0) {
+        if (f > AEF_R(0.0)) {
             b = c;
         } else {
             a = c;
         }
-        cn = df != 0.0 ? c - f / df : 0.5 * (a + b);
-        if (fabs(cn - c) <= ROOT_TOL || b - a <= ROOT_TOL) {
+        cn = df != AEF_R(0.0) ? c - f / df : AEF_R(0.5) * (a + b);
+        if (AEF_FABS(cn - c) <= ROOT_TOL || b - a <= ROOT_TOL) {
             return cn > a && cn < b ? cn : c;
         }
-        c = (cn > a && cn < b) ? cn : 0.5 * (a + b);
+        c = (cn > a && cn < b) ? cn : AEF_R(0.5) * (a + b);
     }
     return c;
 }
 
 /* Cubic Hermite value and rate at fraction f of an interval of length len
  * from (y0, d0) to (y1, d1). */
-static void hermite(double y0, double d0, double y1, double d1, double len,
-                    double f, double *y, double *d)
+static void hermite(aef_real_t y0, aef_real_t d0, aef_real_t y1, aef_real_t d1, aef_real_t len,
+                    aef_real_t f, aef_real_t *y, aef_real_t *d)
 {
-    const double f2 = f * f, f3 = f2 * f;
-    *y = (2.0 * f3 - 3.0 * f2 + 1.0) * y0 + (f3 - 2.0 * f2 + f) * len * d0 +
-         (3.0 * f2 - 2.0 * f3) * y1 + (f3 - f2) * len * d1;
-    *d = ((6.0 * f2 - 6.0 * f) * (y0 - y1)) / len +
-         (3.0 * f2 - 4.0 * f + 1.0) * d0 + (3.0 * f2 - 2.0 * f) * d1;
+    const aef_real_t f2 = f * f, f3 = f2 * f;
+    *y = (AEF_R(2.0) * f3 - AEF_R(3.0) * f2 + AEF_R(1.0)) * y0 + (f3 - AEF_R(2.0) * f2 + f) * len * d0 +
+         (AEF_R(3.0) * f2 - AEF_R(2.0) * f3) * y1 + (f3 - f2) * len * d1;
+    *d = ((AEF_R(6.0) * f2 - AEF_R(6.0) * f) * (y0 - y1)) / len +
+         (AEF_R(3.0) * f2 - AEF_R(4.0) * f + AEF_R(1.0)) * d0 + (AEF_R(3.0) * f2 - AEF_R(2.0) * f) * d1;
 }
 
 /*
@@ -172,28 +175,28 @@ static void hermite(double y0, double d0, double y1, double d1, double len,
  * with the change of force along the old flow dF(s) = sum_m S_m s^m.
  */
 static void correct(aef_sim_t *sim, unsigned cn, unsigned j, int r, int rn,
-                    const double *coef, double s, double *x)
+                    const aef_real_t *coef, aef_real_t s, aef_real_t *x)
 {
     const aef_sim_bank_t *bk = &sim->bank[sim->active];
     const aef_ssm_t *ss = &bk->ssm;
     const unsigned K = bk->nterms, nx = ss->nx;
-    const double a = ss->dk[j] * (double)((rn != 0) - (r != 0));
-    const double b0 = aef_ssm_joint_constant(ss, j, rn) -
+    const aef_real_t a = ss->dk[j] * (aef_real_t)((rn != 0) - (r != 0));
+    const aef_real_t b0 = aef_ssm_joint_constant(ss, j, rn) -
                       aef_ssm_joint_constant(ss, j, r);
-    double *u = sim->cw[0], *sm = sim->cw[1], *w = sim->cw[2];
-    double *dx = sim->seg == x ? sim->x1 : sim->seg;
-    double pw = 1.0;
+    aef_real_t *u = sim->cw[0], *sm = sim->cw[1], *w = sim->cw[2];
+    aef_real_t *dx = sim->seg == x ? sim->x1 : sim->seg;
+    aef_real_t pw = AEF_R(1.0);
     unsigned k, q, i;
     for (q = 1; q <= K; ++q) {
         pw *= s;
-        u[q] = pw * bk->inv[q - 1];
+        u[q] = pw * aef_sim_inv[q - 1];
     }
     sm[0] = a * coef[0] + b0;
     for (k = 1; k < K; ++k) {
         sm[k] = a * coef[k];
     }
     for (k = 0; k < K; ++k) {
-        double acc = 0.0;
+        aef_real_t acc = AEF_R(0.0);
         for (q = k + 1; q <= K; ++q) {
             acc += sm[q - k - 1] * u[q];
         }
@@ -206,7 +209,7 @@ static void correct(aef_sim_t *sim, unsigned cn, unsigned j, int r, int rn,
     sim->ops_last += (unsigned long)AEF_SIM_PAD(nx) * K + (unsigned long)K * (K + 1) / 2;
 }
 
-void aef_sim_switch_step(aef_sim_t *sim, const double *u)
+void aef_sim_switch_step(aef_sim_t *sim, const aef_real_t *u)
 {
     const aef_sim_bank_t *bk = &sim->bank[sim->active];
     const aef_ssm_t *ss = &bk->ssm;
@@ -214,9 +217,9 @@ void aef_sim_switch_step(aef_sim_t *sim, const double *u)
     const unsigned nx = ss->nx, nv = ss->nv, nj = ss->nj, K = bk->nterms;
     const unsigned ng = AEF_SIM_PAD(2 * bk->ngrid), nt = AEF_SIM_PAD(K + 1);
     const unsigned long row = nx + nv, mat = (unsigned long)nx * row;
-    double e0[AEF_MAX_JOINTS], d0[AEF_MAX_JOINTS];
-    double e1[AEF_MAX_JOINTS], d1[AEF_MAX_JOINTS];
-    double *base = sim->xa, *other = sim->seg, s0 = 0.0;
+    aef_real_t e0[AEF_MAX_JOINTS], d0[AEF_MAX_JOINTS];
+    aef_real_t e1[AEF_MAX_JOINTS], d1[AEF_MAX_JOINTS];
+    aef_real_t *base = sim->xa, *other = sim->seg, s0 = AEF_R(0.0);
     unsigned a = 0, i0 = 1, slots = 0, c, j;
     c = aef_ssm_config(ss, sim->region);
     memcpy(base, sim->x, nx * sizeof *base);
@@ -229,7 +232,7 @@ void aef_sim_switch_step(aef_sim_t *sim, const double *u)
         const unsigned R = bk->ngrid - a;
         unsigned i, found = 0, flagged = 0, evals, jb = 0;
         int side = 0, side_b = 0;
-        double best = 2.0, sstart;
+        aef_real_t best = AEF_R(2.0), sstart;
         /* 1. every joint at every grid point from the base, then the first
          * sub-interval that changes region or grazes */
         for (j = 0; j < nj; ++j) {
@@ -237,9 +240,9 @@ void aef_sim_switch_step(aef_sim_t *sim, const double *u)
         }
         sim->ops_last += nj * ng * row;
         for (i = i0; i <= R && !flagged; ++i) {
-            const double len = (i == 1 ? 1.0 - s0 : 1.0) * bk->dt;
+            const aef_real_t len = (i == 1 ? AEF_R(1.0) - s0 : AEF_R(1.0)) * bk->dt;
             for (j = 0; j < nj; ++j) {
-                const double off = m->joint_offset[j];
+                const aef_real_t off = m->joint_offset[j];
                 e1[j] = sim->gvals[j][2 * (i - 1)];
                 d1[j] = sim->gvals[j][2 * (i - 1) + 1];
                 if (aef_ssm_region(ss, j, e1[j]) != sim->region[j] ||
@@ -265,9 +268,9 @@ void aef_sim_switch_step(aef_sim_t *sim, const double *u)
         }
         ++slots;
         /* 2. to the sub-interval's start */
-        sstart = found == 1 ? s0 : 0.0;
+        sstart = found == 1 ? s0 : AEF_R(0.0);
         if (found > 1) {
-            double *t = base;
+            aef_real_t *t = base;
             aef_sim_matvec(bk->conf[c].pg[found - 2], nx, nx, nv, base, sim->v, other);
             sim->ops_last += mat;
             base = other;
@@ -277,7 +280,7 @@ void aef_sim_switch_step(aef_sim_t *sim, const double *u)
         /* 3. the earliest crossing of the joints flagged */
         for (j = 0; j < nj; ++j) {
             if (flagged & (1u << j)) {
-                double sc;
+                aef_real_t sc;
                 aef_sim_matvec(bk->conf[c].taylor[j], nt, nx, nv, base, sim->v,
                                sim->coef[j]);
                 sc = first_crossing(sim->coef[j], K, m->joint_offset[j],
@@ -291,7 +294,7 @@ void aef_sim_switch_step(aef_sim_t *sim, const double *u)
                 }
             }
         }
-        if (best > 1.0) { /* an alarm the exact search clears: go on after it */
+        if (best > AEF_R(1.0)) { /* an alarm the exact search clears: go on after it */
             i0 = 2;
             memcpy(e0, e1, nj * sizeof *e0);
             memcpy(d0, d1, nj * sizeof *d0);
@@ -302,7 +305,7 @@ void aef_sim_switch_step(aef_sim_t *sim, const double *u)
             const int r = sim->region[jb];
             /* into contact on the side crossed; out of contact into the
              * gap, or through a zero gap to the other side */
-            const int rn = r == 0 ? side_b : m->joint_delta[jb] > 0.0 ? 0 : -r;
+            const int rn = r == 0 ? side_b : m->joint_delta[jb] > AEF_R(0.0) ? 0 : -r;
             const unsigned cn = rn != 0 ? (c | (1u << jb)) : (c & ~(1u << jb));
             /* every joint's values at the switch, for the next scan */
             for (j = 0; j < nj; ++j) {
@@ -310,9 +313,9 @@ void aef_sim_switch_step(aef_sim_t *sim, const double *u)
                     e0[j] = poly2(sim->coef[j], K, best, &d0[j]);
                     d0[j] /= bk->dt;
                 } else {
-                    const double len = (1.0 - sstart) * bk->dt;
+                    const aef_real_t len = (AEF_R(1.0) - sstart) * bk->dt;
                     hermite(e0[j], d0[j], e1[j], d1[j], len,
-                            (best - sstart) / (1.0 - sstart), &e0[j], &d0[j]);
+                            (best - sstart) / (AEF_R(1.0) - sstart), &e0[j], &d0[j]);
                 }
             }
             correct(sim, cn, jb, r, rn, sim->coef[jb], best, base);

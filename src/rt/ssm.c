@@ -6,20 +6,20 @@
 
 #include "aefin/rt/eig.h"
 
-aef_status_t aef_ssm_begin(aef_ssm_t *s, const aef_model_t *m, double U,
-                           double rho)
+aef_status_t aef_ssm_begin(aef_ssm_t *s, const aef_model_t *m, aef_real_t U,
+                           aef_real_t rho)
 {
-    double qdyn;
+    aef_real_t qdyn;
     if (s == NULL || m == NULL) {
         return AEF_ERR_NULL;
     }
     if (!isfinite(U) || !isfinite(rho)) {
         return AEF_ERR_NONFINITE;
     }
-    if (!(U > 0.0) || rho < 0.0) {
+    if (!(U > AEF_R(0.0)) || rho < AEF_R(0.0)) {
         return AEF_ERR_RANGE;
     }
-    qdyn = 0.5 * rho * U * U;
+    qdyn = AEF_R(0.5) * rho * U * U;
     if (!isfinite(qdyn)) {
         return AEF_ERR_RANGE;
     }
@@ -35,8 +35,8 @@ aef_status_t aef_ssm_begin(aef_ssm_t *s, const aef_model_t *m, double U,
     s->rho = rho;
     s->qdyn = qdyn;
     s->u_over_b = U / m->b_ref;
-    s->pmax = 0.0;
-    s->pmin = HUGE_VAL;
+    s->pmax = AEF_R(0.0);
+    s->pmin = AEF_REAL_MAX;
     return AEF_OK;
 }
 
@@ -46,12 +46,12 @@ void aef_ssm_form_row(aef_ssm_t *s, unsigned i)
 {
     const aef_model_t *m = s->model;
     const unsigned n = s->n, nm = s->nm, nx = s->nx, nv = s->nv;
-    const double half_rho_b2 = 0.5 * s->rho * m->b_ref * m->b_ref; /* q (b/U)^2 */
-    const double half_rho_ub = 0.5 * s->rho * s->U * m->b_ref;     /* q (b/U) */
+    const aef_real_t half_rho_b2 = AEF_R(0.5) * s->rho * m->b_ref * m->b_ref; /* q (b/U)^2 */
+    const aef_real_t half_rho_ub = AEF_R(0.5) * s->rho * s->U * m->b_ref;     /* q (b/U) */
     unsigned k, j;
     for (k = 0; k < n; ++k) {
-        double mb = m->M[i * n + k], cb = m->C[i * n + k];
-        double kb = m->K[i * n + k];
+        aef_real_t mb = m->M[i * n + k], cb = m->C[i * n + k];
+        aef_real_t kb = m->K[i * n + k];
         if (i < nm && k < nm) {
             mb -= half_rho_b2 * m->A2[i * nm + k];
             cb -= half_rho_ub * m->A1[i * nm + k];
@@ -65,7 +65,7 @@ void aef_ssm_form_row(aef_ssm_t *s, unsigned i)
         s->Z[i * nx + n + k] = -cb;
     }
     for (k = 0; k < m->nl; ++k) {
-        s->Z[i * nx + 2 * n + k] = (i < nm) ? s->qdyn * m->D[i * m->nl + k] : 0.0;
+        s->Z[i * nx + 2 * n + k] = (i < nm) ? s->qdyn * m->D[i * m->nl + k] : AEF_R(0.0);
     }
     for (k = 0; k < m->nu; ++k) {
         s->Bv[i * nv + k] = m->B[i * m->nu + k];
@@ -83,23 +83,23 @@ void aef_ssm_form_row(aef_ssm_t *s, unsigned i)
 /* Step k of the LU factorization of Mbar with partial pivoting. */
 aef_status_t aef_ssm_factor_step(aef_ssm_t *s, unsigned k)
 {
-    double *a = s->lu;
+    aef_real_t *a = s->lu;
     const unsigned n = s->n;
     unsigned p = k, i, j;
-    double best = fabs(a[k * n + k]);
+    aef_real_t best = AEF_FABS(a[k * n + k]);
     for (i = k + 1; i < n; ++i) {
-        if (fabs(a[i * n + k]) > best) {
-            best = fabs(a[i * n + k]);
+        if (AEF_FABS(a[i * n + k]) > best) {
+            best = AEF_FABS(a[i * n + k]);
             p = i;
         }
     }
     s->piv[k] = p;
-    if (!(best > 0.0)) {
+    if (!(best > AEF_R(0.0))) {
         return AEF_ERR_SINGULAR;
     }
     if (p != k) {
         for (j = 0; j < n; ++j) {
-            double t = a[k * n + j];
+            aef_real_t t = a[k * n + j];
             a[k * n + j] = a[p * n + j];
             a[p * n + j] = t;
         }
@@ -107,7 +107,7 @@ aef_status_t aef_ssm_factor_step(aef_ssm_t *s, unsigned k)
     s->pmax = best > s->pmax ? best : s->pmax;
     s->pmin = best < s->pmin ? best : s->pmin;
     for (i = k + 1; i < n; ++i) {
-        double f = a[i * n + k] / a[k * n + k];
+        aef_real_t f = a[i * n + k] / a[k * n + k];
         a[i * n + k] = f;
         for (j = k + 1; j < n; ++j) {
             a[i * n + j] -= f * a[k * n + j];
@@ -120,28 +120,28 @@ aef_status_t aef_ssm_factor_step(aef_ssm_t *s, unsigned k)
 }
 
 /* Solve (LU) X = B in place for column c of b (row stride `stride`). */
-static void lu_solve_column(const aef_ssm_t *s, double *b, unsigned stride,
+static void lu_solve_column(const aef_ssm_t *s, aef_real_t *b, unsigned stride,
                             unsigned c)
 {
-    const double *lu = s->lu;
+    const aef_real_t *lu = s->lu;
     const unsigned n = s->n;
     unsigned i, k;
     for (k = 0; k < n; ++k) {
         if (s->piv[k] != k) {
-            double t = b[k * stride + c];
+            aef_real_t t = b[k * stride + c];
             b[k * stride + c] = b[s->piv[k] * stride + c];
             b[s->piv[k] * stride + c] = t;
         }
     }
     for (i = 1; i < n; ++i) {
-        double acc = b[i * stride + c];
+        aef_real_t acc = b[i * stride + c];
         for (k = 0; k < i; ++k) {
             acc -= lu[i * n + k] * b[k * stride + c];
         }
         b[i * stride + c] = acc;
     }
     for (i = n; i-- > 0;) {
-        double acc = b[i * stride + c];
+        aef_real_t acc = b[i * stride + c];
         for (k = i + 1; k < n; ++k) {
             acc -= lu[i * n + k] * b[k * stride + c];
         }
@@ -170,8 +170,8 @@ aef_status_t aef_ssm_finish(const aef_ssm_t *s)
 }
 
 aef_status_t aef_ssm_build_cfg(unsigned long signature, size_t size,
-                               aef_ssm_t *s, const aef_model_t *m, double U,
-                               double rho)
+                               aef_ssm_t *s, const aef_model_t *m, aef_real_t U,
+                               aef_real_t rho)
 {
     aef_status_t st = aef_config_check(signature, size, sizeof(aef_ssm_t));
     unsigned i;
@@ -199,10 +199,10 @@ aef_status_t aef_ssm_build_cfg(unsigned long signature, size_t size,
     return aef_ssm_finish(s);
 }
 
-double aef_ssm_joint_eps(const aef_ssm_t *s, unsigned j, const double *x)
+aef_real_t aef_ssm_joint_eps(const aef_ssm_t *s, unsigned j, const aef_real_t *x)
 {
-    const double *c = s->model->joint_c + (size_t)j * s->n;
-    double e = 0.0;
+    const aef_real_t *c = s->model->joint_c + (size_t)j * s->n;
+    aef_real_t e = AEF_R(0.0);
     unsigned i;
     for (i = 0; i < s->n; ++i) {
         e += c[i] * x[i];
@@ -210,27 +210,27 @@ double aef_ssm_joint_eps(const aef_ssm_t *s, unsigned j, const double *x)
     return e;
 }
 
-double aef_ssm_joint_rate(const aef_ssm_t *s, unsigned j, const double *x)
+aef_real_t aef_ssm_joint_rate(const aef_ssm_t *s, unsigned j, const aef_real_t *x)
 {
     return aef_ssm_joint_eps(s, j, x + s->n);
 }
 
-int aef_ssm_region(const aef_ssm_t *s, unsigned j, double eps)
+int aef_ssm_region(const aef_ssm_t *s, unsigned j, aef_real_t eps)
 {
-    double y = eps - s->model->joint_offset[j];
-    double d = s->model->joint_delta[j];
+    aef_real_t y = eps - s->model->joint_offset[j];
+    aef_real_t d = s->model->joint_delta[j];
     return (y > d) ? 1 : (y < -d) ? -1 : 0;
 }
 
-double aef_ssm_joint_constant(const aef_ssm_t *s, unsigned j, int region)
+aef_real_t aef_ssm_joint_constant(const aef_ssm_t *s, unsigned j, int region)
 {
     const aef_model_t *m = s->model;
-    double e = m->joint_offset[j];
+    aef_real_t e = m->joint_offset[j];
     if (region == 0) {
         return -m->joint_k_gap[j] * e;
     }
     return -m->joint_k[j] * e +
-           (double)region * (m->joint_preload[j] - s->dk[j] * m->joint_delta[j]);
+           (aef_real_t)region * (m->joint_preload[j] - s->dk[j] * m->joint_delta[j]);
 }
 
 unsigned aef_ssm_config(const aef_ssm_t *s, const int *regions)
@@ -244,18 +244,18 @@ unsigned aef_ssm_config(const aef_ssm_t *s, const int *regions)
     return c;
 }
 
-void aef_ssm_apply(const aef_ssm_t *s, unsigned config, const double *x,
-                   const double *acc, double *dx)
+void aef_ssm_apply(const aef_ssm_t *s, unsigned config, const aef_real_t *x,
+                   const aef_real_t *acc, aef_real_t *dx)
 {
     const unsigned n = s->n, nx = s->nx, nm = s->nm;
-    const double *xa = x + 2 * n;
+    const aef_real_t *xa = x + 2 * n;
     unsigned i, k, j;
     for (i = 0; i < n; ++i) {
         dx[i] = x[n + i];
     }
     for (i = 0; i < n; ++i) {
-        const double *z = s->Z + (size_t)i * nx;
-        double a = acc != NULL ? acc[i] : 0.0;
+        const aef_real_t *z = s->Z + (size_t)i * nx;
+        aef_real_t a = acc != NULL ? acc[i] : AEF_R(0.0);
         for (k = 0; k < nx; ++k) {
             a += z[k] * x[k];
         }
@@ -263,16 +263,16 @@ void aef_ssm_apply(const aef_ssm_t *s, unsigned config, const double *x,
     }
     for (j = 0; j < s->nj; ++j) {
         if (config & (1u << j)) {
-            double f = s->dk[j] * aef_ssm_joint_eps(s, j, x);
-            const double *col = s->Bv + s->nu + j;
+            aef_real_t f = s->dk[j] * aef_ssm_joint_eps(s, j, x);
+            const aef_real_t *col = s->Bv + s->nu + j;
             for (i = 0; i < n; ++i) {
                 dx[n + i] += f * col[(size_t)i * s->nv];
             }
         }
     }
     for (k = 0; k < s->nl; ++k) {
-        const double *e = s->model->E + (size_t)k * nm;
-        double a = s->u_over_b * s->model->R[k] * xa[k];
+        const aef_real_t *e = s->model->E + (size_t)k * nm;
+        aef_real_t a = s->u_over_b * s->model->R[k] * xa[k];
         for (i = 0; i < nm; ++i) {
             a += e[i] * x[n + i];
         }
@@ -280,11 +280,11 @@ void aef_ssm_apply(const aef_ssm_t *s, unsigned config, const double *x,
     }
 }
 
-void aef_ssm_forcing(const aef_ssm_t *s, const double *v, double *acc)
+void aef_ssm_forcing(const aef_ssm_t *s, const aef_real_t *v, aef_real_t *acc)
 {
     unsigned i, k;
     for (i = 0; i < s->n; ++i) {
-        double a = 0.0;
+        aef_real_t a = AEF_R(0.0);
         for (k = 0; k < s->nv; ++k) {
             a += s->Bv[i * s->nv + k] * v[k];
         }
@@ -292,13 +292,13 @@ void aef_ssm_forcing(const aef_ssm_t *s, const double *v, double *acc)
     }
 }
 
-void aef_ssm_rhs(const aef_ssm_t *s, const double *x, const double *u,
-                 double *dx, int *regions_out)
+void aef_ssm_rhs(const aef_ssm_t *s, const aef_real_t *x, const aef_real_t *u,
+                 aef_real_t *dx, int *regions_out)
 {
-    double v[AEF_MAX_FORCING], acc[AEF_MAX_DOFS];
+    aef_real_t v[AEF_MAX_FORCING], acc[AEF_MAX_DOFS];
     unsigned j, k, config = 0;
     for (k = 0; k < s->nu; ++k) {
-        v[k] = u != NULL ? u[k] : 0.0;
+        v[k] = u != NULL ? u[k] : AEF_R(0.0);
     }
     for (j = 0; j < s->nj; ++j) {
         int r = aef_ssm_region(s, j, aef_ssm_joint_eps(s, j, x));
@@ -312,34 +312,34 @@ void aef_ssm_rhs(const aef_ssm_t *s, const double *x, const double *u,
     aef_ssm_apply(s, config, x, acc, dx);
 }
 
-double aef_ssm_norm(const aef_ssm_t *s, unsigned config, double *work)
+aef_real_t aef_ssm_norm(const aef_ssm_t *s, unsigned config, aef_real_t *work)
 {
     const unsigned nx = s->nx;
-    double norm = 0.0;
+    aef_real_t norm = AEF_R(0.0);
     unsigned i, k;
     aef_ssm_dense(s, config, work);
     aef_eig_balance(work, nx);
     for (i = 0; i < nx; ++i) {
-        double r = 0.0;
+        aef_real_t r = AEF_R(0.0);
         for (k = 0; k < nx; ++k) {
-            r += fabs(work[i * nx + k]);
+            r += AEF_FABS(work[i * nx + k]);
         }
         norm = r > norm ? r : norm;
     }
     return norm;
 }
 
-void aef_ssm_taylor(const aef_ssm_t *s, unsigned config, const double *x0,
-                    const double *acc, double tau, unsigned substeps,
-                    double *x_end, double *coef, double *work)
+void aef_ssm_taylor(const aef_ssm_t *s, unsigned config, const aef_real_t *x0,
+                    const aef_real_t *acc, aef_real_t tau, unsigned substeps,
+                    aef_real_t *x_end, aef_real_t *coef, aef_real_t *work)
 {
     const unsigned nx = s->nx, stride = AEF_TAYLOR_TERMS + 1;
-    double *v = work, *w = work + nx, dt;
+    aef_real_t *v = work, *w = work + nx, dt;
     unsigned step, k, i, j;
     if (substeps < 1) {
         substeps = 1;
     }
-    dt = tau / (double)substeps;
+    dt = tau / (aef_real_t)substeps;
     if (x_end != x0) {
         memcpy(x_end, x0, nx * sizeof *x_end);
     }
@@ -352,7 +352,7 @@ void aef_ssm_taylor(const aef_ssm_t *s, unsigned config, const double *x0,
             }
         }
         for (k = 1; k <= AEF_TAYLOR_TERMS; ++k) {
-            double *t;
+            aef_real_t *t;
             if (k > 1) {
                 aef_ssm_apply(s, config, v, NULL, w);
                 t = v;
@@ -360,7 +360,7 @@ void aef_ssm_taylor(const aef_ssm_t *s, unsigned config, const double *x0,
                 w = t;
             }
             {
-                const double f = dt / (double)k;
+                const aef_real_t f = dt / (aef_real_t)k;
                 for (i = 0; i < nx; ++i) {
                     v[i] *= f;
                 }
@@ -377,35 +377,48 @@ void aef_ssm_taylor(const aef_ssm_t *s, unsigned config, const double *x0,
     }
 }
 
-void aef_ssm_dense(const aef_ssm_t *s, unsigned config, double *a)
+void aef_ssm_dense_row(const aef_ssm_t *s, unsigned config, unsigned r,
+                       aef_real_t *row)
 {
     const unsigned n = s->n, nx = s->nx, nm = s->nm;
     unsigned i, k, j;
-    memset(a, 0, (size_t)nx * nx * sizeof *a);
-    for (i = 0; i < n; ++i) {
-        a[i * nx + n + i] = 1.0;
+    for (k = 0; k < nx; ++k) {
+        row[k] = AEF_R(0.0);
+    }
+    if (r < n) { /* q' */
+        row[n + r] = AEF_R(1.0);
+    } else if (r < 2 * n) { /* q'' */
+        i = r - n;
         for (k = 0; k < nx; ++k) {
-            a[(n + i) * nx + k] = s->Z[i * nx + k];
+            row[k] = s->Z[i * nx + k];
         }
         for (j = 0; j < s->nj; ++j) {
             if (config & (1u << j)) {
-                double f = s->dk[j] * s->Bv[i * s->nv + s->nu + j];
+                aef_real_t f = s->dk[j] * s->Bv[i * s->nv + s->nu + j];
                 for (k = 0; k < n; ++k) {
-                    a[(n + i) * nx + k] += f * s->model->joint_c[j * n + k];
+                    row[k] += f * s->model->joint_c[j * n + k];
                 }
             }
         }
-    }
-    for (k = 0; k < s->nl; ++k) {
-        a[(2 * n + k) * nx + 2 * n + k] = s->u_over_b * s->model->R[k];
+    } else { /* lag states */
+        k = r - 2 * n;
+        row[2 * n + k] = s->u_over_b * s->model->R[k];
         for (i = 0; i < nm; ++i) {
-            a[(2 * n + k) * nx + n + i] = s->model->E[k * nm + i];
+            row[n + i] = s->model->E[k * nm + i];
         }
     }
 }
 
+void aef_ssm_dense(const aef_ssm_t *s, unsigned config, aef_real_t *a)
+{
+    unsigned r;
+    for (r = 0; r < s->nx; ++r) {
+        aef_ssm_dense_row(s, config, r, a + (size_t)r * s->nx);
+    }
+}
+
 aef_status_t aef_ssm_eigenvalues(const aef_ssm_t *s, unsigned config,
-                                 double *wr, double *wi, double *work)
+                                 aef_real_t *wr, aef_real_t *wi, aef_real_t *work)
 {
     if (s == NULL || wr == NULL || wi == NULL || work == NULL) {
         return AEF_ERR_NULL;

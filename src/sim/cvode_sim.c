@@ -39,9 +39,9 @@ void aef_cvode_opts_default(aef_cvode_opts_t *o)
 #define NODE_SPREAD 0.25 /* nodes U_c (1 -+ w), U_c, used while |U - U_c| <= w U_c:
                           * there the weights' magnitudes sum to <= 1.25 */
 #define NODE_CHECK 1e-10 /* allowed mismatch per unit of weight, relative to the
-                          * largest rhs entry: rounding is ~1e-15 (entries of the
-                          * probe's rhs sum terms ~100 times larger), a
-                          * structural change is O(1) */
+                          * largest rhs entry: rounding is ~1e-14 (2.5e-14 on the
+                          * bundled fin: a row's terms cancel), a structural
+                          * change O(1) */
 
 typedef struct sys_user {
     /* the direct build in use (*cur, at U_cur, rho_cur) and a spare the

@@ -176,9 +176,12 @@ static void test_fin_sweep(void **state)
         assert_true(n >= 4 && wa < 5e-3 && wf < 1e-3);
     }
     aef_csv_table_free(&t);
-    /* a sweep by the runtime, against the describing function */
+    /* a sweep by the runtime, against the describing function: 12 s a
+     * speed, since the first run (200 m/s from a 2 half-gap start) is still
+     * settling after 8 s (its cycle amplitudes creep up past the
+     * classifier's 0.1 % a cycle) and settles onto 1.25 half-gaps by 12 s */
     snprintf(args, sizeof args,
-             "--quiet sweep %s/tab/model.blob --speeds 200,380,10 --density 1.206 --time 8 -o "
+             "--quiet sweep %s/tab/model.blob --speeds 200,380,10 --density 1.206 --time 12 -o "
              "%s/fin",
              dir, dir);
     assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 0);

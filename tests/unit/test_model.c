@@ -228,7 +228,10 @@ static void p_nj_big(unsigned char *b, size_t len) { (void)len; put_u32(b, 44, A
 static void p_nl_big(unsigned char *b, size_t len) { (void)len; put_u32(b, 40, AEF_MAX_LAGS + 1); }
 static void p_lco_one(unsigned char *b, size_t len) { (void)len; put_u32(b, 52, 1); }
 static void p_nm_huge(unsigned char *b, size_t len) { (void)len; put_u32(b, 32, 0xFFFFFFFFu); }
-static void p_flags(unsigned char *b, size_t len) { (void)len; put_u32(b, 28, 1); }
+/* the float flag on a double runtime's blob: made for the other type;
+ * an unknown flag: a layout this runtime does not know */
+static void p_flags(unsigned char *b, size_t len) { (void)len; put_u32(b, 28, AEF_BLOB_FLAG_FLOAT); }
+static void p_flags_unknown(unsigned char *b, size_t len) { (void)len; put_u32(b, 28, 2); }
 static void p_misalign(unsigned char *b, size_t len)
 {
     (void)len;
@@ -286,7 +289,8 @@ static void test_patched_blobs(void **state)
     expect_patched(p_nl_big, AEF_ERR_DIM);
     expect_patched(p_lco_one, AEF_ERR_DIM);
     expect_patched(p_nm_huge, AEF_ERR_DIM);
-    expect_patched(p_flags, AEF_ERR_LAYOUT);
+    expect_patched(p_flags, AEF_ERR_REAL);
+    expect_patched(p_flags_unknown, AEF_ERR_LAYOUT);
     expect_patched(p_misalign, AEF_ERR_LAYOUT);
     expect_patched(p_overlap, AEF_ERR_LAYOUT);
     expect_patched(p_past_end, AEF_ERR_LAYOUT);

@@ -475,8 +475,10 @@ static void test_prepare_in_slices(void **state)
                   "step %lu, the unit bound %lu); %lu in all\n", slices, largest,
                   step_work, AEF_SIM_UNIT_MAX(6ul, 3ul), sim.prep.work);
     assert_true(slices == sim.prep.slices);
-    assert_true(largest <= step_work + AEF_SIM_UNIT_MAX(6ul, 3ul));
-    assert_true(AEF_SIM_UNIT_MAX(6ul, 3ul) <= step_work);
+    /* a slice stops before the unit that would pass the budget: at most
+     * the budget, or one unit when a unit alone is more */
+    assert_true(largest <= (step_work > AEF_SIM_UNIT_MAX(6ul, 3ul) ? step_work
+                                                                 : AEF_SIM_UNIT_MAX(6ul, 3ul)));
     aef_assert_close(aef_sim_active(&sim)->h, 2e-3, 0.0, 0.0);
     /* the same condition at once, from the state at the swap */
     assert_int_equal(aef_sim_init(&sim2, &sec.model, sec_speed(5.5), 1.0, 2e-3),

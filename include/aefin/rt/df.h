@@ -45,6 +45,7 @@
 #ifndef AEFIN_RT_DF_H
 #define AEFIN_RT_DF_H
 
+#include "aefin/rt/real.h"
 #include "aefin/rt/status.h"
 
 #ifdef __cplusplus
@@ -53,23 +54,23 @@ extern "C" {
 
 /* A piecewise-linear spring; see the force law above. */
 typedef struct aef_df_spring {
-    double k;       /* contact stiffness outside the gap, > 0 (N/m or N m/rad) */
-    double k_gap;   /* stiffness inside the gap, >= 0 (0 for freeplay) */
-    double delta;   /* half-gap, >= 0 (m or rad) */
-    double offset;  /* centre of the gap, finite (m or rad) */
-    double preload; /* force step at contact, >= 0 (N or N m) */
+    aef_real_t k;       /* contact stiffness outside the gap, > 0 (N/m or N m/rad) */
+    aef_real_t k_gap;   /* stiffness inside the gap, >= 0 (0 for freeplay) */
+    aef_real_t delta;   /* half-gap, >= 0 (m or rad) */
+    aef_real_t offset;  /* centre of the gap, finite (m or rad) */
+    aef_real_t preload; /* force step at contact, >= 0 (N or N m) */
 } aef_df_spring_t;
 
 /* Result of the dual-input describing function (bias B, amplitude A). */
 typedef struct aef_df_result {
-    double dynamic_ratio; /* K_A / k: first-harmonic (in-phase) stiffness
+    aef_real_t dynamic_ratio; /* K_A / k: first-harmonic (in-phase) stiffness
                              ratio, dimensionless */
-    double static_ratio;  /* N_B / k: static (mean) stiffness ratio,
+    aef_real_t static_ratio;  /* N_B / k: static (mean) stiffness ratio,
                              dimensionless; for B = 0 the incremental ratio
                              (dF_mean/dB)/k, which is the limit of N_B/k
                              when the spring is odd about 0 */
-    double mean_force;    /* mean of f over one period, N or N m */
-    double ddynamic_dA;   /* d(K_A/k)/dA at fixed B, 1/(m or rad) */
+    aef_real_t mean_force;    /* mean of f over one period, N or N m */
+    aef_real_t ddynamic_dA;   /* d(K_A/k)/dA at fixed B, 1/(m or rad) */
 } aef_df_result_t;
 
 /*
@@ -84,8 +85,8 @@ aef_status_t aef_df_spring_check(const aef_df_spring_t *spring);
  * (m or rad). *force in N or N m. At |y| = delta exactly the contact side
  * is taken (f continuous there unless preload > 0).
  */
-aef_status_t aef_df_force(const aef_df_spring_t *spring, double x,
-                          double *force);
+aef_status_t aef_df_force(const aef_df_spring_t *spring, aef_real_t x,
+                          aef_real_t *force);
 
 /*
  * aef_df_dual: dual-input describing function of a spring for the motion
@@ -96,39 +97,39 @@ aef_status_t aef_df_force(const aef_df_spring_t *spring, double x,
  * bias +- amplitude (the derivative ddynamic_dA or the incremental static
  * stiffness is unbounded there).
  */
-aef_status_t aef_df_dual(const aef_df_spring_t *spring, double amplitude,
-                         double bias, aef_df_result_t *result);
+aef_status_t aef_df_dual(const aef_df_spring_t *spring, aef_real_t amplitude,
+                         aef_real_t bias, aef_df_result_t *result);
 
 /*
  * aef_df_spring_ratio: single-input describing function K_A/k of a spring
  * (bias 0), amplitude >= 0 (m or rad). Same statuses as aef_df_dual.
  */
 aef_status_t aef_df_spring_ratio(const aef_df_spring_t *spring,
-                                 double amplitude, double *ratio);
+                                 aef_real_t amplitude, aef_real_t *ratio);
 
 /*
  * aef_df_freeplay: the paper's Eq. 12, K_eq/k of a freeplay spring of
  * half-gap delta >= 0 for amplitude >= 0 (same unit). 0 for
  * amplitude <= delta; 1 for delta = 0 (a linear spring).
  */
-aef_status_t aef_df_freeplay(double amplitude, double delta, double *ratio);
+aef_status_t aef_df_freeplay(aef_real_t amplitude, aef_real_t delta, aef_real_t *ratio);
 
 /*
  * aef_df_freeplay_dA: d(K_eq/k)/dA of a freeplay spring, 1/(unit of A):
  * 4 sqrt(1 - d^2) d / (pi A) with d = delta/A for A > delta, else 0
  * (continuous at A = delta). amplitude > 0, delta >= 0.
  */
-aef_status_t aef_df_freeplay_dA(double amplitude, double delta,
-                                double *dratio_dA);
+aef_status_t aef_df_freeplay_dA(aef_real_t amplitude, aef_real_t delta,
+                                aef_real_t *dratio_dA);
 
 /*
  * Tolerance of the inverse: the contact angle is solved to a few ulps, so
  * Gamma(returned A/delta) equals the wanted ratio to AEF_DF_INV_RTOL
  * relative. Below ratio ~1e-6 (A/delta - 1 < ~1e-4) merely rounding A/delta
- * to a double moves Gamma by 1.5 (A/delta)/(A/delta - 1) ulps, which then
+ * to the real type moves Gamma by 1.5 (A/delta)/(A/delta - 1) ulps, which then
  * dominates: work with the contact angle there, not with A/delta.
  */
-#define AEF_DF_INV_RTOL 1e-13
+#define AEF_DF_INV_RTOL (AEF_R(900.0) * AEF_REAL_EPS) /* 1e-13 in double */
 
 /*
  * aef_df_freeplay_inverse: the amplitude ratio A/delta at which a freeplay
@@ -137,7 +138,7 @@ aef_status_t aef_df_freeplay_dA(double amplitude, double delta,
  * on the contact angle, safeguarded by bisection: converges for every
  * ratio in range within 200 iterations, else AEF_ERR_NOCONV.
  */
-aef_status_t aef_df_freeplay_inverse(double ratio, double *a_over_delta);
+aef_status_t aef_df_freeplay_inverse(aef_real_t ratio, aef_real_t *a_over_delta);
 
 /*
  * aef_df_spring_inverse: the amplitude A (m or rad) at which a symmetric
@@ -148,7 +149,7 @@ aef_status_t aef_df_freeplay_inverse(double ratio, double *a_over_delta);
  * outside that open interval.
  */
 aef_status_t aef_df_spring_inverse(const aef_df_spring_t *spring,
-                                   double ratio, double *amplitude);
+                                   aef_real_t ratio, aef_real_t *amplitude);
 
 #ifdef __cplusplus
 }

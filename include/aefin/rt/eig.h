@@ -8,6 +8,7 @@
 #ifndef AEFIN_RT_EIG_H
 #define AEFIN_RT_EIG_H
 
+#include "aefin/rt/real.h"
 #include "aefin/rt/status.h"
 
 #ifdef __cplusplus
@@ -21,7 +22,7 @@ extern "C" {
  * AEF_ERR_NONFINITE (a non-finite entry), AEF_ERR_NOCONV (no convergence in
  * 30 iterations for some eigenvalue). Work O(n^3), no allocation.
  */
-aef_status_t aef_eig_real(double *a, unsigned n, double *wr, double *wi);
+aef_status_t aef_eig_real(aef_real_t *a, unsigned n, aef_real_t *wr, aef_real_t *wi);
 
 /*
  * aef_eig_balance: replace the n x n row-major a by D^-1 a D with D a
@@ -29,12 +30,12 @@ aef_status_t aef_eig_real(double *a, unsigned n, double *wr, double *wi);
  * the eigenvalues are unchanged and the norm usually drops to near the
  * spectral radius (e.g. [0 1; -w^2 0] -> [0 w; -w 0]).
  */
-void aef_eig_balance(double *a, unsigned n);
+void aef_eig_balance(aef_real_t *a, unsigned n);
 
 /* aef_eig_balance_row: one row i (1..n) of a balancing sweep, O(n): 1 when
  * it scaled row and column i; aef_eig_balance repeats sweeps of rows 1..n
  * until none scales (a preparation in slices runs them one by one). */
-int aef_eig_balance_row(double *a, unsigned n, unsigned i);
+int aef_eig_balance_row(aef_real_t *a, unsigned n, unsigned i);
 
 #ifdef __cplusplus
 }

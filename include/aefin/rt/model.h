@@ -28,7 +28,7 @@
  * change while viewed, or a model built in memory by the caller (arrays the
  * caller's, sealed with aef_model_seal once filled). A blob's storage should
  * be memory without a declared type (malloc, a file mapping) or an array of
- * double or uint64_t, so that reading it as doubles is well defined.
+ * double or uint64_t, so that reading it as aef_real_t is well defined.
  * Nothing here allocates.
  *
  * Integrity: every model carries crc, a CRC-32 of its contents (the field's
@@ -47,8 +47,15 @@
  * C source one does not compile (its #error), a blob gives AEF_ERR_VERSION.
  * Regenerate them with `aefin tables`.
  *
+ * Real type. The arrays and scalars are aef_real_t (aefin/rt/real.h):
+ * double, or float in a runtime built with -DAEF_REAL_FLOAT. A table is
+ * made for one of them (`aefin tables --real double|float`): a C source
+ * table of the other type does not compile (#error), a blob gives
+ * AEF_ERR_REAL.
+ *
  * Blob layout (format version AEF_TABLE_FORMAT, native byte order, every
- * double 8-byte aligned; the blob itself must start on an 8-byte boundary):
+ * array element aligned to its size; the blob itself must start on an
+ * 8-byte boundary):
  *
  *   0   char[8]  magic "AEFINMDL"
  *   8   u32      format version
@@ -56,13 +63,15 @@
  *   16  u32      header size in bytes (AEF_BLOB_HEADER_SIZE)
  *   20  u32      total size in bytes
  *   24  u32      CRC-32 (IEEE 802.3) of bytes [0, 24) and [28, total)
- *   28  u32      flags (0)
+ *   28  u32      flags: AEF_BLOB_FLAG_FLOAT when the arrays are float
+ *                (4-byte elements), else 0 (double, 8-byte elements)
  *   32  u32 x 6  nm, na, nl, nj, nu, n_lco
  *   56  char[16] tool version (NUL-padded)
  *   72  u8[32]   hash of the inputs the table was made from
- *   104 f64 x 4  b_ref (m), mach, k_min, k_max (reduced frequencies)
+ *   104 f64 x 4  b_ref (m), mach, k_min, k_max (reduced frequencies),
+ *                doubles in either type (a float table's rounded to float)
  *   136 {u32 offset, u32 count} x AEF_BLOB_NSECTIONS, in aef_blob_section_t
- *       order: byte offset and number of doubles of each array
+ *       order: byte offset and number of elements of each array
  *   296 data
  */
 #ifndef AEFIN_RT_MODEL_H
@@ -85,6 +94,7 @@ extern "C" {
 #define AEF_BLOB_MAGIC "AEFINMDL"
 #define AEF_BLOB_BYTE_ORDER 0x01020304u
 #define AEF_BLOB_HEADER_SIZE 296u
+#define AEF_BLOB_FLAG_FLOAT 1u
 #define AEF_TOOL_VERSION_LEN 16
 #define AEF_INPUT_HASH_LEN 32
 
@@ -107,41 +117,41 @@ typedef struct aef_model {
     unsigned nu;    /* inputs, 0..AEF_MAX_INPUTS */
     unsigned n_lco; /* LCO monitoring points, 0 or 2..AEF_MAX_LCO_POINTS */
     /* scalars */
-    double b_ref;   /* reference semichord of p = s b_ref / U, m, > 0 */
-    double mach;    /* Mach number of the aerodynamics, [0, 1) */
-    double k_min;   /* reduced-frequency range of the fit, */
-    double k_max;   /*   0 <= k_min <= k_max, omega b_ref / U */
+    aef_real_t b_ref;   /* reference semichord of p = s b_ref / U, m, > 0 */
+    aef_real_t mach;    /* Mach number of the aerodynamics, [0, 1) */
+    aef_real_t k_min;   /* reduced-frequency range of the fit, */
+    aef_real_t k_max;   /*   0 <= k_min <= k_max, omega b_ref / U */
     /* structure, n x n with n = nm + na */
-    const double *M; /* symmetric positive definite */
-    const double *C;
-    const double *K; /* symmetric */
-    const double *B;        /* n x nu */
-    const double *root_row; /* n */
+    const aef_real_t *M; /* symmetric positive definite */
+    const aef_real_t *C;
+    const aef_real_t *K; /* symmetric */
+    const aef_real_t *B;        /* n x nu */
+    const aef_real_t *root_row; /* n */
     /* joints */
-    const double *joint_c;       /* nj x n: eps_j = joint_c[j] . q */
-    const double *joint_k;       /* nj: contact stiffness, > 0 */
-    const double *joint_k_gap;   /* nj: stiffness in the gap, >= 0 */
-    const double *joint_delta;   /* nj: half-gap, >= 0 */
-    const double *joint_offset;  /* nj: gap centre */
-    const double *joint_preload; /* nj: force step at contact, >= 0 */
+    const aef_real_t *joint_c;       /* nj x n: eps_j = joint_c[j] . q */
+    const aef_real_t *joint_k;       /* nj: contact stiffness, > 0 */
+    const aef_real_t *joint_k_gap;   /* nj: stiffness in the gap, >= 0 */
+    const aef_real_t *joint_delta;   /* nj: half-gap, >= 0 */
+    const aef_real_t *joint_offset;  /* nj: gap centre */
+    const aef_real_t *joint_preload; /* nj: force step at contact, >= 0 */
     /* aerodynamics on the modal block */
-    const double *A0, *A1, *A2; /* nm x nm */
-    const double *D;            /* nm x nl */
-    const double *E;            /* nl x nm */
-    const double *R;            /* nl: lag roots, < 0 */
+    const aef_real_t *A0, *A1, *A2; /* nm x nm */
+    const aef_real_t *D;            /* nm x nl */
+    const aef_real_t *E;            /* nl x nm */
+    const aef_real_t *R;            /* nl: lag roots, < 0 */
     /* optional LCO branch (describing-function analysis), n_lco points */
-    const double *lco_amp;   /* joint amplitude / half-gap */
-    const double *lco_speed; /* U / U_flutter */
-    const double *lco_freq;  /* f / f_flutter */
+    const aef_real_t *lco_amp;   /* joint amplitude / half-gap */
+    const aef_real_t *lco_speed; /* U / U_flutter */
+    const aef_real_t *lco_freq;  /* f / f_flutter */
     /* provenance */
     char tool_version[AEF_TOOL_VERSION_LEN];       /* NUL-padded */
     unsigned char input_hash[AEF_INPUT_HASH_LEN];
     /* integrity: CRC-32 (aef_crc32) of, in this order, nm, na, nl, nj, nu,
      * n_lco (each as a uint32_t), tool_version (AEF_TOOL_VERSION_LEN bytes),
-     * input_hash (AEF_INPUT_HASH_LEN bytes), b_ref, mach, k_min, k_max, then
-     * every array section in aef_blob_section_t order
-     * (aef_model_section_count doubles each, none for an empty one); every
-     * number as its bytes in native order. For a blob written by the
+     * input_hash (AEF_INPUT_HASH_LEN bytes), b_ref, mach, k_min, k_max (as
+     * doubles), then every array section in aef_blob_section_t order
+     * (aef_model_section_count elements of aef_real_t each, none for an
+     * empty one); every number as its bytes in native order. For a blob written by the
      * offline writer this is the CRC-32 of its bytes [32, 136) followed by
      * [296, total). */
     uint32_t crc;
@@ -209,7 +219,7 @@ size_t aef_model_section_count(const aef_model_t *model,
                                aef_blob_section_t s);
 
 /* Pointer to section s of a model (NULL when its count is 0). */
-const double *aef_model_section(const aef_model_t *model,
+const aef_real_t *aef_model_section(const aef_model_t *model,
                                 aef_blob_section_t s);
 
 /* aef_crc32: CRC-32 (IEEE 802.3, reflected, init and final xor 0xFFFFFFFF)

@@ -23,10 +23,10 @@ extern "C" {
 #endif
 
 typedef struct aef_monitor {
-    double window;     /* s */
-    double t_end;      /* end of the window being filled, s */
-    double lo, hi;     /* its extremes so far */
-    double amp, bias;  /* of the last complete window */
+    aef_real_t window;     /* s */
+    aef_real_t t_end;      /* end of the window being filled, s */
+    aef_real_t lo, hi;     /* its extremes so far */
+    aef_real_t amp, bias;  /* of the last complete window */
     unsigned long windows; /* complete windows so far */
     int started;
 } aef_monitor_t;
@@ -38,7 +38,7 @@ typedef struct aef_monitor {
 #define aef_monitor_init(m, window) \
     aef_monitor_init_cfg(AEF_CONFIG_ARGS(aef_monitor_t), (m), (window))
 aef_status_t aef_monitor_init_cfg(unsigned long signature, size_t size,
-                                  aef_monitor_t *m, double window);
+                                  aef_monitor_t *m, aef_real_t window);
 
 /*
  * aef_monitor_update: one sample x at time t (s; non-decreasing). The
@@ -49,14 +49,14 @@ aef_status_t aef_monitor_init_cfg(unsigned long signature, size_t size,
  * AEF_ERR_RANGE for t before the start of the window being filled,
  * AEF_ERR_NULL.
  */
-aef_status_t aef_monitor_update(aef_monitor_t *m, double t, double x);
+aef_status_t aef_monitor_update(aef_monitor_t *m, aef_real_t t, aef_real_t x);
 
 /*
  * aef_monitor_amplitude: amplitude and bias of the last complete window
  * (either pointer may be NULL). AEF_ERR_RANGE before a window has
  * completed (outputs untouched), AEF_ERR_NULL for m.
  */
-aef_status_t aef_monitor_amplitude(const aef_monitor_t *m, double *amp, double *bias);
+aef_status_t aef_monitor_amplitude(const aef_monitor_t *m, aef_real_t *amp, aef_real_t *bias);
 
 #ifdef __cplusplus
 }

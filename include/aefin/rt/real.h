@@ -38,6 +38,9 @@ typedef float aef_real_t;
 #define AEF_POW powf
 #define AEF_FMAX fmaxf
 #define AEF_FMIN fminf
+#define AEF_FLOOR floorf
+#define AEF_EXP expf
+#define AEF_LOG logf
 #else
 typedef double aef_real_t;
 #define AEF_R(x) (x)
@@ -57,6 +60,9 @@ typedef double aef_real_t;
 #define AEF_POW pow
 #define AEF_FMAX fmax
 #define AEF_FMIN fmin
+#define AEF_FLOOR floor
+#define AEF_EXP exp
+#define AEF_LOG log
 #endif
 
 #endif /* AEFIN_RT_REAL_H */

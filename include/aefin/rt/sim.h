@@ -85,8 +85,10 @@ extern "C" {
     ((AEF_MAX_STATES + AEF_SIM_BLOCK - 1) / AEF_SIM_BLOCK * AEF_SIM_BLOCK)
 #define AEF_SIM_MAT (AEF_SIM_ROWS_PAD * AEF_SIM_ROW)
 
-/* The largest unit of work of a preparation (multiply-adds). */
-#define AEF_SIM_UNIT_MAX(nx, nv) ((unsigned long)(nx) * ((nx) + (nv)) + 2ul * (nx))
+/* The largest unit of work of a preparation, in the weighted
+ * multiply-adds of sim_grid.c (at most two normal steps' worth). */
+#define AEF_SIM_UNIT_MAX(nx, nv) \
+    (2ul * (nx) * ((nx) + (nv)) + 4ul * (AEF_SIM_MAX_TERMS + AEF_MAX_CONFIGS))
 
 /* Rows padded to whole blocks: r rows take AEF_SIM_PAD(r). */
 #define AEF_SIM_PAD(r) (((r) + AEF_SIM_BLOCK - 1) / AEF_SIM_BLOCK * AEF_SIM_BLOCK)
@@ -115,31 +117,30 @@ extern "C" {
  * matrices on [x; v] in the blocked layout, so that one product gives
  * them all. */
 typedef struct aef_sim_conf {
-    double norm;  /* balanced ||A_c||_inf, 1/s */
-    double pg[AEF_SIM_MAX_GRID][AEF_SIM_MAT]; /* P_c(i), i = 1..N */
+    aef_real_t norm;  /* balanced ||A_c||_inf, 1/s */
+    aef_real_t pg[AEF_SIM_MAX_GRID][AEF_SIM_MAT]; /* P_c(i), i = 1..N */
     /* joint j's eps and rate at each grid point i = 1..N: rows 2 (i-1)
      * and 2 (i-1) + 1 */
-    double grid[AEF_MAX_JOINTS][AEF_SIM_PAD(2 * AEF_SIM_MAX_GRID) * AEF_SIM_ROW];
+    aef_real_t grid[AEF_MAX_JOINTS][AEF_SIM_PAD(2 * AEF_SIM_MAX_GRID) * AEF_SIM_ROW];
     /* the same two rows at i = N, contiguous, for the step's prediction */
-    double last[AEF_MAX_JOINTS][2][AEF_SIM_ROW];
+    aef_real_t last[AEF_MAX_JOINTS][2][AEF_SIM_ROW];
     /* joint j's Taylor rows m = 0..K over one sub-interval */
-    double taylor[AEF_MAX_JOINTS][AEF_SIM_PAD(AEF_SIM_MAX_TERMS + 1) * AEF_SIM_ROW];
+    aef_real_t taylor[AEF_MAX_JOINTS][AEF_SIM_PAD(AEF_SIM_MAX_TERMS + 1) * AEF_SIM_ROW];
     /* joint j's correction vectors G_k as the columns k = 0..K-1 of an
      * nx x K blocked matrix */
-    double gcorr[AEF_MAX_JOINTS][AEF_SIM_ROWS_PAD * AEF_SIM_MAX_TERMS];
+    aef_real_t gcorr[AEF_MAX_JOINTS][AEF_SIM_ROWS_PAD * AEF_SIM_MAX_TERMS];
 } aef_sim_conf_t;
 
 /* Everything that depends on the flight condition: the step reads the
  * active bank while a preparation fills the other. */
 typedef struct aef_sim_bank {
     aef_ssm_t ssm;   /* the condition's state space */
-    double h;        /* step, s */
-    double dt;       /* grid sub-interval h / ngrid, s */
-    double rho;      /* largest ||A_c|| dt */
+    aef_real_t h;        /* step, s */
+    aef_real_t dt;       /* grid sub-interval h / ngrid, s */
+    aef_real_t rho;      /* largest ||A_c|| dt */
     unsigned nconf;  /* 2^nj */
     unsigned ngrid;  /* N, sub-intervals per step */
     unsigned nterms; /* K, Taylor terms over a sub-interval */
-    double inv[AEF_SIM_MAX_TERMS + 1]; /* 1 / q, q = 1..K, at [q - 1] */
     aef_sim_conf_t conf[AEF_MAX_CONFIGS];
 } aef_sim_bank_t;
 
@@ -154,10 +155,10 @@ typedef struct aef_sim_prep {
     aef_status_t status;   /* of the last preparation */
     unsigned long work;    /* multiply-adds of the last (or current) one */
     unsigned long slices;  /* aef_sim_prepare_run calls it took */
-    double xe[AEF_MAX_STATES], tv[AEF_MAX_STATES], tw[AEF_MAX_STATES];
-    double col[AEF_MAX_STATES], y[AEF_MAX_STATES];
-    double e[AEF_MAX_FORCING], acc[AEF_MAX_DOFS];
-    double rowbuf[2][AEF_SIM_ROW];
+    aef_real_t xe[AEF_MAX_STATES], tv[AEF_MAX_STATES], tw[AEF_MAX_STATES];
+    aef_real_t col[AEF_MAX_STATES], y[AEF_MAX_STATES];
+    aef_real_t e[AEF_MAX_FORCING], acc[AEF_MAX_DOFS];
+    aef_real_t rowbuf[2][AEF_SIM_ROW];
 } aef_sim_prep_t;
 
 typedef struct aef_sim {
@@ -165,23 +166,23 @@ typedef struct aef_sim {
     aef_sim_bank_t bank[AEF_SIM_BANKS];
     unsigned active; /* the bank the step reads */
     aef_sim_prep_t prep;
-    double x[AEF_MAX_STATES]; /* state */
-    double t;                 /* time, s */
+    aef_real_t x[AEF_MAX_STATES]; /* state */
+    aef_real_t t;                 /* time, s */
     int region[AEF_MAX_JOINTS];
-    double jeps[AEF_MAX_JOINTS];  /* joint displacements at x (m or rad) */
-    double jrate[AEF_MAX_JOINTS]; /* and their rates */
-    double bound_joint; /* |eps_j| limit (m or rad), 0: none */
-    double bound_state; /* max |x_i| limit, 0: none */
+    aef_real_t jeps[AEF_MAX_JOINTS];  /* joint displacements at x (m or rad) */
+    aef_real_t jrate[AEF_MAX_JOINTS]; /* and their rates */
+    aef_real_t bound_joint; /* |eps_j| limit (m or rad), 0: none */
+    aef_real_t bound_state; /* max |x_i| limit, 0: none */
     unsigned long steps, switches, slow_steps, switch_overflows;
     unsigned long ops_last, ops_max; /* multiply-adds per step (see Work) */
     /* scratch of the step (kept here so the stack stays small) */
-    double v[AEF_MAX_FORCING];
-    double x1[AEF_MAX_STATES];
-    double xa[AEF_MAX_STATES];
-    double seg[AEF_MAX_STATES];
-    double coef[AEF_MAX_JOINTS][AEF_SIM_PAD(AEF_SIM_MAX_TERMS + 1)];
-    double gvals[AEF_MAX_JOINTS][AEF_SIM_PAD(2 * AEF_SIM_MAX_GRID)];
-    double cw[3][AEF_SIM_MAX_TERMS + 1]; /* the correction's series */
+    aef_real_t v[AEF_MAX_FORCING];
+    aef_real_t x1[AEF_MAX_STATES];
+    aef_real_t xa[AEF_MAX_STATES];
+    aef_real_t seg[AEF_MAX_STATES];
+    aef_real_t coef[AEF_MAX_JOINTS][AEF_SIM_PAD(AEF_SIM_MAX_TERMS + 1)];
+    aef_real_t gvals[AEF_MAX_JOINTS][AEF_SIM_PAD(2 * AEF_SIM_MAX_GRID)];
+    aef_real_t cw[3][AEF_SIM_MAX_TERMS + 1]; /* the correction's series */
     int ready;
 } aef_sim_t;
 
@@ -199,7 +200,7 @@ typedef struct aef_sim {
     aef_sim_init_cfg(AEF_CONFIG_ARGS(aef_sim_t), (sim), (model), (U), (rho), (h))
 aef_status_t aef_sim_init_cfg(unsigned long signature, size_t size,
                               aef_sim_t *sim, const aef_model_t *model,
-                              double U, double rho, double h);
+                              aef_real_t U, aef_real_t rho, aef_real_t h);
 
 /* aef_sim_set_condition: new U, rho, h; keeps the state and time. Runs
  * a whole preparation (below) at once: it blocks for its work, about
@@ -207,8 +208,8 @@ aef_status_t aef_sim_init_cfg(unsigned long signature, size_t size,
  * stays in force (with AEF_SIM_BANKS 1, the simulator is unusable until a
  * successful call: aef_sim_step returns AEF_ERR_RANGE). Statuses of
  * aef_sim_init. */
-aef_status_t aef_sim_set_condition(aef_sim_t *sim, double U, double rho,
-                                   double h);
+aef_status_t aef_sim_set_condition(aef_sim_t *sim, aef_real_t U, aef_real_t rho,
+                                   aef_real_t h);
 
 /*
  * Changing the condition while the loop runs. aef_sim_prepare starts a
@@ -232,7 +233,7 @@ aef_status_t aef_sim_set_condition(aef_sim_t *sim, double U, double rho,
  * AEF_ERR_NULL, AEF_ERR_RANGE (none in progress), or the status of a
  * preparation that failed (aef_sim_init's: the old condition stays).
  */
-aef_status_t aef_sim_prepare(aef_sim_t *sim, double U, double rho, double h);
+aef_status_t aef_sim_prepare(aef_sim_t *sim, aef_real_t U, aef_real_t rho, aef_real_t h);
 aef_status_t aef_sim_prepare_run(aef_sim_t *sim, unsigned long budget, int *done);
 
 /* The multiply-adds of a normal step at the active condition,
@@ -243,11 +244,11 @@ unsigned long aef_sim_step_work(const aef_sim_t *sim);
 const aef_sim_bank_t *aef_sim_active(const aef_sim_t *sim);
 
 /* aef_sim_set_state: x (nx entries, finite) and time t (s). */
-aef_status_t aef_sim_set_state(aef_sim_t *sim, const double *x, double t);
+aef_status_t aef_sim_set_state(aef_sim_t *sim, const aef_real_t *x, aef_real_t t);
 
 /* aef_sim_set_bounds: divergence guard; 0 disables a bound (both >= 0). */
-aef_status_t aef_sim_set_bounds(aef_sim_t *sim, double max_joint,
-                                double max_state);
+aef_status_t aef_sim_set_bounds(aef_sim_t *sim, aef_real_t max_joint,
+                                aef_real_t max_state);
 
 /*
  * aef_sim_step: advance one step with inputs u (nu entries, held over the
@@ -256,12 +257,12 @@ aef_status_t aef_sim_set_bounds(aef_sim_t *sim, double max_joint,
  * finite (the new state is kept for inspection; further steps keep
  * returning AEF_DIVERGED until aef_sim_set_state).
  */
-aef_status_t aef_sim_step(aef_sim_t *sim, const double *u);
+aef_status_t aef_sim_step(aef_sim_t *sim, const aef_real_t *u);
 
 /* Accessors. aef_sim_state: nx states [q; q'; x_a]. */
-const double *aef_sim_state(const aef_sim_t *sim);
-aef_status_t aef_sim_joint(const aef_sim_t *sim, unsigned j, double *eps);
-aef_status_t aef_sim_root_pitch(const aef_sim_t *sim, double *theta);
+const aef_real_t *aef_sim_state(const aef_sim_t *sim);
+aef_status_t aef_sim_joint(const aef_sim_t *sim, unsigned j, aef_real_t *eps);
+aef_status_t aef_sim_root_pitch(const aef_sim_t *sim, aef_real_t *theta);
 
 #ifdef __cplusplus
 }

@@ -15,6 +15,14 @@
 extern "C" {
 #endif
 
+/* aef_sim_inv[q - 1] = 1 / q, q = 1..AEF_SIM_INV_LEN (the Taylor series'
+ * coefficients). */
+#define AEF_SIM_INV_LEN 64
+#if AEF_SIM_MAX_TERMS + 1 > AEF_SIM_INV_LEN
+#error "aefin: AEF_SIM_MAX_TERMS too large for the table of reciprocals"
+#endif
+extern const aef_real_t aef_sim_inv[AEF_SIM_INV_LEN];
+
 /*
  * aef_sim_grid_begin: start a preparation of (U, rho, h) into bank `bank`
  * of sim (its model checked): statuses of aef_ssm_begin, AEF_ERR_RANGE for
@@ -24,8 +32,8 @@ extern "C" {
  * or the status it failed with (AEF_ERR_SINGULAR, AEF_ERR_RANGE for a step
  * too long for the grid). Work as in sim.h.
  */
-aef_status_t aef_sim_grid_begin(aef_sim_t *sim, unsigned bank, double U,
-                                double rho, double h);
+aef_status_t aef_sim_grid_begin(aef_sim_t *sim, unsigned bank, aef_real_t U,
+                                aef_real_t rho, aef_real_t h);
 aef_status_t aef_sim_grid_run(aef_sim_t *sim, unsigned long budget, int *done);
 
 /*
@@ -34,7 +42,7 @@ aef_status_t aef_sim_grid_run(aef_sim_t *sim, unsigned long budget, int *done);
  * the end state goes to sim->x1, the regions to sim->region. Adds its
  * multiply-adds to sim->ops_last.
  */
-void aef_sim_switch_step(aef_sim_t *sim, const double *u);
+void aef_sim_switch_step(aef_sim_t *sim, const aef_real_t *u);
 
 /*
  * aef_sim_matvec: y = P [x; v] for a matrix P of `rows` rows and nx + nv
@@ -42,8 +50,8 @@ void aef_sim_switch_step(aef_sim_t *sim, const double *u);
  * set). Returns the sum of y's entries, which is not finite when some
  * entry is not (or they overflow).
  */
-double aef_sim_matvec(const double *p, unsigned rows, unsigned nx, unsigned nv,
-                      const double *x, const double *v, double *y);
+aef_real_t aef_sim_matvec(const aef_real_t *p, unsigned rows, unsigned nx, unsigned nv,
+                      const aef_real_t *x, const aef_real_t *v, aef_real_t *y);
 
 /* aef_sim_blk: index of element (r, k) in the blocked layout of a matrix
  * with `cols` columns. */
@@ -54,12 +62,12 @@ static inline size_t aef_sim_blk(unsigned r, unsigned k, unsigned cols)
 }
 
 /* aef_sim_rowdot: row . [x; v], row of nx + nv entries. */
-double aef_sim_rowdot(const double *row, unsigned nx, unsigned nv,
-                      const double *x, const double *v);
+aef_real_t aef_sim_rowdot(const aef_real_t *row, unsigned nx, unsigned nv,
+                      const aef_real_t *x, const aef_real_t *v);
 
 /* aef_sim_forcing: v = [u (nu, NULL for zero); f0_j(regions[j]) (nj)]. */
-void aef_sim_forcing(const aef_ssm_t *ssm, const double *u, const int *regions,
-                     double *v);
+void aef_sim_forcing(const aef_ssm_t *ssm, const aef_real_t *u, const int *regions,
+                     aef_real_t *v);
 
 /*
  * aef_sim_grazes: does the cubic Hermite interpolant of a joint's
@@ -67,8 +75,8 @@ void aef_sim_forcing(const aef_ssm_t *ssm, const double *u, const int *regions,
  * over a time len) leave region r (|y| <= delta for r = 0, y >= delta for
  * r > 0, y <= -delta for r < 0) at an interior extremum?
  */
-int aef_sim_grazes(double y0, double d0, double y1, double d1, double len,
-                   double delta, int r);
+int aef_sim_grazes(aef_real_t y0, aef_real_t d0, aef_real_t y1, aef_real_t d1, aef_real_t len,
+                   aef_real_t delta, int r);
 
 #ifdef __cplusplus
 }

@@ -34,24 +34,31 @@ extern "C" {
 
 #define AEF_MAX_FORCING (AEF_MAX_INPUTS + AEF_MAX_JOINTS)
 
-/* Relative pivot below which Mbar counts as singular (its LU pivots span
- * more than 1e13: below that a double solve keeps fewer than ~3 digits). */
-#define AEF_SSM_PIVOT_RTOL 1e-13
+/* Relative pivot below which Mbar counts as singular: its LU pivots span
+ * more than 1e13 in double, 1e9 in float. A span from scaling alone (the
+ * bundled fin's gear inertia is 4e-6 of a modal mass) costs no accuracy
+ * under partial pivoting; a span near the limit means a numerically
+ * singular mass matrix. */
+#ifdef AEF_REAL_FLOAT
+#define AEF_SSM_PIVOT_RTOL AEF_R(1e-9)
+#else
+#define AEF_SSM_PIVOT_RTOL AEF_R(1e-13)
+#endif
 
 typedef struct aef_ssm {
     const aef_model_t *model;
     unsigned n, nm, nl, nj, nu;
     unsigned nx; /* states, 2 n + nl */
     unsigned nv; /* forcing inputs, nu + nj */
-    double U, rho, qdyn; /* m/s, kg/m^3, Pa */
-    double u_over_b;     /* U / b_ref, 1/s */
+    aef_real_t U, rho, qdyn; /* m/s, kg/m^3, Pa */
+    aef_real_t u_over_b;     /* U / b_ref, 1/s */
     /* accelerations: q'' = Z x + Bv v (gap configuration), n x nx, n x nv */
-    double Z[AEF_MAX_DOFS * AEF_MAX_STATES];
-    double Bv[AEF_MAX_DOFS * AEF_MAX_FORCING];
-    double dk[AEF_MAX_JOINTS]; /* k_j - k_gap_j */
-    double lu[AEF_MAX_DOFS * AEF_MAX_DOFS]; /* LU of Mbar, row-major */
+    aef_real_t Z[AEF_MAX_DOFS * AEF_MAX_STATES];
+    aef_real_t Bv[AEF_MAX_DOFS * AEF_MAX_FORCING];
+    aef_real_t dk[AEF_MAX_JOINTS]; /* k_j - k_gap_j */
+    aef_real_t lu[AEF_MAX_DOFS * AEF_MAX_DOFS]; /* LU of Mbar, row-major */
     unsigned piv[AEF_MAX_DOFS];
-    double pmax, pmin; /* largest and smallest LU pivot magnitudes */
+    aef_real_t pmax, pmin; /* largest and smallest LU pivot magnitudes */
 } aef_ssm_t;
 
 /*
@@ -68,7 +75,7 @@ typedef struct aef_ssm {
     aef_ssm_build_cfg(AEF_CONFIG_ARGS(aef_ssm_t), (ssm), (model), (U), (rho))
 aef_status_t aef_ssm_build_cfg(unsigned long signature, size_t size,
                                aef_ssm_t *ssm, const aef_model_t *model,
-                               double U, double rho);
+                               aef_real_t U, aef_real_t rho);
 
 /*
  * The build in pieces, for a preparation that runs in slices
@@ -81,8 +88,8 @@ aef_status_t aef_ssm_build_cfg(unsigned long signature, size_t size,
  * and aef_ssm_finish (AEF_ERR_SINGULAR for a non-finite Z). aef_ssm_build
  * is these in order, after aef_model_check.
  */
-aef_status_t aef_ssm_begin(aef_ssm_t *ssm, const aef_model_t *model, double U,
-                           double rho);
+aef_status_t aef_ssm_begin(aef_ssm_t *ssm, const aef_model_t *model, aef_real_t U,
+                           aef_real_t rho);
 void aef_ssm_form_row(aef_ssm_t *ssm, unsigned i);
 aef_status_t aef_ssm_factor_step(aef_ssm_t *ssm, unsigned k);
 void aef_ssm_solve_column(aef_ssm_t *ssm, unsigned k);
@@ -90,16 +97,16 @@ aef_status_t aef_ssm_finish(const aef_ssm_t *ssm);
 
 /* Relative displacement eps_j = c_j . q (m or rad) and its rate of joint j
  * at state x; j < nj (not checked: internal use by validated callers). */
-double aef_ssm_joint_eps(const aef_ssm_t *ssm, unsigned j, const double *x);
-double aef_ssm_joint_rate(const aef_ssm_t *ssm, unsigned j, const double *x);
+aef_real_t aef_ssm_joint_eps(const aef_ssm_t *ssm, unsigned j, const aef_real_t *x);
+aef_real_t aef_ssm_joint_rate(const aef_ssm_t *ssm, unsigned j, const aef_real_t *x);
 
 /* Region of joint j at relative displacement eps: +1 contact above the gap,
  * -1 contact below, 0 in the gap (|eps - offset| <= delta). */
-int aef_ssm_region(const aef_ssm_t *ssm, unsigned j, double eps);
+int aef_ssm_region(const aef_ssm_t *ssm, unsigned j, aef_real_t eps);
 
 /* Constant term f0 of joint j's force in region r (N or N m): the force is
  * k_gap eps + (r != 0) dk eps + f0. */
-double aef_ssm_joint_constant(const aef_ssm_t *ssm, unsigned j, int region);
+aef_real_t aef_ssm_joint_constant(const aef_ssm_t *ssm, unsigned j, int region);
 
 /* Configuration bit mask of a region vector (nj entries). */
 unsigned aef_ssm_config(const aef_ssm_t *ssm, const int *regions);
@@ -109,11 +116,11 @@ unsigned aef_ssm_config(const aef_ssm_t *ssm, const int *regions);
  * (n entries, may be NULL for none) is an added acceleration. x and dx must
  * not overlap. Cost ~ n nx + nl nm.
  */
-void aef_ssm_apply(const aef_ssm_t *ssm, unsigned config, const double *x,
-                   const double *acc, double *dx);
+void aef_ssm_apply(const aef_ssm_t *ssm, unsigned config, const aef_real_t *x,
+                   const aef_real_t *acc, aef_real_t *dx);
 
 /* aef_ssm_forcing: acc = Bv v, v = [u (nu); f0 (nj)], acc of n entries. */
-void aef_ssm_forcing(const aef_ssm_t *ssm, const double *v, double *acc);
+void aef_ssm_forcing(const aef_ssm_t *ssm, const aef_real_t *v, aef_real_t *acc);
 
 /*
  * aef_ssm_rhs: the full piecewise-linear right-hand side at state x and
@@ -121,8 +128,8 @@ void aef_ssm_forcing(const aef_ssm_t *ssm, const double *v, double *acc);
  * function a reference integrator (CVODE) integrates. Writes the regions to
  * regions_out (nj entries) when not NULL.
  */
-void aef_ssm_rhs(const aef_ssm_t *ssm, const double *x, const double *u,
-                 double *dx, int *regions_out);
+void aef_ssm_rhs(const aef_ssm_t *ssm, const aef_real_t *x, const aef_real_t *u,
+                 aef_real_t *dx, int *regions_out);
 
 /*
  * aef_ssm_norm: infinity norm (1/s) of A_c after balancing (aef_eig_balance),
@@ -131,7 +138,7 @@ void aef_ssm_rhs(const aef_ssm_t *ssm, const double *x, const double *u,
  * smallest norm found, which is near the fastest eigenvalue's magnitude
  * (the raw norm of a second-order system is ~omega^2). work: nx * nx doubles.
  */
-double aef_ssm_norm(const aef_ssm_t *ssm, unsigned config, double *work);
+aef_real_t aef_ssm_norm(const aef_ssm_t *ssm, unsigned config, aef_real_t *work);
 
 /*
  * aef_ssm_taylor: exact propagation of x' = A_c x + [0; acc; 0] over tau
@@ -144,16 +151,20 @@ double aef_ssm_norm(const aef_ssm_t *ssm, unsigned config, double *work);
  * work: 2 nx doubles. Cost substeps * AEF_TAYLOR_TERMS applies.
  */
 #define AEF_TAYLOR_TERMS 16
-#define AEF_TAYLOR_THETA 0.5
-void aef_ssm_taylor(const aef_ssm_t *ssm, unsigned config, const double *x0,
-                    const double *acc, double tau, unsigned substeps,
-                    double *x_end, double *coef, double *work);
+#define AEF_TAYLOR_THETA AEF_R(0.5)
+void aef_ssm_taylor(const aef_ssm_t *ssm, unsigned config, const aef_real_t *x0,
+                    const aef_real_t *acc, aef_real_t tau, unsigned substeps,
+                    aef_real_t *x_end, aef_real_t *coef, aef_real_t *work);
 
 /*
  * aef_ssm_dense: A_c as a dense nx x nx row-major matrix into a (caller's,
  * nx * nx doubles).
  */
-void aef_ssm_dense(const aef_ssm_t *ssm, unsigned config, double *a);
+void aef_ssm_dense(const aef_ssm_t *ssm, unsigned config, aef_real_t *a);
+
+/* aef_ssm_dense_row: row r (0..nx-1) of A_c into row (nx entries). */
+void aef_ssm_dense_row(const aef_ssm_t *ssm, unsigned config, unsigned r,
+                       aef_real_t *row);
 
 /*
  * aef_ssm_eigenvalues: eigenvalues (1/s) of A_c, e.g. config 0 (all joints
@@ -163,7 +174,7 @@ void aef_ssm_dense(const aef_ssm_t *ssm, unsigned config, double *a);
  * when the QR iteration does not converge (30 iterations per eigenvalue).
  */
 aef_status_t aef_ssm_eigenvalues(const aef_ssm_t *ssm, unsigned config,
-                                 double *wr, double *wi, double *work);
+                                 aef_real_t *wr, aef_real_t *wi, aef_real_t *work);
 
 #ifdef __cplusplus
 }

@@ -41,7 +41,9 @@ extern "C" {
     X(AEF_ERR_CONFIG,  -20,  "library and application built with different " \
                              "compile-time maxima (aefin/rt/config.h)")      \
     X(AEF_ERR_PROVENANCE, -21, "table made by another tool version or from " \
-                               "other inputs")
+                               "other inputs")                              \
+    X(AEF_ERR_REAL,    -22,  "table made for the runtime of the other real " \
+                             "type (float or double): aefin tables --real")
 
 typedef enum aef_status {
 #define AEF_STATUS_ENUM_(name, value, msg) name = (value),
