@@ -466,6 +466,36 @@ static void test_old_format(void **state)
     assert_non_null(strstr(aef_status_str(AEF_ERR_VERSION), "regenerate"));
 }
 
+/* A float table (aefin tables --real float) on this double runtime: the
+ * blob is refused as made for the other type; its layout holds 4-byte
+ * elements, every number the nearest float of the double table's. */
+static void test_float_blob_refused(void **state)
+{
+    void *b8, *b4;
+    size_t l8, l4, k;
+    float f;
+    double d;
+    (void)state;
+    build_section(0.01);
+    assert_int_equal(aef_table_blob_as(&sec.model, 8, &b8, &l8), AEF_OK);
+    assert_int_equal(aef_table_blob_as(&sec.model, 4, &b4, &l4), AEF_OK);
+    assert_int_equal(aef_table_blob_as(&sec.model, 2, &b4, &l4), AEF_ERR_RANGE);
+    assert_int_equal(l8 - AEF_BLOB_HEADER_SIZE, 2 * (l4 - AEF_BLOB_HEADER_SIZE));
+    for (k = 0; k < (l4 - AEF_BLOB_HEADER_SIZE) / 4; ++k) {
+        memcpy(&f, (unsigned char *)b4 + AEF_BLOB_HEADER_SIZE + 4 * k, 4);
+        memcpy(&d, (unsigned char *)b8 + AEF_BLOB_HEADER_SIZE + 8 * k, 8);
+        assert_true(f == (float)d);
+    }
+    {
+        aef_model_t view;
+        assert_int_equal(aef_model_from_blob(b4, l4, &view), AEF_ERR_REAL);
+        assert_int_equal(aef_model_from_blob(b8, l8, &view), AEF_OK);
+    }
+    assert_non_null(strstr(aef_status_str(AEF_ERR_REAL), "--real"));
+    free(b8);
+    free(b4);
+}
+
 static void test_provenance(void **state)
 {
     const aef_model_t *m = &aef_table_section_fp;
@@ -530,6 +560,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_seal),
         cmocka_unit_test(test_old_format),
         cmocka_unit_test(test_provenance),
+        cmocka_unit_test(test_float_blob_refused),
     };
     if (argc != 2) {
         fprintf(stderr, "usage: %s SECTION_FP.blob\n", argv[0]);
