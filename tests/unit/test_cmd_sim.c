@@ -18,6 +18,14 @@
  *   every speed below the linear flutter speed, its amplitudes against the
  *   describing-function branch of `aefin lco` (K_theta with freeplay), the
  *   difference printed.
+ * - a speed ramp followed by the runtime as firmware would (its condition
+ *   changed in slices while the loop runs, aef_sim_prepare), against CVODE
+ *   following the same ramp continuously (aef_cvode_opts_t.condition): the
+ *   envelope of the limit cycle within 1 % (the issue's acceptance figure),
+ *   where a limit cycle exists over the whole ramp: the section from 0.5 to
+ *   0.95 of its flutter speed, the fin held by its actuator from 0.85 to
+ *   0.95 of its own (below ~0.84 its motion decays: measured, see
+ *   test_ramp_fin).
  * Arguments (test_cmd_sim.args): the built aefin and the generated-tables
  * directory (section_fp.blob, fin/).
  */
@@ -29,9 +37,15 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "aefin/bifurcation.h"
 #include "aefin/csv.h"
-#include "csv_cell.h"
+#include "aefin/cvode_sim.h"
 #include "aefin/lco_extract.h"
+#include "aefin/model_flutter.h"
+#include "aefin/rt/sim.h"
+#include "aefin/table.h"
+#include "bench_clock.h"
+#include "csv_cell.h"
 
 #define PI_ 3.14159265358979323846
 
@@ -224,6 +238,397 @@ static void test_fin_sweep(void **state)
     aef_csv_table_free(&l);
 }
 
+/* ---- a speed ramp: the runtime changing its condition in slices ---- */
+
+/*
+ * The runtime follows the ramp as firmware would: before every step, one
+ * slice of the current preparation (aef_sim_prepare_run with the budget of
+ * a normal step, aef_sim_step_work); when a preparation completes (its
+ * condition in force from that step on), the next starts at once. The
+ * preparation just completed took S slices, i.e. S steps, so the next one
+ * is in force from t + S h to t + 2 S h: it is prepared for the speed at the
+ * middle of that interval, U(t + 1.5 S h) (clamped to the ramp's end), and
+ * the piecewise-constant speed is centred on the ramp. CVODE follows U(t)
+ * continuously. Both start from the same state, the cycle established at
+ * the ramp's first speed.
+ *
+ * The amplitude compared: the envelope E_w = max |signal| (the joint over
+ * its half-gap, aef_model_signal; peaks refined by the parabola through
+ * three samples at the step h) over consecutive windows of W s, a few
+ * periods of the cycle (at least one period of a period-p cycle), over the
+ * whole ramp.
+ */
+
+#define RAMP_MAX_WIN 64
+#define RAMP_MAX_SETTLE 60001 /* samples of the settling run */
+
+typedef struct ramp {
+    double U0, U1, T; /* m/s, m/s, s: U(t) = U0 + (U1 - U0) t / T */
+} ramp_t;
+
+static double ramp_speed(const ramp_t *r, double t)
+{
+    return r->U0 + (r->U1 - r->U0) * t / r->T;
+}
+
+/* CVODE's condition: the ramp, linear for every t (it is asked a little
+ * past T as well: smooth there too) */
+static void ramp_condition(double t, double *U, double *rho, void *ctx)
+{
+    (void)rho;
+    *U = ramp_speed(ctx, t);
+}
+
+typedef struct envelope {
+    const aef_model_t *m;
+    double h, W;      /* sample interval, window, s */
+    unsigned long n;  /* samples so far, the first at t = 0 */
+    double a0, a1;    /* the last two |signal| */
+    unsigned nw;      /* windows */
+    double e[RAMP_MAX_WIN];
+} envelope_t;
+
+static void env_sample(envelope_t *e, const double *x)
+{
+    const double a2 = fabs(aef_model_signal(e->m, x));
+    if (e->n >= 2 && e->a1 > e->a0 && e->a1 >= a2) {
+        /* the top of the parabola through the three samples, d samples
+         * from the middle one (|d| <= 1/2) */
+        const double d = 0.5 * (e->a0 - a2) / (e->a0 - 2.0 * e->a1 + a2);
+        const double peak = e->a1 - 0.25 * (e->a0 - a2) * d;
+        const double t = ((double)(e->n - 2) + d) * e->h;
+        const unsigned w = (unsigned)(t / e->W);
+        if (w < e->nw && peak > e->e[w]) {
+            e->e[w] = peak;
+        }
+    }
+    e->a0 = e->a1;
+    e->a1 = a2;
+    ++e->n;
+}
+
+static void env_init(envelope_t *e, const aef_model_t *m, double h, double W, unsigned nw,
+                     const double *x0)
+{
+    memset(e, 0, sizeof *e);
+    e->m = m;
+    e->h = h;
+    e->W = W;
+    e->nw = nw;
+    env_sample(e, x0);
+}
+
+static int env_out(double t, const double *x, void *ctx)
+{
+    (void)t;
+    env_sample(ctx, x);
+    return 0;
+}
+
+static aef_sim_t ramp_sim;
+
+static void sim_state(const aef_sim_t *sim, unsigned nx, double *x)
+{
+    unsigned i;
+    for (i = 0; i < nx; ++i) {
+        x[i] = (double)sim->x[i];
+    }
+}
+
+/* The ramp by the runtime from x0 at t = 0 (the simulator at U0), the
+ * next condition for U(t + lead S h): lead 1.5 centres it; 0 gives a
+ * follower lagging by 1.5 preparations, for comparison. S: the slices of
+ * a preparation before the ramp. Out: the conditions it went through, the
+ * largest change of speed, the last speed in force. */
+static void ramp_runtime(const ramp_t *r, double rho, double h, double lead, unsigned long S,
+                         const double *x0, unsigned nx, envelope_t *e, unsigned *nconf,
+                         double *max_step, double *U_last)
+{
+    aef_sim_t *sim = &ramp_sim;
+    const unsigned long steps = (unsigned long)(r->T / h + 0.5);
+    double U = r->U0, target, x[AEF_MAX_STATES];
+    int preparing;
+    unsigned long k;
+    assert_int_equal(aef_sim_set_condition(sim, r->U0, rho, h), AEF_OK);
+    assert_int_equal(aef_sim_set_state(sim, x0, 0.0), AEF_OK);
+    *nconf = 0;
+    *max_step = 0.0;
+    target = ramp_speed(r, fmin(lead * (double)S * h, r->T));
+    assert_int_equal(aef_sim_prepare(sim, target, rho, h), AEF_OK);
+    preparing = 1;
+    for (k = 0; k < steps; ++k) {
+        if (preparing) {
+            int done = 0;
+            assert_int_equal(aef_sim_prepare_run(sim, aef_sim_step_work(sim), &done), AEF_OK);
+            if (done) { /* in force from this step on */
+                const double Unew = (double)aef_sim_active(sim)->ssm.U;
+                ++*nconf;
+                *max_step = fmax(*max_step, fabs(Unew - U));
+                U = Unew;
+                S = sim->prep.slices;
+                target = ramp_speed(r, fmin((double)sim->t + lead * (double)S * h, r->T));
+                preparing = target != U;
+                if (preparing) {
+                    assert_int_equal(aef_sim_prepare(sim, target, rho, h), AEF_OK);
+                }
+            }
+        }
+        assert_int_equal(aef_sim_step(sim, NULL), AEF_OK);
+        sim_state(sim, nx, x);
+        env_sample(e, x);
+    }
+    *U_last = U;
+}
+
+typedef struct ramp_case {
+    const char *name;
+    const char *path;    /* the table's blob */
+    double rho, h;       /* kg/m^3; the runtime's step and the sampling, s */
+    double f0, f1, T;    /* from f0 to f1 U_f over T s */
+    double settle, A0;   /* s at f0 U_f before the ramp, from A0 half-gaps */
+    unsigned period;     /* the cycle settled into there (period count) */
+    double W;            /* envelope window, s */
+    unsigned print_every; /* windows */
+} ramp_case_t;
+
+static double settle_sig[RAMP_MAX_SETTLE];
+
+/* Largest and mean |a_w / b_w - 1| over the windows. */
+static double env_diff(const envelope_t *a, const envelope_t *b, double *mean)
+{
+    double worst = 0.0, sum = 0.0;
+    unsigned w;
+    for (w = 0; w < b->nw; ++w) {
+        const double d = fabs(a->e[w] / b->e[w] - 1.0);
+        worst = fmax(worst, d);
+        sum += d;
+    }
+    *mean = sum / (double)b->nw;
+    return worst;
+}
+
+static void ramp_check(const ramp_case_t *c, double *Uf_out)
+{
+    void *buf = NULL;
+    aef_model_t m;
+    double Uf, omega, x0[AEF_MAX_STATES], max_step, max_step_lag, U_last, t0, t_rt, t_lo, t_hi;
+    double d_rt, m_rt, d_lag, m_lag, d_cv, m_cv;
+    static envelope_t e_rt, e_lag, e_lo, e_hi;
+    aef_cvode_opts_t o;
+    aef_cvode_stats_t s_lo = {0, 0, 0, 0}, s_hi = {0, 0, 0, 0};
+    aef_extract_opts_t eo;
+    aef_extract_t ex;
+    ramp_t r;
+    unsigned long k, S, nset = (unsigned long)(c->settle / c->h + 0.5);
+    unsigned nx, nw = (unsigned)(c->T / c->W + 0.5), nconf, nconf_lag, w;
+    int done = 0;
+    assert_true(nw <= RAMP_MAX_WIN && nset < RAMP_MAX_SETTLE);
+    assert_int_equal(aef_table_read_blob(c->path, &buf, &m), AEF_OK);
+    nx = 2 * (m.nm + m.na) + m.nl;
+    /* the flutter speed of the model's own state space (all joints in
+     * contact) */
+    assert_int_equal(aef_model_flutter(&m, c->rho, 10.0, 2000.0, 200, &Uf, &omega), AEF_OK);
+    *Uf_out = Uf;
+    r.U0 = c->f0 * Uf;
+    r.U1 = c->f1 * Uf;
+    r.T = c->T;
+    /* the cycle at U0: settled from A0 half-gaps (its second half
+     * classified), while a preparation of U0 in slices gives the slice
+     * count the first change of the ramp goes by */
+    assert_int_equal(aef_model_start(&m, 0, c->A0, x0), AEF_OK);
+    assert_int_equal(aef_sim_init(&ramp_sim, &m, r.U0, c->rho, c->h), AEF_OK);
+    assert_int_equal(aef_sim_set_state(&ramp_sim, x0, 0.0), AEF_OK);
+    assert_int_equal(aef_sim_prepare(&ramp_sim, r.U0, c->rho, c->h), AEF_OK);
+    for (k = 0; k < nset; ++k) {
+        if (!done) {
+            assert_int_equal(aef_sim_prepare_run(&ramp_sim, aef_sim_step_work(&ramp_sim), &done),
+                             AEF_OK);
+        }
+        assert_int_equal(aef_sim_step(&ramp_sim, NULL), AEF_OK);
+        sim_state(&ramp_sim, nx, x0);
+        settle_sig[k] = aef_model_signal(&m, x0);
+    }
+    assert_true(done);
+    S = ramp_sim.prep.slices;
+    aef_extract_opts_default(&eo);
+    assert_int_equal(aef_lco_extract(settle_sig, nset, c->h, &eo, &ex, NULL, 0, NULL), AEF_OK);
+    print_message("%s: U_f %.3f m/s; at %.2f U_f (%.3f m/s) settled into %s of period %u, "
+                  "%.4f half-gaps at %.3f Hz; a preparation takes %lu slices (steps)\n",
+                  c->name, Uf, c->f0, r.U0, aef_motion_name(ex.motion), ex.period_count,
+                  ex.amplitude, ex.frequency, S);
+    assert_true(ex.motion == AEF_MOTION_LCO && ex.period_count == c->period);
+    /* the ramp: the runtime centred, the runtime lagging, CVODE at two
+     * tolerances */
+    env_init(&e_rt, &m, c->h, c->W, nw, x0);
+    t0 = aef_bench_now();
+    ramp_runtime(&r, c->rho, c->h, 1.5, S, x0, nx, &e_rt, &nconf, &max_step, &U_last);
+    t_rt = aef_bench_now() - t0;
+    /* it followed to the end */
+    assert_true(fabs(U_last - r.U1) <= max_step);
+    env_init(&e_lag, &m, c->h, c->W, nw, x0);
+    ramp_runtime(&r, c->rho, c->h, 0.0, S, x0, nx, &e_lag, &nconf_lag, &max_step_lag, &U_last);
+    aef_cvode_opts_default(&o);
+    o.condition = ramp_condition;
+    o.condition_ctx = &r;
+    o.dt_out = c->h;
+    /* atol: a hundredth of rtol of a half-gap, the joint's scale */
+    o.rtol = 1e-6;
+    o.atol = 1e-2 * o.rtol * (double)m.joint_delta[0];
+    env_init(&e_lo, &m, c->h, c->W, nw, x0);
+    t0 = aef_bench_now();
+    assert_int_equal(aef_cvode_sim(&m, r.U0, c->rho, x0, r.T, &o, env_out, &e_lo, &s_lo),
+                     AEF_OK);
+    t_lo = aef_bench_now() - t0;
+    o.rtol = 1e-8;
+    o.atol = 1e-2 * o.rtol * (double)m.joint_delta[0];
+    env_init(&e_hi, &m, c->h, c->W, nw, x0);
+    t0 = aef_bench_now();
+    assert_int_equal(aef_cvode_sim(&m, r.U0, c->rho, x0, r.T, &o, env_out, &e_hi, &s_hi),
+                     AEF_OK);
+    t_hi = aef_bench_now() - t0;
+    for (w = 0; w < nw; ++w) {
+        assert_true(e_hi.e[w] > 1.0); /* every window oscillates through the gap */
+        if (w % c->print_every == 0 || w + 1 == nw) {
+            const double Um = ramp_speed(&r, (w + 0.5) * c->W);
+            print_message("  %5.2f s, %.4f U_f: envelope %.5f half-gaps; runtime %+.2e, "
+                          "lagging %+.2e; CVODE rtol 1e-6 %+.1e\n",
+                          (w + 0.5) * c->W, Um / Uf, e_hi.e[w], e_rt.e[w] / e_hi.e[w] - 1.0,
+                          e_lag.e[w] / e_hi.e[w] - 1.0, e_lo.e[w] / e_hi.e[w] - 1.0);
+        }
+    }
+    d_rt = env_diff(&e_rt, &e_hi, &m_rt);
+    d_lag = env_diff(&e_lag, &e_hi, &m_lag);
+    d_cv = env_diff(&e_lo, &e_hi, &m_cv);
+    print_message("%s, %.2f -> %.2f U_f over %.0f s, %u windows of %.2f s: the runtime went "
+                  "through %u conditions (speed steps up to %.3f m/s, %.2f %% U_f) in %.3f s; "
+                  "CVODE %.2f s at rtol 1e-8 (%ld steps, %ld switches), %.2f s at 1e-6\n",
+                  c->name, c->f0, c->f1, c->T, nw, c->W, nconf, max_step,
+                  100.0 * max_step / Uf, t_rt, t_hi, s_hi.steps, s_hi.roots, t_lo);
+    print_message("%s: envelope, runtime against CVODE: largest %.2e, mean %.2e (lagging "
+                  "follower: %.2e, %.2e); CVODE rtol 1e-6 against 1e-8: %.1e, %.1e\n",
+                  c->name, d_rt, m_rt, d_lag, m_lag, d_cv, m_cv);
+    /* CVODE's own error: the run at rtol 1e-6 within 1e-3 of the one at
+     * 1e-8 (its error is then a small fraction of that, a hundredth if it
+     * scales with rtol), well below the 1 % under test */
+    assert_true(s_lo.roots == s_hi.roots);
+    assert_true(d_cv <= 1e-3);
+    /* the issue's acceptance figure: the envelope within 1 %. All of the
+     * difference is the runtime's piecewise-constant speed: at a fixed
+     * condition the two integrators agree to ~1e-9 (test_fin_sweep), and a
+     * runtime given the ramp's speed at every step agrees with CVODE on
+     * this envelope to ~2e-6 (measured on the section). The staircase is
+     * off the ramp by up to half a speed step (a whole one before the
+     * first change), and the amplitude follows the speed within a few
+     * cycles: on the fin, dA/dU ~ 3e-3 half-gaps per m/s over the ramp,
+     * times +-1.5 m/s (steps of 3 m/s), ~0.4 % of ~1.1 half-gaps, the size
+     * measured (0.66 % largest, 0.27 % mean); on the section 0.51 %
+     * largest, 0.09 % mean (printed). */
+    assert_true(d_rt <= 1e-2);
+    /* the check sees the error the centring removes: a follower lagging
+     * by 1.5 preparations misses by several times more (both errors scale
+     * with the preparation's length) */
+    assert_true(m_lag >= 2.0 * m_rt);
+    /* the runtime did change its condition through the ramp */
+    assert_true(nconf >= 10);
+    free(buf);
+}
+
+/*
+ * The typical section (freeplay 0.01 rad), 0.5 -> 0.95 U_f: at fixed speeds
+ * its limit cycle exists throughout (runtime, measured below: period 2 up to
+ * ~0.53 U_f, period 1 above, two coexisting cycles from ~0.69 to ~0.76 U_f,
+ * the lower jumping to the upper at ~0.76 on the way up; sweeps of U* 2 to
+ * 6 in steps of 0.2, and of 0.02 over 2.8 to 3.4 and 4.3 to 4.9, found it
+ * aperiodic only below the range, at U* 2.94 to 3.06, 0.47 to 0.49 U_f, and
+ * at 2). Ramp duration: 60 s, about 190 of its cycles (2.2 to 4 Hz), as many
+ * as the fin's in its 2 s ramp (75 to 95 Hz); a preparation takes 250 to 275
+ * of its 1 ms steps, so the runtime goes through ~230 conditions. Over 2 s
+ * (6 cycles: no cycle is established during the ramp) it would go through
+ * only 7, in steps of 8.5 % U_f, each held for most of a cycle, and the
+ * envelope misses by 17 to 29 % (measured, windows of 1 and 0.25 s); with
+ * h = 1e-4 a preparation takes 231 steps of 0.1 ms, 86 conditions, and
+ * the envelope agrees within 0.25 %.
+ */
+static void test_ramp_section(void **state)
+{
+    static const double fr[] = {0.50, 0.55, 0.60, 0.65, 0.70, 0.75, 0.80, 0.85, 0.90, 0.95};
+    const unsigned nu = sizeof fr / sizeof fr[0];
+    ramp_case_t c = {"section", NULL, 1.225, 1e-3, 0.50, 0.95, 60.0, 60.0, 2.5, 2, 1.0, 6};
+    aef_bif_point_t pts[2 * sizeof fr / sizeof fr[0] - 1];
+    double Uf, U[sizeof fr / sizeof fr[0]], x0[AEF_MAX_STATES];
+    void *buf = NULL;
+    aef_model_t m;
+    unsigned i;
+    (void)state;
+    c.path = blob;
+    ramp_check(&c, &Uf);
+    /* the cycle at fixed speeds over the range, up then down (each run
+     * 40 s from the last one's state, the second half classified) */
+    assert_int_equal(aef_table_read_blob(blob, &buf, &m), AEF_OK);
+    for (i = 0; i < nu; ++i) {
+        U[i] = fr[i] * Uf;
+    }
+    assert_int_equal(aef_model_start(&m, 0, 2.5, x0), AEF_OK);
+    assert_int_equal(aef_bif_sweep(&m, 1.225, nu, U, x0, AEF_INTEGRATOR_RUNTIME, 40.0, 1e-3,
+                                   0.5, pts),
+                     AEF_OK);
+    for (i = 0; i < 2 * nu - 1; ++i) {
+        print_message("  section at %.2f U_f (%s): %s, period %u, %.4f half-gaps, %.3f Hz\n",
+                      pts[i].U / Uf, pts[i].dir > 0 ? "up" : "down",
+                      aef_motion_name(pts[i].ex.motion), pts[i].ex.period_count,
+                      pts[i].ex.amplitude, pts[i].ex.frequency);
+        assert_true(pts[i].ex.motion == AEF_MOTION_LCO);
+    }
+    free(buf);
+}
+
+/*
+ * The fin held by its actuator (the build's fin/tables), 0.85 -> 0.95 U_f
+ * over 2 s. Its limit cycle does not exist over 0.5 -> 0.95: with the joint
+ * in its gap the state space flutters at 347.9 m/s, 0.84 U_f (its
+ * eigenvalues), and below that speed the motion decays (measured below at
+ * 0.80 and 0.83 U_f, from 1.5 half-gaps and from the cycle above; and by a
+ * sweep of 200 to 400 m/s, 0.48 to 0.96 U_f, in steps of 5 m/s up and down,
+ * from 1.5 and 4 half-gaps: decaying up to 345 m/s, a cycle from 350 m/s);
+ * from 0.85 U_f to U_f a cycle exists (period 1; periods 2 to 4 near 0.86
+ * to 0.88 U_f). A preparation takes ~1450 of its 0.1 ms steps: 13
+ * conditions over the ramp.
+ */
+static void test_ramp_fin(void **state)
+{
+    static const double fr[] = {0.80, 0.83, 0.85, 0.875, 0.90, 0.925, 0.95};
+    const unsigned nu = sizeof fr / sizeof fr[0];
+    ramp_case_t c = {"fin with its actuator", NULL, 1.206, 1e-4, 0.85, 0.95, 2.0, 2.0, 1.5, 1,
+                     0.1, 2};
+    aef_bif_point_t pts[2 * sizeof fr / sizeof fr[0] - 1];
+    double Uf, U[sizeof fr / sizeof fr[0]], x0[AEF_MAX_STATES];
+    char path[256];
+    void *buf = NULL;
+    aef_model_t m;
+    unsigned i;
+    (void)state;
+    snprintf(path, sizeof path, "%s/fin/tables/model.blob", gen);
+    c.path = path;
+    ramp_check(&c, &Uf);
+    assert_int_equal(aef_table_read_blob(path, &buf, &m), AEF_OK);
+    for (i = 0; i < nu; ++i) {
+        U[i] = fr[i] * Uf;
+    }
+    assert_int_equal(aef_model_start(&m, 0, 1.5, x0), AEF_OK);
+    assert_int_equal(aef_bif_sweep(&m, 1.206, nu, U, x0, AEF_INTEGRATOR_RUNTIME, 4.0, 1e-4,
+                                   0.5, pts),
+                     AEF_OK);
+    for (i = 0; i < 2 * nu - 1; ++i) {
+        print_message("  fin at %.3f U_f (%s): %s, period %u, %.4f half-gaps, %.2f Hz\n",
+                      pts[i].U / Uf, pts[i].dir > 0 ? "up" : "down",
+                      aef_motion_name(pts[i].ex.motion), pts[i].ex.period_count,
+                      pts[i].ex.amplitude, pts[i].ex.frequency);
+        assert_true(pts[i].ex.motion == (pts[i].U < 0.84 * Uf ? AEF_MOTION_DECAYING
+                                                               : AEF_MOTION_LCO));
+    }
+    free(buf);
+}
+
 static void test_errors(void **state)
 {
     char out[4096], args[512];
@@ -258,6 +663,8 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_published_lco),
         cmocka_unit_test(test_classes),
         cmocka_unit_test(test_fin_sweep),
+        cmocka_unit_test(test_ramp_section),
+        cmocka_unit_test(test_ramp_fin),
         cmocka_unit_test(test_errors),
     };
     if (argc != 3) {

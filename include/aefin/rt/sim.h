@@ -225,7 +225,9 @@ aef_status_t aef_sim_set_condition(aef_sim_t *sim, aef_real_t U, aef_real_t rho,
  * K (nx + nv) applies of the state space for the sub-interval's
  * transition, N - 1 compositions of nx (nx + nv)^2, and O((K + N) nj nx r)
  * for the rows, plus O(n^2 (n + nx)) for the state space; the bundled
- * fin's tables take 400 to 600 thousand. RAM: the second bank,
+ * fin's tables take 0.73 and 0.96 million weighted multiply-adds (the
+ * weights of sim_grid.c: instructions per multiply-add against the
+ * step's), about 1450 slices of one normal step. RAM: the second bank,
  * sizeof(aef_sim_bank_t) (AEF_SIM_BANKS 2, the default; 1 saves it and
  * makes aef_sim_prepare return AEF_ERR_RANGE).
  * aef_sim_prepare: AEF_ERR_NULL, AEF_ERR_RANGE (not initialized, one bank,
