@@ -465,6 +465,18 @@ static void ramp_check(const ramp_case_t *c, double *Uf_out)
     t_rt = aef_bench_now() - t0;
     /* it followed to the end */
     assert_true(fabs(U_last - r.U1) <= max_step);
+    {
+        /* every step of the ramp within the header's work bound (for the
+         * largest grid and term count any condition of it may take) */
+        const aef_sim_bank_t *b = aef_sim_active(&ramp_sim);
+        const unsigned long bound = AEF_SIM_WORK_BOUND(b->ssm.nx, b->ssm.nv, b->ssm.nj,
+                                                       AEF_SIM_MAX_GRID, AEF_SIM_MAX_TERMS);
+        print_message("%s: the largest step of the ramp %lu multiply-adds (a normal one %lu; "
+                      "the bound %lu, at the last condition's grid %lu)\n", c->name,
+                      ramp_sim.ops_max, aef_sim_step_work(&ramp_sim), bound,
+                      AEF_SIM_WORK_BOUND(b->ssm.nx, b->ssm.nv, b->ssm.nj, b->ngrid, b->nterms));
+        assert_true(ramp_sim.ops_max <= bound);
+    }
     env_init(&e_lag, &m, c->h, c->W, nw, x0);
     ramp_runtime(&r, c->rho, c->h, 0.0, S, x0, nx, &e_lag, &nconf_lag, &max_step_lag, &U_last);
     aef_cvode_opts_default(&o);
