@@ -253,6 +253,26 @@ aef_real_t aef_sim_rowdot(const aef_real_t *row, unsigned nx, unsigned nv,
     return acc;
 }
 
+/* A joint's end values from its two rows of the full step, in one pass
+ * over [x; v] (each summed in column order, as aef_sim_rowdot). */
+static void predict(const aef_real_t *re, const aef_real_t *rr, unsigned nx, unsigned nv,
+                    const aef_real_t *x, const aef_real_t *v, aef_real_t *eps,
+                    aef_real_t *rate)
+{
+    aef_real_t e = AEF_R(0.0), d = AEF_R(0.0);
+    unsigned i;
+    for (i = 0; i < nx; ++i) {
+        e += re[i] * x[i];
+        d += rr[i] * x[i];
+    }
+    for (i = 0; i < nv; ++i) {
+        e += re[nx + i] * v[i];
+        d += rr[nx + i] * v[i];
+    }
+    *eps = e;
+    *rate = d;
+}
+
 aef_status_t aef_sim_step(aef_sim_t *sim, const aef_real_t *u)
 {
     const aef_sim_bank_t *b;
@@ -291,8 +311,8 @@ aef_status_t aef_sim_step(aef_sim_t *sim, const aef_real_t *u)
     sim->ops_last = 0;
     for (j = 0; j < s->nj && !slow; ++j) {
         const aef_real_t off = m->joint_offset[j];
-        jeps1[j] = aef_sim_rowdot(cf->last[j][0], nx, nv, sim->x, sim->v);
-        jrate1[j] = aef_sim_rowdot(cf->last[j][1], nx, nv, sim->x, sim->v);
+        predict(cf->last[j][0], cf->last[j][1], nx, nv, sim->x, sim->v, &jeps1[j],
+                &jrate1[j]);
         sim->ops_last += 2 * row;
         slow = aef_ssm_region(s, j, jeps1[j]) != sim->region[j] ||
                aef_sim_grazes(sim->jeps[j] - off, sim->jrate[j], jeps1[j] - off,

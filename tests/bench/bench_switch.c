@@ -5,9 +5,11 @@
  * train at 380 m/s, both at 1.206 kg/m^3 and h 0.1 ms, inside their limit
  * cycles (2 s to settle from a 2 half-gap start, then 8000 steps). Per
  * step: the multiply-adds the integrator counts (aef_sim_t.ops_last,
- * exact, the same on every target) and the wall-clock time; the ratio of
- * the largest switch step to the median step is the figure the real-time
- * target (12) is about. Instructions on Cortex-M: make test-embedded.
+ * exact, the same on every target) and the wall-clock time (the mean of
+ * the switch steps against the median step: a single step's wall time is
+ * at the mercy of the host's interrupts); the ratio of the largest switch
+ * step to the median step is the figure the real-time target (12) is
+ * about, measured in instructions on Cortex-M by make test-embedded.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -39,7 +41,7 @@ static int cmp_d(const void *a, const void *b)
 static int run(const char *dir, const char *name, double U)
 {
     char path[512];
-    double x0[AEF_MAX_STATES], sw_max = 0.0, sw_sum = 0.0;
+    double x0[AEF_MAX_STATES], sw_sum = 0.0;
     unsigned long k, nslow = 0, ops_sw = 0;
     aef_model_t m;
     void *blob;
@@ -63,7 +65,6 @@ static int run(const char *dir, const char *name, double U)
         if (slow[k]) {
             ++nslow;
             sw_sum += wall[k];
-            sw_max = wall[k] > sw_max ? wall[k] : sw_max;
             ops_sw = ops[k] > ops_sw ? ops[k] : ops_sw;
         }
     }
@@ -74,7 +75,7 @@ static int run(const char *dir, const char *name, double U)
            (double)ops_sw / (double)ops[STEPS / 2],
            AEF_SIM_WORK_BOUND(aef_sim_active(&sim)->ssm.nx, aef_sim_active(&sim)->ssm.nv, aef_sim_active(&sim)->ssm.nj, aef_sim_active(&sim)->ngrid, aef_sim_active(&sim)->nterms),
            1e9 * wall[STEPS / 2], 1e9 * (nslow ? sw_sum / (double)nslow : 0.0),
-           sw_max / wall[STEPS / 2]);
+           nslow ? sw_sum / (double)nslow / wall[STEPS / 2] : 0.0);
     free(blob);
     return 0;
 }
@@ -88,6 +89,6 @@ int main(int argc, char **argv)
            "ns: wall clock)\n", STEPS);
     printf("  %-9s %3s %5s %3s %3s %9s %9s %9s %7s %9s %8s %8s %7s\n", "table", "nx", "switch",
            "N", "K", "MAC med", "MAC p99", "MAC max", "max/med", "bound", "ns med", "ns sw",
-           "max/med");
+           "sw/med");
     return run(argv[1], "root", 274.874) || run(argv[1], "tables", 380.0);
 }
