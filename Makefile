@@ -1,13 +1,17 @@
 # aefin: nonlinear aeroelastic analysis of a control fin with an actuator.
 #
-#   make            build libaefin_rt.a, libaefin.a and the aefin command
+#   make            build libaefin_rt.a (double), libaefin_rt_f32.a (float),
+#                   libaefin.a and the aefin command
 #   make test       build and run every test (needs tools/install-deps.sh)
 #   make demo       run the main job on the bundled case
 #   make bench      timing ratios, printed side by side
 #   make sanitize   the unit tests under AddressSanitizer + UBSan
-#   make embedded   cross-compile the runtime for Cortex-M7 and Cortex-M4F
+#   make embedded   cross-compile the runtime for Cortex-M7 and Cortex-M4F,
+#                   double and float
 #   make test-embedded  run it on both under qemu (cross-check, stack,
-#                   instructions per step); bench-embedded: the step figures
+#                   instructions per step and per slice of a condition
+#                   change, either real type); bench-embedded: the step and
+#                   change figures
 #   make install    PREFIX=/usr/local DESTDIR= (headers, libs, aefin, .pc)
 #   make uninstall  remove what install put there
 #   make clean      remove build/ and out/
@@ -35,6 +39,7 @@ INSTALL ?= install
 BUILD   ?= build
 GEN_DIR := $(BUILD)/gen
 FIN_TAB := $(GEN_DIR)/fin/tables
+FIN_TAB_f32 := $(GEN_DIR)/fin/tables_f32
 VERSION := $(shell sed -n 's/^\#define AEF_VERSION_STRING "\(.*\)"/\1/p' include/aefin/rt/version.h)
 
 # Warning sets of DESIGN.md. The runtime's are the strictest; the offline
@@ -61,6 +66,12 @@ BENCH_SRC := $(sort $(wildcard tests/bench/bench_*.c))
 
 obj = $(patsubst %.c,$(BUILD)/obj/%.o,$(1))
 RT_OBJ    := $(call obj,$(RT_SRC))
+# The runtime in float (aefin/rt/real.h): its objects, library and tests
+# (tests/unit_f32, built in float and linked with it alone).
+F32        := -DAEF_REAL_FLOAT
+RT_F32_OBJ := $(patsubst %.c,$(BUILD)/obj-f32/%.o,$(RT_SRC))
+RT_F32_LIB := $(BUILD)/lib/libaefin_rt_f32.a
+TESTS_F32  := $(patsubst tests/unit_f32/%.c,$(BUILD)/tests/%,$(sort $(wildcard tests/unit_f32/test_*.c)))
 LIB_OBJ   := $(call obj,$(LIB_SRC))
 TOOL_OBJ  := $(call obj,$(TOOL_SRC))
 SUPP_OBJ  := $(call obj,$(SUPP_SRC))
@@ -82,12 +93,16 @@ TEST_LIBS := -lcmocka $(LIB_LIBS)
 .DELETE_ON_ERROR:
 .SECONDARY:
 
-all: $(RT_LIB) $(LIB) $(AEFIN)
+all: $(RT_LIB) $(RT_F32_LIB) $(LIB) $(AEFIN)
 
 # ---- host objects ----
 $(BUILD)/obj/src/rt/%.o: src/rt/%.c
 	@mkdir -p $(@D)
 	$(CC) $(RT_WARN) $(ALL_CPPFLAGS) $(CFLAGS) $(SAN_FLAGS) $(DEPFLAGS) -c $< -o $@
+
+$(BUILD)/obj-f32/src/rt/%.o: src/rt/%.c
+	@mkdir -p $(@D)
+	$(CC) $(RT_WARN) $(F32) $(ALL_CPPFLAGS) $(CFLAGS) $(SAN_FLAGS) $(DEPFLAGS) -c $< -o $@
 
 $(BUILD)/obj/src/%.o: src/%.c
 	@mkdir -p $(@D)
@@ -101,12 +116,15 @@ $(BUILD)/obj/tests/%.o: tests/%.c
 	@mkdir -p $(@D)
 	$(CC) $(TEST_WARN) $(POSIX) $(ALL_CPPFLAGS) -Itests/common -I$(BUILD)/gen $(CFLAGS) $(OPENMP) $(SAN_FLAGS) $(DEPFLAGS) -c $< -o $@
 
-$(RT_LIB): $(RT_OBJ)
+# tests in float (the float test, the float host steps image)
+$(BUILD)/obj-f32/tests/%.o: tests/%.c
 	@mkdir -p $(@D)
-	rm -f $@
-	$(AR) $(ARFLAGS) $@ $^
+	$(CC) $(TEST_WARN) $(F32) $(POSIX) $(ALL_CPPFLAGS) -Itests/common -I$(BUILD)/gen $(CFLAGS) $(SAN_FLAGS) $(DEPFLAGS) -c $< -o $@
 
+$(RT_LIB): $(RT_OBJ)
+$(RT_F32_LIB): $(RT_F32_OBJ)
 $(LIB): $(LIB_OBJ)
+$(RT_LIB) $(RT_F32_LIB) $(LIB):
 	@mkdir -p $(@D)
 	rm -f $@
 	$(AR) $(ARFLAGS) $@ $^
@@ -120,10 +138,11 @@ $(BUILD)/tests/%: $(BUILD)/obj/tests/unit/%.o $(SUPP_OBJ) $(LIB) $(RT_LIB)
 	$(CC) $(CFLAGS) $(SAN_FLAGS) $(LDFLAGS) $(filter %.o,$^) $(LIB) $(RT_LIB) $(TEST_LIBS) $(LDLIBS) -o $@
 
 # Generated test tables: the typical section with pitch freeplay, written
-# by the offline writers as C source and blob. The C source is compiled
-# with the runtime's flags, as firmware would. Objects of generated sources
-# depend on the stamp as well: the sources have no recipe of their own, so
-# make would not see them change in the run that regenerates them.
+# by the offline writers as C source and blob, double (section_fp) and
+# float (section_fp_f32). The C source is compiled with the runtime's
+# flags, as firmware would. Objects of generated sources depend on the
+# stamp as well: the sources have no recipe of their own, so make would not
+# see them change in the run that regenerates them.
 GEN_TOOL := $(BUILD)/bin/gen_tables
 $(GEN_TOOL): $(BUILD)/obj/tests/gen/gen_tables.o $(LIB) $(RT_LIB)
 	@mkdir -p $(@D)
@@ -132,10 +151,9 @@ $(GEN_DIR)/.stamp: $(GEN_TOOL)
 	@mkdir -p $(@D)
 	$(GEN_TOOL) $(GEN_DIR)
 	@touch $@
-$(GEN_DIR)/section_fp.c $(GEN_DIR)/section_fp.h $(GEN_DIR)/section_fp.blob: $(GEN_DIR)/.stamp
+$(foreach t,section_fp section_fp_f32,$(foreach e,c h blob,$(GEN_DIR)/$(t).$(e))): $(GEN_DIR)/.stamp
 $(BUILD)/obj/gen/section_fp.o: $(GEN_DIR)/section_fp.c $(GEN_DIR)/.stamp
-	@mkdir -p $(@D)
-	$(CC) $(RT_WARN) $(ALL_CPPFLAGS) $(CFLAGS) $(SAN_FLAGS) -c $< -o $@
+$(BUILD)/obj-f32/gen/section_fp_f32.o: $(GEN_DIR)/section_fp_f32.c $(GEN_DIR)/.stamp
 $(BUILD)/obj/tests/unit/test_model.o: $(GEN_DIR)/.stamp
 $(BUILD)/tests/test_model: $(BUILD)/obj/gen/section_fp.o
 $(BUILD)/tests/test_model.args: $(GEN_DIR)/.stamp
@@ -168,31 +186,75 @@ $(FIN_TAB)/.stamp: $(AEFIN) data/fin/fin.ini
 	@$(AEFIN) --quiet tables data/fin/fin.ini --modes $(GEN_DIR)/fin/modes/fm_basis.bin \
 	  --rfa $(GEN_DIR)/fin/rfa/rfa.bin --actuator -o $(FIN_TAB)
 	@touch $@
-$(FIN_TAB)/model.c $(FIN_TAB)/model.h: $(FIN_TAB)/.stamp
-$(BUILD)/obj/gen/fin_model.o: $(FIN_TAB)/model.c $(FIN_TAB)/.stamp
-	@mkdir -p $(@D)
-	$(CC) $(RT_WARN) $(ALL_CPPFLAGS) $(CFLAGS) -c $< -o $@
 
 # Its root-spring table from the same modes and fit, as aefin run makes
 # tables/root/: the root spring with freeplay, the half-gap [run] freeplay,
 # else the [actuator] freeplay, else 1 mrad; C symbol aef_table_fin_root.
-# The steps image (tests/embedded/image_steps.c) flies both.
+# The steps image (tests/embedded/image_steps.c) flies both. And both for
+# the float runtime (--real float: aef_table_fin_f32, aef_table_fin_root_f32,
+# in folders of their own), for the float test and images.
 FIN_ROOT := $(GEN_DIR)/fin/root
+FIN_ROOT_f32 := $(GEN_DIR)/fin/root_f32
 ini_value = $(strip $(shell sed -n '/^\[$(1)\]/,/^\[/s/^$(2)[[:space:]]*=[[:space:]]*\([^;]*\).*/\1/p' $(3)))
 FIN_ROOT_FREEPLAY := $(or $(call ini_value,run,freeplay,data/fin/fin.ini),$(call ini_value,actuator,freeplay,data/fin/fin.ini),1 mrad)
-$(FIN_ROOT)/.stamp: $(FIN_TAB)/.stamp $(AEFIN) data/fin/fin.ini
+FIN_OPTS_root := --freeplay '$(FIN_ROOT_FREEPLAY)' --symbol aef_table_fin_root
+FIN_OPTS_root_f32 := --freeplay '$(FIN_ROOT_FREEPLAY)' --real float --symbol aef_table_fin_root_f32
+FIN_OPTS_tables_f32 := --actuator --real float --symbol aef_table_fin_f32
+FIN_MORE := $(FIN_ROOT) $(FIN_ROOT_f32) $(FIN_TAB_f32)
+$(addsuffix /.stamp,$(FIN_MORE)): %/.stamp: $(FIN_TAB)/.stamp $(AEFIN) data/fin/fin.ini
 	@mkdir -p $(@D)
 	@$(AEFIN) --quiet tables data/fin/fin.ini --modes $(GEN_DIR)/fin/modes/fm_basis.bin \
-	  --rfa $(GEN_DIR)/fin/rfa/rfa.bin --freeplay '$(FIN_ROOT_FREEPLAY)' \
-	  --symbol aef_table_fin_root -o $(FIN_ROOT)
+	  --rfa $(GEN_DIR)/fin/rfa/rfa.bin $(FIN_OPTS_$(notdir $*)) -o $*
 	@touch $@
-$(FIN_ROOT)/model.c $(FIN_ROOT)/model.h: $(FIN_ROOT)/.stamp
-$(BUILD)/obj/gen/fin_root.o: $(FIN_ROOT)/model.c
-	@mkdir -p $(@D)
-	$(CC) $(RT_WARN) $(ALL_CPPFLAGS) $(CFLAGS) -c $< -o $@
+$(addsuffix /model.c,$(FIN_TAB) $(FIN_MORE)): %/model.c: %/.stamp
+$(addsuffix /model.h,$(FIN_TAB) $(FIN_MORE)): %/model.h: %/.stamp
 
-# The steps image's starting states: both tables settled into their limit
-# cycles by the host runtime (tests/embedded/settle.c), as a C header.
+# The generated tables' objects, compiled with the runtime's flags (and
+# its real type's).
+GEN_OBJ := $(BUILD)/obj/gen/section_fp.o $(BUILD)/obj/gen/fin_model.o $(BUILD)/obj/gen/fin_root.o
+GEN_OBJ_f32 := $(BUILD)/obj-f32/gen/section_fp_f32.o $(BUILD)/obj-f32/gen/fin_model_f32.o \
+               $(BUILD)/obj-f32/gen/fin_root_f32.o
+$(BUILD)/obj/gen/fin_model.o: $(FIN_TAB)/model.c $(FIN_TAB)/.stamp
+$(BUILD)/obj/gen/fin_root.o: $(FIN_ROOT)/model.c $(FIN_ROOT)/.stamp
+$(BUILD)/obj-f32/gen/fin_model_f32.o: $(FIN_TAB_f32)/model.c $(FIN_TAB_f32)/.stamp
+$(BUILD)/obj-f32/gen/fin_root_f32.o: $(FIN_ROOT_f32)/model.c $(FIN_ROOT_f32)/.stamp
+$(GEN_OBJ_f32): REAL_FLAGS := $(F32)
+$(GEN_OBJ) $(GEN_OBJ_f32):
+	@mkdir -p $(@D)
+	$(CC) $(RT_WARN) $(REAL_FLAGS) $(ALL_CPPFLAGS) $(CFLAGS) $(SAN_FLAGS) -c $(filter %.c,$^) -o $@
+# What a program including real_tables.h waits for, per real type.
+GEN_STAMPS := $(GEN_DIR)/.stamp $(FIN_TAB)/.stamp $(FIN_ROOT)/.stamp
+GEN_STAMPS_f32 := $(GEN_DIR)/.stamp $(FIN_TAB_f32)/.stamp $(FIN_ROOT_f32)/.stamp
+
+# The float test's reference: the cases of tests/gen/accuracy.h flown on
+# the double runtime (tests/gen/gen_accuracy_ref.c), measured by the code
+# the float test runs (tests/gen/accuracy.c, compiled in either type).
+ACC_REF := $(GEN_DIR)/accuracy_ref.txt
+ACC_GEN := $(BUILD)/bin/gen_accuracy_ref
+$(ACC_GEN): $(BUILD)/obj/tests/gen/gen_accuracy_ref.o $(BUILD)/obj/tests/gen/accuracy.o \
+            $(GEN_OBJ) $(LIB) $(RT_LIB)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(SAN_FLAGS) $(LDFLAGS) $(filter %.o,$^) $(LIB) $(RT_LIB) $(LIB_LIBS) $(LDLIBS) -o $@
+$(ACC_REF): $(ACC_GEN)
+	$(ACC_GEN) $@
+$(BUILD)/obj/tests/gen/accuracy.o: $(GEN_STAMPS)
+$(BUILD)/obj-f32/tests/gen/accuracy.o $(BUILD)/obj-f32/tests/unit_f32/test_f32_accuracy.o: $(GEN_STAMPS_f32)
+$(BUILD)/obj-f32/tests/unit_f32/%.o: ALL_CPPFLAGS += -Itests/gen
+# The float tests: float objects, the float tables, the float runtime, and
+# of the test support only the closeness check (no offline code).
+$(TESTS_F32): $(BUILD)/tests/%: $(BUILD)/obj-f32/tests/unit_f32/%.o \
+              $(BUILD)/obj-f32/tests/gen/accuracy.o $(GEN_OBJ_f32) \
+              $(BUILD)/obj/tests/common/aef_test.o $(RT_F32_LIB)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(SAN_FLAGS) $(LDFLAGS) $(filter %.o,$^) $(RT_F32_LIB) -lcmocka -lm $(LDLIBS) -o $@
+$(BUILD)/tests/test_f32_accuracy.args: $(ACC_REF) $(GEN_DIR)/.stamp Makefile
+	@mkdir -p $(@D)
+	@echo "$(ACC_REF) $(GEN_DIR)/section_fp_f32.blob" > $@
+
+# The steps image's starting states: its cases (the fin's tables, the
+# actuator's at two steps) settled into their limit cycles by the host's
+# double runtime (tests/embedded/settle.c), as a C header; the float images
+# start from them too.
 STEPS_SETTLED := $(GEN_DIR)/fin/settled.h
 SETTLE := $(BUILD)/tests/embedded/settle
 $(SETTLE): $(BUILD)/obj/tests/embedded/settle.o $(BUILD)/obj/gen/fin_root.o \
@@ -204,91 +266,113 @@ $(STEPS_SETTLED): $(SETTLE)
 	$(SETTLE) $@
 
 # ---- embedded: the runtime for Cortex-M7 (double FPU) and Cortex-M4F ----
+# Each in either real type: m7 and m4f double (libaefin_rt.a), m7_f32 and
+# m4f_f32 float (libaefin_rt_f32.a, -DAEF_REAL_FLOAT: single-precision
+# hardware on both).
 ARM_COMMON := -mthumb -O2 -g -ffunction-sections -fdata-sections -fno-common
 ARM_M7     := -mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard
 ARM_M4F    := -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard
-ARM_TARGETS := m7 m4f
+ARM_TARGETS := m7 m4f m7_f32 m4f_f32
 
 # Runtime objects also get a call graph with frame sizes (.ci, beside each
 # object) for the worst-case stack report of make test-embedded.
+# arm_target: $(1) the folder, $(2) the CPU (ARM_$(2)), $(3) the real
+# type's suffix of the library, the generated tables and their make
+# variables ('' double, _f32 float). Its objects, library, tables and
+# steps image (image_steps.elf).
 ARM_IMG_WARN := -std=c99 -Wall -Wextra -Werror
 define arm_target
+ARM_FLAGS_$(1) := $$(ARM_COMMON) $$(ARM_$(2)) $(if $(3),$$(F32))
 ARM_OBJ_$(1) := $$(patsubst %.c,$(BUILD)/arm/$(1)/obj/%.o,$$(RT_SRC))
-ARM_LIB_$(1) := $(BUILD)/arm/$(1)/libaefin_rt.a
-ARM_IMG_$(1) := $(BUILD)/arm/$(1)/image.elf
+ARM_LIB_$(1) := $(BUILD)/arm/$(1)/libaefin_rt$(3).a
 ARM_STEPS_$(1) := $(BUILD)/arm/$(1)/image_steps.elf
+ARM_TABLES_$(1) := $(BUILD)/arm/$(1)/img/section_fp.o $(BUILD)/arm/$(1)/img/fin_model.o \
+                   $(BUILD)/arm/$(1)/img/fin_root.o
 $(BUILD)/arm/$(1)/obj/src/%.o: src/%.c
 	@mkdir -p $$(@D)
-	$$(ARM_CC) $$(RT_WARN) $$(ARM_COMMON) $$(ARM_$(2)) -Iinclude -fcallgraph-info=su $$(DEPFLAGS) -c $$< -o $$@
+	$$(ARM_CC) $$(RT_WARN) $$(ARM_FLAGS_$(1)) -Iinclude -fcallgraph-info=su $$(DEPFLAGS) -c $$< -o $$@
 $$(ARM_LIB_$(1)): $$(ARM_OBJ_$(1))
 	rm -f $$@
 	$$(ARM_AR) $$(ARFLAGS) $$@ $$^
-$(BUILD)/arm/$(1)/img/section_fp.o: $(GEN_DIR)/section_fp.c $(GEN_DIR)/.stamp
+$(BUILD)/arm/$(1)/img/section_fp.o: $(GEN_DIR)/section_fp$(3).c $(GEN_DIR)/.stamp
+$(BUILD)/arm/$(1)/img/fin_model.o: $(FIN_TAB$(3))/model.c $(FIN_TAB$(3))/.stamp
+$(BUILD)/arm/$(1)/img/fin_root.o: $(FIN_ROOT$(3))/model.c $(FIN_ROOT$(3))/.stamp
+$$(ARM_TABLES_$(1)):
 	@mkdir -p $$(@D)
-	$$(ARM_CC) $$(RT_WARN) $$(ARM_COMMON) $$(ARM_$(2)) -Iinclude -c $$< -o $$@
-$(BUILD)/arm/$(1)/img/fin_model.o: $(FIN_TAB)/model.c $(FIN_TAB)/.stamp
+	$$(ARM_CC) $$(RT_WARN) $$(ARM_FLAGS_$(1)) -Iinclude -c $$(filter %.c,$$^) -o $$@
+$(BUILD)/arm/$(1)/img/%.o: tests/embedded/%.c $(GEN_STAMPS$(3))
 	@mkdir -p $$(@D)
-	$$(ARM_CC) $$(RT_WARN) $$(ARM_COMMON) $$(ARM_$(2)) -Iinclude -c $$< -o $$@
-$(BUILD)/arm/$(1)/img/fin_root.o: $(FIN_ROOT)/model.c
-	@mkdir -p $$(@D)
-	$$(ARM_CC) $$(RT_WARN) $$(ARM_COMMON) $$(ARM_$(2)) -Iinclude -c $$< -o $$@
-$(BUILD)/arm/$(1)/img/%.o: tests/embedded/%.c $(GEN_DIR)/.stamp $(FIN_TAB)/.stamp
-	@mkdir -p $$(@D)
-	$$(ARM_CC) $$(ARM_IMG_WARN) $$(ARM_COMMON) $$(ARM_$(2)) -Iinclude -I$(GEN_DIR) -I$(FIN_TAB) $$(DEPFLAGS) -c $$< -o $$@
-$(BUILD)/arm/$(1)/img/image_steps.o: $(STEPS_SETTLED) $(FIN_ROOT)/.stamp
-$$(ARM_IMG_$(1)): $(BUILD)/arm/$(1)/img/boot.o $(BUILD)/arm/$(1)/img/image_main.o $(BUILD)/arm/$(1)/img/section_fp.o $(BUILD)/arm/$(1)/img/fin_model.o $$(ARM_LIB_$(1)) tests/embedded/mps2.ld
-	$$(ARM_CC) $$(ARM_COMMON) $$(ARM_$(2)) --specs=rdimon.specs -nostartfiles -T tests/embedded/mps2.ld -Wl,--gc-sections $$(filter %.o,$$^) $$(ARM_LIB_$(1)) -lm -o $$@
+	$$(ARM_CC) $$(ARM_IMG_WARN) $$(ARM_FLAGS_$(1)) -Iinclude -Itests/common -I$(GEN_DIR) -I$(FIN_TAB) $$(DEPFLAGS) -c $$< -o $$@
+$(BUILD)/arm/$(1)/img/image_steps.o: $(STEPS_SETTLED)
 $$(ARM_STEPS_$(1)): $(BUILD)/arm/$(1)/img/boot.o $(BUILD)/arm/$(1)/img/image_steps.o $(BUILD)/arm/$(1)/img/fin_root.o $(BUILD)/arm/$(1)/img/fin_model.o $$(ARM_LIB_$(1)) tests/embedded/mps2.ld
-	$$(ARM_CC) $$(ARM_COMMON) $$(ARM_$(2)) --specs=rdimon.specs -nostartfiles -T tests/embedded/mps2.ld -Wl,--gc-sections $$(filter %.o,$$^) $$(ARM_LIB_$(1)) -lm -o $$@
+	$$(ARM_CC) $$(ARM_FLAGS_$(1)) --specs=rdimon.specs -nostartfiles -T tests/embedded/mps2.ld -Wl,--gc-sections $$(filter %.o,$$^) $$(ARM_LIB_$(1)) -lm -o $$@
 endef
-$(eval $(call arm_target,m7,M7))
-$(eval $(call arm_target,m4f,M4F))
-ARM_LIBS := $(ARM_LIB_m7) $(ARM_LIB_m4f)
+# The cross-check image (image.elf, double only: image_main.c is double).
+define arm_check_image
+ARM_IMG_$(1) := $(BUILD)/arm/$(1)/image.elf
+$$(ARM_IMG_$(1)): $(BUILD)/arm/$(1)/img/boot.o $(BUILD)/arm/$(1)/img/image_main.o $(BUILD)/arm/$(1)/img/section_fp.o $(BUILD)/arm/$(1)/img/fin_model.o $$(ARM_LIB_$(1)) tests/embedded/mps2.ld
+	$$(ARM_CC) $$(ARM_FLAGS_$(1)) --specs=rdimon.specs -nostartfiles -T tests/embedded/mps2.ld -Wl,--gc-sections $$(filter %.o,$$^) $$(ARM_LIB_$(1)) -lm -o $$@
+endef
+$(eval $(call arm_target,m7,M7,))
+$(eval $(call arm_target,m4f,M4F,))
+$(eval $(call arm_target,m7_f32,M7,_f32))
+$(eval $(call arm_target,m4f_f32,M4F,_f32))
+$(eval $(call arm_check_image,m7))
+$(eval $(call arm_check_image,m4f))
+ARM_LIBS := $(foreach t,$(ARM_TARGETS),$(ARM_LIB_$(t)))
 
 # ---- embedded test: the runtime on Cortex-M7 and M4F under qemu ----
 # image: the cross-check image (run.sh compares it with image_host);
-# image_steps: instructions per step of both fin tables in their limit
-# cycles (qemu -icount, the dual timer), compared with steps_host.
+# image_steps: instructions per step of the fin's tables in their limit
+# cycles (qemu -icount, the dual timer), then per slice of a condition
+# change prepared while they fly (the largest slice at most 2 x the median
+# step: a test), compared with steps_host (the float images with
+# steps_host_f32, the same image on the host's float runtime).
 EMB_HOST := $(BUILD)/tests/embedded/image_host
 EMB_STEPS_HOST := $(BUILD)/tests/embedded/steps_host
+EMB_STEPS_HOST_F32 := $(BUILD)/tests/embedded/steps_host_f32
 EMB_TOOLS := $(BUILD)/tests/embedded/compare $(BUILD)/tests/embedded/stack_usage
 $(EMB_HOST): $(BUILD)/obj/tests/embedded/image_main.o $(BUILD)/obj/gen/section_fp.o \
              $(BUILD)/obj/gen/fin_model.o $(RT_LIB)
-	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(LDFLAGS) $^ -lm -o $@
 $(EMB_STEPS_HOST): $(BUILD)/obj/tests/embedded/image_steps.o $(BUILD)/obj/gen/fin_root.o \
                    $(BUILD)/obj/gen/fin_model.o $(RT_LIB)
+$(EMB_STEPS_HOST_F32): $(BUILD)/obj-f32/tests/embedded/image_steps.o \
+                       $(BUILD)/obj-f32/gen/fin_root_f32.o $(BUILD)/obj-f32/gen/fin_model_f32.o \
+                       $(RT_F32_LIB)
+$(EMB_HOST) $(EMB_STEPS_HOST) $(EMB_STEPS_HOST_F32):
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(LDFLAGS) $^ -lm -o $@
 $(BUILD)/obj/tests/embedded/image_main.o: $(GEN_DIR)/.stamp $(FIN_TAB)/.stamp
 $(BUILD)/obj/tests/embedded/image_main.o: ALL_CPPFLAGS += -I$(FIN_TAB)
-$(BUILD)/obj/tests/embedded/image_steps.o: $(STEPS_SETTLED) $(FIN_ROOT)/.stamp $(FIN_TAB)/.stamp
+$(BUILD)/obj/tests/embedded/image_steps.o: $(STEPS_SETTLED) $(GEN_STAMPS)
+$(BUILD)/obj-f32/tests/embedded/image_steps.o: $(STEPS_SETTLED) $(GEN_STAMPS_f32)
 $(BUILD)/tests/embedded/%: $(BUILD)/obj/tests/embedded/%.o
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(LDFLAGS) $< -lm -o $@
 
-EMB_STEPS := $(EMB_STEPS_HOST) $(ARM_STEPS_m7) $(ARM_STEPS_m4f)
+EMB_STEPS := $(EMB_STEPS_HOST) $(EMB_STEPS_HOST_F32) $(foreach t,$(ARM_TARGETS),$(ARM_STEPS_$(t)))
 .PHONY: test-embedded bench-embedded
 test-embedded: deps-check $(EMB_HOST) $(EMB_TOOLS) $(ARM_IMG_m7) $(ARM_IMG_m4f) $(EMB_STEPS)
 	@tests/embedded/run.sh $(BUILD)
 
-# Only the steps image: its figures for Cortex-M7 and M4F side by side.
+# Only the steps image: its figures for every target side by side.
 bench-embedded: deps-check $(EMB_TOOLS) $(EMB_STEPS)
 	@tests/embedded/run.sh --bench $(BUILD)
 
 embedded: deps-check $(ARM_LIBS)
-	@for t in $(ARM_TARGETS); do \
-	  $(ARM_SIZE) -t $(BUILD)/arm/$$t/libaefin_rt.a | tail -n 1 | \
-	  awk -v t=$$t '{ printf "runtime for cortex-%s: code %d B, data %d B, bss %d B\n", t, $$1, $$2, $$3 }'; \
+	@for tl in $(foreach t,$(ARM_TARGETS),$(t):$(ARM_LIB_$(t))); do \
+	  $(ARM_SIZE) -t $${tl#*:} | tail -n 1 | \
+	  awk -v t=$${tl%%:*} -v l=$${tl#*:} '{ printf "runtime for cortex-%s (%s): code %d B, data %d B, bss %d B\n", t, l, $$1, $$2, $$3 }'; \
 	done
 
 # ---- tests ----
-# The runtime-symbol test reads its object list (host and ARM) from a file.
-$(BUILD)/tests/test_symbols.args: $(RT_OBJ) $(ARM_LIBS) $(BUILD)/obj/tests/unit/symbols_bad.o
+# The runtime-symbol test reads its object list (host and ARM, double and
+# float) from a file.
+$(BUILD)/tests/test_symbols.args: $(RT_OBJ) $(RT_F32_OBJ) $(ARM_LIBS) $(BUILD)/obj/tests/unit/symbols_bad.o
 	@mkdir -p $(@D)
 	@{ echo "--expect-bad $(NM) $(BUILD)/obj/tests/unit/symbols_bad.o"; \
-	   for o in $(RT_OBJ); do echo "$(NM) $$o"; done; \
-	   for o in $(ARM_OBJ_m7) $(ARM_OBJ_m4f); do echo "$(ARM_NM) $$o"; done; } > $@
+	   for o in $(RT_OBJ) $(RT_F32_OBJ); do echo "$(NM) $$o"; done; \
+	   for o in $(foreach t,$(ARM_TARGETS),$(ARM_OBJ_$(t))); do echo "$(ARM_NM) $$o"; done; } > $@
 
 $(BUILD)/tests/test_cmd_df.args $(BUILD)/tests/test_cmd_modes.args $(BUILD)/tests/test_cmd_aero.args $(BUILD)/tests/test_cmd_actuator.args $(BUILD)/tests/test_cmd_flutter.args $(BUILD)/tests/test_cmd_rfa.args $(BUILD)/tests/test_cmd_run.args: $(AEFIN)
 	@mkdir -p $(@D)
@@ -303,9 +387,10 @@ TEST_ARGS = $(BUILD)/tests/test_cmd_df.args $(BUILD)/tests/test_cmd_modes.args \
             $(BUILD)/tests/test_cmd_aero.args $(BUILD)/tests/test_cmd_actuator.args \
             $(BUILD)/tests/test_cmd_flutter.args $(BUILD)/tests/test_cmd_rfa.args \
             $(BUILD)/tests/test_cmd_sim.args $(BUILD)/tests/test_cmd_run.args \
-            $(BUILD)/tests/test_model.args $(BUILD)/tests/test_example_firmware.args
-test: deps-check all $(TESTS) $(BUILD)/tests/test_symbols.args $(TEST_ARGS)
-	@MAKE="$(MAKE)" tests/run-tests.sh $(TESTS) tests/install/run.sh
+            $(BUILD)/tests/test_model.args $(BUILD)/tests/test_example_firmware.args \
+            $(BUILD)/tests/test_f32_accuracy.args
+test: deps-check all $(TESTS) $(TESTS_F32) $(BUILD)/tests/test_symbols.args $(TEST_ARGS)
+	@MAKE="$(MAKE)" tests/run-tests.sh $(TESTS) $(TESTS_F32) tests/install/run.sh
 
 check: test
 
@@ -319,7 +404,7 @@ sanitize:
 
 .PHONY: sanitize-run
 # (the symbol test inspects objects, it runs no runtime code: not repeated)
-SAN_TESTS := $(filter-out %/test_symbols,$(TESTS))
+SAN_TESTS := $(filter-out %/test_symbols,$(TESTS)) $(TESTS_F32)
 sanitize-run: deps-check $(SAN_TESTS) $(TEST_ARGS)
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -373,11 +458,12 @@ install: all
 	done
 	$(INSTALL) -D -m 644 $(LIB) "$(DESTDIR)$(LIBDIR)/libaefin.a"
 	$(INSTALL) -D -m 644 $(RT_LIB) "$(DESTDIR)$(LIBDIR)/libaefin_rt.a"
+	$(INSTALL) -D -m 644 $(RT_F32_LIB) "$(DESTDIR)$(LIBDIR)/libaefin_rt_f32.a"
 	$(INSTALL) -D -m 755 $(AEFIN) "$(DESTDIR)$(BINDIR)/aefin"
 	@# pkg-config files name the final PREFIX (not DESTDIR): made here, so
 	@# they always match the PREFIX of this install.
 	$(INSTALL) -d "$(DESTDIR)$(PCDIR)"
-	@for pc in aefin aefin-rt; do \
+	@for pc in aefin aefin-rt aefin-rt-f32; do \
 	  sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
 	      -e 's|@INCDIR@|$(INCDIR)|g' -e 's|@VERSION@|$(VERSION)|g' \
 	      tools/$$pc.pc.in > "$(DESTDIR)$(PCDIR)/$$pc.pc" || exit 1; \
@@ -387,8 +473,9 @@ install: all
 uninstall:
 	@for h in $(HEADERS); do rm -f "$(DESTDIR)$(INCDIR)/$${h#include/}"; done
 	rm -f "$(DESTDIR)$(LIBDIR)/libaefin.a" "$(DESTDIR)$(LIBDIR)/libaefin_rt.a" \
+	      "$(DESTDIR)$(LIBDIR)/libaefin_rt_f32.a" \
 	      "$(DESTDIR)$(BINDIR)/aefin" "$(DESTDIR)$(PCDIR)/aefin.pc" \
-	      "$(DESTDIR)$(PCDIR)/aefin-rt.pc"
+	      "$(DESTDIR)$(PCDIR)/aefin-rt.pc" "$(DESTDIR)$(PCDIR)/aefin-rt-f32.pc"
 	-@rmdir "$(DESTDIR)$(INCDIR)/aefin/rt" "$(DESTDIR)$(INCDIR)/aefin" 2>/dev/null || true
 
 clean:

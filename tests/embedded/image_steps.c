@@ -1,9 +1,13 @@
 /*
  * Instructions per integrator step on Cortex-M, measured as firmware
- * would (DESIGN.md, "Measuring the runtime on Cortex-M"): the bundled fin's
- * two emitted model tables (steps_cases.h), each started from the state
- * settle.c reached in its limit cycle on the host, flown STEPS_MEASURED
- * consecutive steps with every aef_sim_step timed.
+ * would (DESIGN.md, "Measuring the runtime on Cortex-M"): the cases of
+ * steps_cases.h (the bundled fin's two emitted model tables, the actuator's
+ * at two steps), each started from the state settle.c reached in its limit
+ * cycle on the host, flown STEPS_MEASURED consecutive steps with every
+ * aef_sim_step timed. Built for either real type (aefin/rt/real.h): with
+ * -DAEF_REAL_FLOAT it flies the float tables (real_tables.h) on the float
+ * runtime from the host's double state rounded to float, and is compared
+ * with a float host build; a '#' line says the type and sizeof(aef_sim_t).
  *
  * The clock is timer 1 of the MPS2's CMSDK APB dual timer (0x40002000,
  * TIMCLK 25 MHz), a 32-bit down-counter run periodic with the largest load
@@ -22,14 +26,30 @@
  * and one "# summary" line per case for run.sh. The host build prints the
  * same compared lines and no figures. No heap: the per-step counts are
  * static arrays, sorted in place.
+ *
+ * Then, per case, a flight-condition change made while the loop runs, as
+ * firmware would make it (sim.h, "Changing the condition while the loop
+ * runs"): aef_sim_prepare of the speed times STEPS_CHANGE, then one
+ * aef_sim_step and one aef_sim_prepare_run(sim, aef_sim_step_work(sim))
+ * per tick until it is done, every call timed; STEPS_AFTER_SWAP steps at
+ * the new condition (timed); last, aef_sim_set_condition of the same
+ * change at once, timed, for comparison. Compared with the host: the joint
+ * every STEPS_PRINT_EVERY steps from the change's start ("xc" lines), the
+ * preparation's slices and work and the grid of the new condition ("p"
+ * lines), the step counters ("nc" lines). Figures ('#' lines and one
+ * "# change-summary" line per case): slices, median and maximum slice,
+ * largest slice / median step of the measured window, the preparation's
+ * total, its duration at one slice per 0.1 ms tick, aef_sim_set_condition
+ * at once; the largest slice per phase of the preparation (the phase at
+ * the slice's start). The test (a "passed, failed" line that run.sh
+ * counts): per case, the largest slice is at most 2 x the median step.
  */
 #include <stdint.h>
 #include <stdio.h>
 
 #include "aefin/rt/sim.h"
-#include "fin/root/model.h"   /* aefin tables --freeplay (aef_table_fin_root) */
-#include "fin/settled.h"      /* settle.c: steps_x0_NAME, STEPS_T0_NAME, ... */
-#include "fin/tables/model.h" /* aefin tables --actuator (aef_table_fin) */
+#include "fin/settled.h" /* settle.c: steps_x0_NAME, STEPS_T0_NAME, ... */
+#include "real_tables.h"   /* the fin's tables of the build's real type */
 #include "steps_cases.h"
 
 #define STEPS_ICOUNT_SHIFT 4 /* run.sh runs qemu with -icount shift=4 */
@@ -47,13 +67,37 @@ typedef struct steps_case {
 } steps_case_t;
 
 #define STEPS_CASE(name, table, U, rho, h, ts)                                             \
-    {#name, &table, U, rho, h, steps_x0_##name,                                            \
+    {#name, &AEF_TEST_TABLE(table), U, rho, h, steps_x0_##name,                                            \
      (unsigned)(sizeof steps_x0_##name / sizeof steps_x0_##name[0]), STEPS_T0_##name,      \
      STEPS_AMP_##name, STEPS_FREQ_##name},
 static const steps_case_t cases[] = {STEPS_CASES(STEPS_CASE)};
 #undef STEPS_CASE
 
 static aef_sim_t sim; /* static storage: no heap */
+
+/* The condition change (see above). */
+#define STEPS_CHANGE 1.02      /* the new speed, times the case's (2 %) */
+#define STEPS_AFTER_SWAP 1000u /* steps flown at the new condition */
+#define STEPS_SLICES_MAX 4096u /* slices timed (the fin's tables take about 1000) */
+#define STEPS_TICK_MS 0.1      /* the loop's tick: one step and one slice */
+#define STEPS_PHASES 16u       /* values of aef_sim_t.prep.phase (src/rt/sim_grid.c) */
+
+typedef struct steps_change {
+    uint32_t prepare;           /* aef_sim_prepare, ticks */
+    unsigned long slices;       /* aef_sim_prepare_run calls */
+    unsigned long work;         /* the preparation's multiply-adds (prep.work) */
+    unsigned long step_work[2]; /* aef_sim_step_work before and after the swap */
+    uint32_t set_condition;     /* aef_sim_set_condition of the same change, ticks */
+    unsigned long work_once;    /* and its multiply-adds */
+} steps_change_t;
+
+/* per slice: its ticks, multiply-adds, phases at its start and end, and the
+ * ticks of the step before it; the steps after the swap */
+static uint32_t slice_ticks[STEPS_SLICES_MAX];
+static unsigned long slice_work[STEPS_SLICES_MAX];
+static unsigned char slice_phase[STEPS_SLICES_MAX][2];
+static uint32_t during_ticks[STEPS_SLICES_MAX];
+static uint32_t after_ticks[STEPS_AFTER_SWAP];
 
 #ifdef __arm__
 /* CMSDK APB dual timer, timer 1 (ARM DDI0479C; qemu cmsdk-apb-dualtimer) */
@@ -139,6 +183,11 @@ static int calibrate(void)
 static uint32_t step_ticks[STEPS_MEASURED];
 static unsigned char step_switched[STEPS_MEASURED];
 static uint32_t sorted[STEPS_MEASURED];
+/* the change's slices and steps are sorted in it too */
+typedef char steps_sorted_fits[STEPS_MEASURED >= STEPS_SLICES_MAX &&
+                                       STEPS_MEASURED >= STEPS_AFTER_SWAP
+                                   ? 1
+                                   : -1];
 
 static void sift(uint32_t *a, unsigned i, unsigned n)
 {
@@ -181,7 +230,8 @@ static uint32_t percentile(const uint32_t *a, unsigned n, unsigned p)
     return a[r > 0u ? r - 1u : 0u];
 }
 
-static void report(const steps_case_t *c, unsigned nx, uint32_t init)
+/* the figures of the measured window; returns its median step (ticks) */
+static uint32_t report(const steps_case_t *c, unsigned nx, uint32_t init)
 {
     unsigned k, n = 0u, nsw = 0u;
     uint32_t med, p99, max, med_free = 0u, max_sw = 0u;
@@ -221,6 +271,113 @@ static void report(const steps_case_t *c, unsigned nx, uint32_t init)
            nsw, instructions(med), instructions(p99), instructions(max),
            (double)instructions(max) / (double)instructions(med), instructions(med_free),
            instructions(max_sw), instructions(init));
+    return med;
+}
+
+/* the phases of a preparation, as in src/rt/sim_grid.c (prep.phase) */
+static const char *const phase_names[STEPS_PHASES] = {
+    "none", "rows", "factor", "solve", "finish", "ndense", "nbal", "nsum",
+    "grid", "tdense", "taylor", "gcorr", "disc", "compose", "jrows", "done"};
+static const char *phase_name(unsigned ph)
+{
+    return ph < STEPS_PHASES ? phase_names[ph] : "?";
+}
+
+/* median and maximum of a[n] (ticks), n > 0, through `sorted` */
+static void med_max(const uint32_t *a, unsigned n, uint32_t *med, uint32_t *max)
+{
+    unsigned k;
+    for (k = 0; k < n; ++k) {
+        sorted[k] = a[k];
+    }
+    sort_u32(sorted, n);
+    *med = percentile(sorted, n, 50u);
+    *max = sorted[n - 1u];
+}
+
+/* The figures of the change and its test: the largest slice at most 2 x
+ * the median step `med_step` of the measured window (returns 1 if so). */
+static int report_change(const steps_case_t *c, const steps_change_t *ch, uint32_t med_step)
+{
+    const unsigned n = ch->slices < STEPS_SLICES_MAX ? (unsigned)ch->slices : STEPS_SLICES_MAX;
+    uint32_t med, max, dmed, dmax, amed, amax, ph_max[STEPS_PHASES] = {0};
+    unsigned long ph_n[STEPS_PHASES] = {0}, ph_work[STEPS_PHASES] = {0};
+    uint64_t total = ch->prepare;
+    unsigned k, big = 0u, ph;
+    unsigned long wmax = 0;
+    unsigned long imed, imax, istep = instructions(med_step), itotal;
+    double ratio, ms;
+    char line[512] = "";
+    size_t len = 0;
+    int ok;
+    if (n == 0u) {
+        printf("# change %s: no slice\n", c->name);
+        return 0;
+    }
+    for (k = 0; k < n; ++k) {
+        total += slice_ticks[k];
+        wmax = slice_work[k] > wmax ? slice_work[k] : wmax;
+        if (slice_ticks[k] > slice_ticks[big]) {
+            big = k;
+        }
+        ph = slice_phase[k][0] < STEPS_PHASES ? slice_phase[k][0] : 0u;
+        ++ph_n[ph];
+        if (slice_ticks[k] > ph_max[ph]) {
+            ph_max[ph] = slice_ticks[k];
+            ph_work[ph] = slice_work[k];
+        }
+    }
+    med_max(slice_ticks, n, &med, &max);
+    med_max(during_ticks, n, &dmed, &dmax);
+    med_max(after_ticks, STEPS_AFTER_SWAP, &amed, &amax);
+    imed = instructions(med);
+    imax = instructions(max);
+    itotal = (unsigned long)(((uint64_t)total * (1000u / TIMER_MHZ)) >> STEPS_ICOUNT_SHIFT);
+    ratio = istep > 0u ? (double)imax / (double)istep : 0.0;
+    ms = (double)ch->slices * STEPS_TICK_MS;
+    ok = ch->slices <= STEPS_SLICES_MAX && imax <= 2ul * istep;
+    printf("# change %s: aef_sim_prepare %lu instructions, then %lu slices (aef_sim_prepare_run "
+           "with budget aef_sim_step_work = %lu multiply-adds), %lu multiply-adds in all\n",
+           c->name, instructions(ch->prepare), ch->slices, ch->step_work[0], ch->work);
+    printf("# change %s: instructions per slice: median %lu, max %lu; the largest slice / the "
+           "measured window's median step (%lu): %.2f (at most 2: %s)\n",
+           c->name, imed, imax, istep, ratio, ok ? "ok" : "FAILED");
+    printf("# change %s: multiply-adds per slice: max %lu (2 x the step's %lu: %lu)\n", c->name,
+           wmax, ch->step_work[0], 2ul * ch->step_work[0]);
+    printf("# change %s: the largest slice: slice %u of %lu, from phase %s to %s, %lu "
+           "multiply-adds (%.2f instructions per multiply-add; the median step %.2f)\n",
+           c->name, big + 1u, ch->slices, phase_name(slice_phase[big][0]),
+           phase_name(slice_phase[big][1]), slice_work[big],
+           slice_work[big] > 0u ? (double)instructions(slice_ticks[big]) / (double)slice_work[big]
+                                : 0.0,
+           ch->step_work[0] > 0u ? (double)istep / (double)ch->step_work[0] : 0.0);
+    for (ph = 0; ph < STEPS_PHASES; ++ph) {
+        if (ph_n[ph] > 0u && len < sizeof line) {
+            const int w = snprintf(
+                line + len, sizeof line - len, "%s%s %lu, %.2f (%.1f)", len > 0u ? "; " : "",
+                phase_name(ph), ph_n[ph],
+                istep > 0u ? (double)instructions(ph_max[ph]) / (double)istep : 0.0,
+                ph_work[ph] > 0u ? (double)instructions(ph_max[ph]) / (double)ph_work[ph] : 0.0);
+            len += w > 0 ? (size_t)w : 0u;
+        }
+    }
+    printf("# change %s: per phase at the slice's start: slices, largest / median step "
+           "(its instructions per multiply-add): %s\n",
+           c->name, line);
+    printf("# change %s: total %lu instructions (aef_sim_prepare and the slices), %lu slices at "
+           "one per %g ms tick: %.1f ms; aef_sim_set_condition of the same change at once %lu "
+           "instructions (%lu multiply-adds)\n",
+           c->name, itotal, ch->slices, STEPS_TICK_MS, ms, instructions(ch->set_condition),
+           ch->work_once);
+    printf("# change %s: steps during the preparation: median %lu, max %lu; %u after the swap "
+           "(step work %lu multiply-adds): median %lu, max %lu\n",
+           c->name, instructions(dmed), instructions(dmax), STEPS_AFTER_SWAP, ch->step_work[1],
+           instructions(amed), instructions(amax));
+    /* run.sh: name slices median max max/step total ms set_condition prepare work step-after */
+    printf("# change-summary %s %lu %lu %lu %.2f %lu %.1f %lu %lu %lu %lu\n", c->name, ch->slices,
+           imed, imax, ratio, itotal, ms, instructions(ch->set_condition),
+           instructions(ch->prepare), ch->work, instructions(amed));
+    return ok;
 }
 #else
 /* the host build: the same flight, no clock */
@@ -231,14 +388,41 @@ static uint32_t empty_ticks(void) { return 0u; }
 static int calibrate(void) { return 1; }
 static uint32_t step_ticks[STEPS_MEASURED];
 static unsigned char step_switched[STEPS_MEASURED];
-static void report(const steps_case_t *c, unsigned nx, uint32_t init)
+static uint32_t report(const steps_case_t *c, unsigned nx, uint32_t init)
 {
     (void)init;
     printf("# steps %s: nx %u, host build (no instruction counts)\n", c->name, nx);
+    return 0u;
+}
+static int report_change(const steps_case_t *c, const steps_change_t *ch, uint32_t med_step)
+{
+    (void)med_step;
+    printf("# change %s: %lu slices, host build (no instruction counts)\n", c->name, ch->slices);
+    return 1;
 }
 #endif
 
-static aef_status_t fly(const steps_case_t *c, uint32_t empty)
+static uint32_t net_ticks(uint32_t a, uint32_t b, uint32_t empty)
+{
+    const uint32_t t = ticks_between(a, b);
+    return t > empty ? t - empty : 0u;
+}
+
+/* the compared trajectory line KEYNAME K eps theta */
+static aef_status_t print_joint(const char *key, const steps_case_t *c, unsigned long k)
+{
+    aef_real_t eps = 0, theta = 0;
+    aef_status_t st = aef_sim_joint(&sim, 0, &eps);
+    if (st == AEF_OK) {
+        st = aef_sim_root_pitch(&sim, &theta);
+    }
+    if (st == AEF_OK) {
+        printf("%s%s %lu %.17g %.17g\n", key, c->name, k, (double)eps, (double)theta);
+    }
+    return st;
+}
+
+static aef_status_t fly(const steps_case_t *c, uint32_t empty, uint32_t *med)
 {
     uint32_t a, b, init;
     unsigned k;
@@ -254,7 +438,12 @@ static aef_status_t fly(const steps_case_t *c, uint32_t empty)
         st = AEF_ERR_RANGE;
     }
     if (st == AEF_OK) {
-        st = aef_sim_set_state(&sim, c->x0, c->t0);
+        aef_real_t x0[AEF_MAX_STATES]; /* the host's double state in the runtime's type */
+        unsigned i;
+        for (i = 0; i < c->nx0; ++i) {
+            x0[i] = (aef_real_t)c->x0[i];
+        }
+        st = aef_sim_set_state(&sim, x0, c->t0);
     }
     printf("# steps %s: nx %u at %g m/s, %g kg/m^3, h %g s, from the host's state after %g s "
            "(a limit cycle of %.4g half-gaps at %.4g Hz)\n",
@@ -271,12 +460,7 @@ static aef_status_t fly(const steps_case_t *c, uint32_t empty)
         step_ticks[k] = t > empty ? t - empty : 0u;
         step_switched[k] = (unsigned char)(sim.slow_steps != before);
         if ((k + 1u) % STEPS_PRINT_EVERY == 0u && st == AEF_OK) {
-            double eps = 0.0, theta = 0.0;
-            st = aef_sim_joint(&sim, 0, &eps);
-            if (st == AEF_OK) {
-                st = aef_sim_root_pitch(&sim, &theta);
-            }
-            printf("x%s %u %.17g %.17g\n", c->name, k + 1u, eps, theta);
+            st = print_joint("x", c, k + 1u);
         }
     }
     printf("n%s %lu %lu %lu\n", c->name, sim.slow_steps - slow0, sim.switches - sw0,
@@ -285,24 +469,122 @@ static aef_status_t fly(const steps_case_t *c, uint32_t empty)
         printf("error %s: %s after %u steps\n", c->name, aef_status_str(st), k);
         return st;
     }
-    report(c, aef_sim_active(&sim)->ssm.nx, init);
+    *med = report(c, aef_sim_active(&sim)->ssm.nx, init);
     return AEF_OK;
+}
+
+/* The condition change while the loop runs, from where fly left the sim. */
+static aef_status_t change(const steps_case_t *c, uint32_t empty, steps_change_t *ch)
+{
+    const double U1 = c->U * STEPS_CHANGE;
+    const unsigned long slow0 = sim.slow_steps, sw0 = sim.switches;
+    unsigned long k = 0;
+    unsigned i;
+    int done = 0;
+    uint32_t a, b;
+    aef_status_t st;
+    ch->slices = ch->work = ch->work_once = 0;
+    ch->set_condition = 0u;
+    ch->step_work[0] = aef_sim_step_work(&sim);
+    ch->step_work[1] = 0;
+    a = timer_now();
+    st = aef_sim_prepare(&sim, U1, c->rho, c->h);
+    b = timer_now();
+    ch->prepare = net_ticks(a, b, empty);
+    printf("# change %s: %g to %g m/s while the loop runs: one step and one slice per tick\n",
+           c->name, c->U, U1);
+    while (st == AEF_OK && !done) {
+        unsigned long budget, w0;
+        int ph0;
+        uint32_t ts;
+        a = timer_now();
+        st = aef_sim_step(&sim, NULL);
+        b = timer_now();
+        ts = net_ticks(a, b, empty);
+        if (st == AEF_OK && ++k % STEPS_PRINT_EVERY == 0u) {
+            st = print_joint("xc", c, k);
+        }
+        if (st != AEF_OK) {
+            break;
+        }
+        budget = aef_sim_step_work(&sim); /* outside the timed call */
+        ph0 = sim.prep.phase;
+        w0 = sim.prep.work;
+        a = timer_now();
+        st = aef_sim_prepare_run(&sim, budget, &done);
+        b = timer_now();
+        if (ch->slices < STEPS_SLICES_MAX) {
+            slice_ticks[ch->slices] = net_ticks(a, b, empty);
+            slice_work[ch->slices] = sim.prep.work - w0;
+            slice_phase[ch->slices][0] = (unsigned char)ph0;
+            slice_phase[ch->slices][1] = (unsigned char)sim.prep.phase;
+            during_ticks[ch->slices] = ts;
+        }
+        ++ch->slices;
+    }
+    ch->work = sim.prep.work;
+    if (st == AEF_OK) {
+        const aef_sim_bank_t *nb = aef_sim_active(&sim);
+        ch->step_work[1] = aef_sim_step_work(&sim);
+        printf("p%s %lu %lu %lu %u %u %lu %lu\n", c->name, ch->slices, ch->work, k, nb->ngrid,
+               nb->nterms, ch->step_work[0], ch->step_work[1]);
+    }
+    for (i = 0; i < STEPS_AFTER_SWAP && st == AEF_OK; ++i) {
+        a = timer_now();
+        st = aef_sim_step(&sim, NULL);
+        b = timer_now();
+        after_ticks[i] = net_ticks(a, b, empty);
+        if (st == AEF_OK && ++k % STEPS_PRINT_EVERY == 0u) {
+            st = print_joint("xc", c, k);
+        }
+    }
+    printf("nc%s %lu %lu %lu\n", c->name, sim.slow_steps - slow0, sim.switches - sw0,
+           sim.switch_overflows);
+    if (st == AEF_OK) {
+        a = timer_now();
+        st = aef_sim_set_condition(&sim, U1, c->rho, c->h);
+        b = timer_now();
+        ch->set_condition = net_ticks(a, b, empty);
+        ch->work_once = sim.prep.work;
+        printf("o%s %lu\n", c->name, ch->work_once);
+    }
+    if (st != AEF_OK) {
+        printf("error %s: %s in the condition change, %lu steps and %lu slices into it\n",
+               c->name, aef_status_str(st), k, ch->slices);
+    }
+    return st;
 }
 
 int main(void)
 {
     aef_status_t st = AEF_OK;
+    const unsigned ncases = (unsigned)(sizeof cases / sizeof cases[0]);
     uint32_t empty;
-    unsigned i;
+    unsigned i, passed = 0u;
     timer_start();
+    printf("# real %s, sizeof(aef_sim_t) %lu B\n", AEF_REAL_NAME, (unsigned long)sizeof sim);
     if (!calibrate()) {
         printf("status 1\n");
         return 1;
     }
     empty = empty_ticks();
-    for (i = 0; i < sizeof cases / sizeof cases[0] && st == AEF_OK; ++i) {
-        st = fly(&cases[i], empty);
+    for (i = 0; i < ncases && st == AEF_OK; ++i) {
+        steps_change_t ch;
+        uint32_t med = 0u;
+        st = fly(&cases[i], empty, &med);
+        if (st == AEF_OK) {
+            st = change(&cases[i], empty, &ch);
+        }
+        if (st == AEF_OK) {
+            passed += (unsigned)report_change(&cases[i], &ch, med);
+        }
     }
+#ifdef __arm__
+    printf("# change: largest slice <= 2 x median step: %u passed, %u failed\n", passed,
+           ncases - passed);
+#else
+    (void)passed;
+#endif
     printf("status %d\n", (int)st);
     return st == AEF_OK ? 0 : 1;
 }

@@ -1,11 +1,14 @@
 /*
  * Build-time generator of the test tables: the typical section with pitch
  * freeplay (Lee, Price & Wong case, half-gap 0.01 rad) written as C source
- * and as a blob by the offline table writers. test_model compiles the C
- * source and compares it with the blob; the embedded test image flies it.
+ * and as a blob by the offline table writers, for the double runtime and
+ * for the float one (-DAEF_REAL_FLOAT: every number rounded to float).
+ * test_model compiles the C source and compares it with the blob; the
+ * embedded test image flies it; test_f32_accuracy flies the float one.
  *
  *   gen_tables OUTDIR
- * writes OUTDIR/section_fp.c, OUTDIR/section_fp.h, OUTDIR/section_fp.blob.
+ * writes OUTDIR/section_fp.{c,h,blob} (symbol aef_table_section_fp) and
+ * OUTDIR/section_fp_f32.{c,h,blob} (symbol aef_table_section_fp_f32).
  */
 #include <stdio.h>
 #include <string.h>
@@ -18,6 +21,12 @@ int main(int argc, char **argv)
     static aef_section_t sec;
     aef_section_params_t p;
     char c_path[512], h_path[512], b_path[512];
+    /* the two real types: element size, file name and symbol suffix */
+    static const struct {
+        unsigned es;
+        const char *suffix;
+    } types[] = {{8u, ""}, {4u, "_f32"}};
+    char symbol[64];
     aef_status_t st;
     unsigned i;
     if (argc != 2) {
@@ -41,12 +50,15 @@ int main(int argc, char **argv)
         fprintf(stderr, "gen_tables: seal: %s\n", aef_status_str(st));
         return 1;
     }
-    snprintf(c_path, sizeof c_path, "%s/section_fp.c", argv[1]);
-    snprintf(h_path, sizeof h_path, "%s/section_fp.h", argv[1]);
-    snprintf(b_path, sizeof b_path, "%s/section_fp.blob", argv[1]);
-    st = aef_table_write_c(&sec.model, "aef_table_section_fp", c_path, h_path);
-    if (st == AEF_OK) {
-        st = aef_table_write_blob(&sec.model, b_path);
+    for (i = 0; i < sizeof types / sizeof types[0] && st == AEF_OK; ++i) {
+        snprintf(c_path, sizeof c_path, "%s/section_fp%s.c", argv[1], types[i].suffix);
+        snprintf(h_path, sizeof h_path, "%s/section_fp%s.h", argv[1], types[i].suffix);
+        snprintf(b_path, sizeof b_path, "%s/section_fp%s.blob", argv[1], types[i].suffix);
+        snprintf(symbol, sizeof symbol, "aef_table_section_fp%s", types[i].suffix);
+        st = aef_table_write_c_as(&sec.model, types[i].es, symbol, c_path, h_path);
+        if (st == AEF_OK) {
+            st = aef_table_write_blob_as(&sec.model, types[i].es, b_path);
+        }
     }
     if (st != AEF_OK) {
         fprintf(stderr, "gen_tables: %s\n", aef_status_str(st));

@@ -30,14 +30,19 @@ else
     cat "$tmp/log"; ko "consumer of aefin"
 fi
 
-flags=$(pkg-config --cflags --libs aefin-rt 2>&1) && ok "pkg-config aefin-rt: $flags" || ko "pkg-config aefin-rt: $flags"
-# shellcheck disable=SC2086
-if $CC -std=c99 -Wall -Werror tests/install/consumer_rt.c $flags -o "$tmp/consumer_rt" 2>"$tmp/log" &&
-   "$tmp/consumer_rt"; then
-    ok "consumer of aefin-rt builds and runs"
-else
-    cat "$tmp/log"; ko "consumer of aefin-rt"
-fi
+# the runtime alone, double (aefin-rt) and float (aefin-rt-f32): the same
+# consumer, which must report the real type of the package it was built with
+for pr in aefin-rt:double aefin-rt-f32:float; do
+    pc=${pr%%:*}; real=${pr#*:}
+    flags=$(pkg-config --cflags --libs "$pc" 2>&1) && ok "pkg-config $pc: $flags" || ko "pkg-config $pc: $flags"
+    # shellcheck disable=SC2086
+    if $CC -std=c99 -Wall -Werror tests/install/consumer_rt.c $flags -o "$tmp/consumer_$pc" 2>"$tmp/log" &&
+       "$tmp/consumer_$pc" > "$tmp/out_$pc" && grep -q "^consumer_rt: real $real," "$tmp/out_$pc"; then
+        ok "consumer of $pc builds and runs: $(cat "$tmp/out_$pc")"
+    else
+        cat "$tmp/log" "$tmp/out_$pc" 2>/dev/null; ko "consumer of $pc"
+    fi
+done
 
 if "$prefix/bin/aefin" --version | grep -q '^aefin [0-9]'; then
     ok "installed aefin --version"
@@ -52,7 +57,8 @@ if [ -z "$left" ]; then ok "make uninstall removes every file"; else echo "$left
 # DESTDIR staging: files land under DESTDIR/PREFIX, .pc still says PREFIX.
 stage="$tmp/stage"
 $MAKE --no-print-directory -s install DESTDIR="$stage" PREFIX=/opt/aefin >"$tmp/log" 2>&1
-if [ -f "$stage/opt/aefin/lib/libaefin_rt.a" ] && [ -f "$stage/opt/aefin/include/aefin/rt/df.h" ] &&
+if [ -f "$stage/opt/aefin/lib/libaefin_rt.a" ] && [ -f "$stage/opt/aefin/lib/libaefin_rt_f32.a" ] &&
+   [ -f "$stage/opt/aefin/include/aefin/rt/df.h" ] &&
    grep -q '^prefix=/opt/aefin$' "$stage/opt/aefin/lib/pkgconfig/aefin.pc"; then
     ok "DESTDIR staging"
 else
