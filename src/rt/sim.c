@@ -119,7 +119,18 @@ aef_status_t aef_sim_init_cfg(unsigned long signature, size_t size,
     }
     sim->model = model;
     sim->active = spare_bank(sim); /* so that the first goes to bank 0 */
-    return aef_sim_set_condition(sim, U, rho, h);
+    st = aef_sim_set_condition(sim, U, rho, h);
+    if (st == AEF_OK) {
+        const aef_ssm_t *s = &BANK(sim)->ssm;
+        unsigned j;
+        int r;
+        for (j = 0; j < s->nj; ++j) {
+            for (r = -1; r <= 1; ++r) {
+                sim->f0[j][r + 1] = aef_ssm_joint_constant(s, j, r);
+            }
+        }
+    }
+    return st;
 }
 
 aef_status_t aef_sim_set_state(aef_sim_t *sim, const aef_real_t *x, aef_real_t t)
@@ -163,29 +174,30 @@ aef_status_t aef_sim_set_bounds(aef_sim_t *sim, aef_real_t max_joint,
     return AEF_OK;
 }
 
-void aef_sim_forcing(const aef_ssm_t *ssm, const aef_real_t *u, const int *regions,
+void aef_sim_forcing(const aef_sim_t *sim, const aef_real_t *u, const int *regions,
                      aef_real_t *v)
 {
+    const aef_ssm_t *ssm = &BANK(sim)->ssm;
     unsigned k, j;
     for (k = 0; k < ssm->nu; ++k) {
         v[k] = u != NULL ? u[k] : AEF_R(0.0);
     }
     for (j = 0; j < ssm->nj; ++j) {
-        v[ssm->nu + j] = aef_ssm_joint_constant(ssm, j, regions[j]);
+        v[ssm->nu + j] = sim->f0[j][regions[j] + 1];
     }
 }
 
 /* 8 row sums of one block times one input component. */
-#define ACC8(c, xk)              \
-    do {                         \
-        s0 += (c)[0] * (xk);     \
-        s1 += (c)[1] * (xk);     \
-        s2 += (c)[2] * (xk);     \
-        s3 += (c)[3] * (xk);     \
-        s4 += (c)[4] * (xk);     \
-        s5 += (c)[5] * (xk);     \
-        s6 += (c)[6] * (xk);     \
-        s7 += (c)[7] * (xk);     \
+#define ACC8(c, xk)                     \
+    do {                                \
+        s0 = AEF_MAC(s0, (c)[0], (xk)); \
+        s1 = AEF_MAC(s1, (c)[1], (xk)); \
+        s2 = AEF_MAC(s2, (c)[2], (xk)); \
+        s3 = AEF_MAC(s3, (c)[3], (xk)); \
+        s4 = AEF_MAC(s4, (c)[4], (xk)); \
+        s5 = AEF_MAC(s5, (c)[5], (xk)); \
+        s6 = AEF_MAC(s6, (c)[6], (xk)); \
+        s7 = AEF_MAC(s7, (c)[7], (xk)); \
     } while (0)
 
 /*
@@ -239,22 +251,8 @@ aef_real_t aef_sim_matvec(const aef_real_t *a, unsigned rows, unsigned nx, unsig
 }
 #undef ACC8
 
-aef_real_t aef_sim_rowdot(const aef_real_t *row, unsigned nx, unsigned nv,
-                      const aef_real_t *x, const aef_real_t *v)
-{
-    aef_real_t acc = AEF_R(0.0);
-    unsigned i;
-    for (i = 0; i < nx; ++i) {
-        acc += row[i] * x[i];
-    }
-    for (i = 0; i < nv; ++i) {
-        acc += row[nx + i] * v[i];
-    }
-    return acc;
-}
-
 /* A joint's end values from its two rows of the full step, in one pass
- * over [x; v] (each summed in column order, as aef_sim_rowdot). */
+ * over [x; v], each summed in column order with AEF_MAC. */
 static void predict(const aef_real_t *re, const aef_real_t *rr, unsigned nx, unsigned nv,
                     const aef_real_t *x, const aef_real_t *v, aef_real_t *eps,
                     aef_real_t *rate)
@@ -262,12 +260,12 @@ static void predict(const aef_real_t *re, const aef_real_t *rr, unsigned nx, uns
     aef_real_t e = AEF_R(0.0), d = AEF_R(0.0);
     unsigned i;
     for (i = 0; i < nx; ++i) {
-        e += re[i] * x[i];
-        d += rr[i] * x[i];
+        e = AEF_MAC(e, re[i], x[i]);
+        d = AEF_MAC(d, rr[i], x[i]);
     }
     for (i = 0; i < nv; ++i) {
-        e += re[nx + i] * v[i];
-        d += rr[nx + i] * v[i];
+        e = AEF_MAC(e, re[nx + i], v[i]);
+        d = AEF_MAC(d, rr[nx + i], v[i]);
     }
     *eps = e;
     *rate = d;
@@ -306,7 +304,7 @@ aef_status_t aef_sim_step(aef_sim_t *sim, const aef_real_t *u)
         return AEF_DIVERGED;
     }
     /* prediction: each joint's end values from its rows of the full step */
-    aef_sim_forcing(s, u, sim->region, sim->v);
+    aef_sim_forcing(sim, u, sim->region, sim->v);
     cf = &b->conf[aef_ssm_config(s, sim->region)];
     sim->ops_last = 0;
     for (j = 0; j < s->nj && !slow; ++j) {

@@ -58,30 +58,35 @@ static unsigned terms_for(aef_real_t rho)
 
 /* Row m of joint j's Taylor rows: T_0 = [c_j; 0], T_m = T_(m-1) Abar dt / m
  * with the augmented Abar = [A_c, Bf; 0, 0] on z = [x; v] (v constant), so
- * eps_j(s dt) = sum_m (T_m . z) s^m. a: A_c dense; prev/cur: the rows. The
- * products run along the rows of A_c (contiguous), each entry summed in
- * the order of i. */
-static void taylor_row(const aef_sim_bank_t *b, unsigned j, unsigned m,
+ * eps_j(s dt) = sum_m (T_m . z) s^m. a: A_c dense; prev/cur: the rows.
+ * Done in two halves for m > 0 (half 0: the rows i < nx/2 of A_c; half 1:
+ * the rest, Bf, the scaling and the store), each entry summed in the order
+ * of i either way; the products run along the rows of A_c (contiguous). */
+static void taylor_row(const aef_sim_bank_t *b, unsigned j, unsigned m, unsigned half,
                        const aef_real_t *a, const aef_real_t *prev, aef_real_t *cur,
                        aef_real_t *t)
 {
     const aef_ssm_t *s = &b->ssm;
-    const unsigned n = s->n, nx = s->nx, nv = s->nv, cols = nx + nv;
+    const unsigned n = s->n, nx = s->nx, nv = s->nv, cols = nx + nv, mid = nx / 2;
     unsigned k, i;
-    for (k = 0; k < cols; ++k) {
-        cur[k] = AEF_R(0.0);
+    if (half == 0) {
+        for (k = 0; k < cols; ++k) {
+            cur[k] = AEF_R(0.0);
+        }
     }
     if (m == 0) {
         memcpy(cur, s->model->joint_c + (size_t)j * n, n * sizeof *cur);
     } else {
-        const aef_real_t f = b->dt * aef_sim_inv[m - 1];
-        for (i = 0; i < nx; ++i) {
+        for (i = half == 0 ? 0 : mid; i < (half == 0 ? mid : nx); ++i) {
             const aef_real_t r = prev[i], *ai = a + (size_t)i * nx;
             if (r != AEF_R(0.0)) {
                 for (k = 0; k < nx; ++k) {
                     cur[k] += r * ai[k];
                 }
             }
+        }
+        if (half == 0) {
+            return;
         }
         for (i = 0; i < n; ++i) {
             const aef_real_t r = prev[n + i], *bi = s->Bv + (size_t)i * nv;
@@ -92,7 +97,7 @@ static void taylor_row(const aef_sim_bank_t *b, unsigned j, unsigned m,
             }
         }
         for (k = 0; k < cols; ++k) {
-            cur[k] *= f;
+            cur[k] *= b->dt * aef_sim_inv[m - 1];
         }
     }
     for (k = 0; k < cols; ++k) {
@@ -170,8 +175,8 @@ static unsigned long unit_cost(const aef_sim_t *sim)
         return 4 * nx;
     case PH_GRID:
         return 4ul * (AEF_SIM_MAX_TERMS + AEF_MAX_CONFIGS);
-    case PH_TAYLOR:
-        return (3 * (nx * nx + n * s->nv)) / 2 + 2 * cols;
+    case PH_TAYLOR: /* a half of a row's product */
+        return (3 * (nx * nx + n * s->nv)) / 4 + 2 * cols;
     case PH_GCORR:
     case PH_DISC:
         return 2 * (apply + 2 * nx);
@@ -302,9 +307,15 @@ static void unit(aef_sim_t *sim)
             p->phase = s->nj > 0 ? PH_TAYLOR : PH_GCORR;
         }
         break;
-    case PH_TAYLOR: { /* Taylor row k of joint j */
+    case PH_TAYLOR: { /* Taylor row k of joint j, in halves */
         aef_real_t *prev = p->rowbuf[p->k % 2], *cur = p->rowbuf[(p->k + 1) % 2];
-        taylor_row(b, p->j, p->k, cf->pg[b->ngrid - 1], prev, cur, cf->taylor[p->j]);
+        taylor_row(b, p->j, p->k, p->half, cf->pg[b->ngrid - 1], prev, cur,
+                   cf->taylor[p->j]);
+        if (p->k > 0 && p->half == 0) {
+            p->half = 1;
+            break;
+        }
+        p->half = 0;
         if (++p->k > b->nterms) {
             p->k = 0;
             if (++p->j == s->nj) {
@@ -447,7 +458,7 @@ aef_status_t aef_sim_grid_begin(aef_sim_t *sim, unsigned bank, aef_real_t U,
     }
     b->h = h;
     p->bank = bank;
-    p->c = p->i = p->j = p->k = 0;
+    p->c = p->i = p->j = p->k = p->half = 0;
     p->work = 0;
     p->slices = 0;
     p->status = AEF_OK;

@@ -181,8 +181,7 @@ static void correct(aef_sim_t *sim, unsigned cn, unsigned j, int r, int rn,
     const aef_ssm_t *ss = &bk->ssm;
     const unsigned K = bk->nterms, nx = ss->nx;
     const aef_real_t a = ss->dk[j] * (aef_real_t)((rn != 0) - (r != 0));
-    const aef_real_t b0 = aef_ssm_joint_constant(ss, j, rn) -
-                      aef_ssm_joint_constant(ss, j, r);
+    const aef_real_t b0 = sim->f0[j][rn + 1] - sim->f0[j][r + 1];
     aef_real_t *u = sim->cw[0], *sm = sim->cw[1], *w = sim->cw[2];
     aef_real_t *dx = sim->seg == x ? sim->x1 : sim->seg;
     aef_real_t pw = AEF_R(1.0);
@@ -227,7 +226,7 @@ void aef_sim_switch_step(aef_sim_t *sim, const aef_real_t *u)
         e0[j] = sim->jeps[j];
         d0[j] = sim->jrate[j];
     }
-    aef_sim_forcing(ss, u, sim->region, sim->v);
+    aef_sim_forcing(sim, u, sim->region, sim->v);
     for (;;) {
         const unsigned R = bk->ngrid - a;
         unsigned i, found = 0, flagged = 0, evals, jb = 0;
@@ -321,7 +320,7 @@ void aef_sim_switch_step(aef_sim_t *sim, const aef_real_t *u)
             correct(sim, cn, jb, r, rn, sim->coef[jb], best, base);
             sim->region[jb] = rn;
             c = cn;
-            aef_sim_forcing(ss, u, sim->region, sim->v);
+            aef_sim_forcing(sim, u, sim->region, sim->v);
             ++sim->switches;
             s0 = best;
             i0 = 1;

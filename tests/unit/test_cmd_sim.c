@@ -394,16 +394,41 @@ typedef struct ramp_case {
 static double settle_sig[RAMP_MAX_SETTLE];
 
 /* Largest and mean |a_w / b_w - 1| over the windows. */
-static double env_diff(const envelope_t *a, const envelope_t *b, double *mean)
+/* A window at a jump of the reference envelope off its branch: on a
+ * rising ramp a limit cycle's amplitude rises along its branch, so a fall
+ * of more than 1 % from one window to the next marks the cycle leaving it
+ * (the section's lower cycle folds at ~0.76 U_f and the motion drops onto
+ * the other). The time of such a jump shifts with the staircase of speeds
+ * by up to a speed step's duration, so around it the envelope is not a
+ * function of the speed at the staircase's resolution: the windows on
+ * either side of a fall are left out. */
+static int at_jump(const envelope_t *b, unsigned w)
+{
+    const double fall = 0.99;
+    return (w > 0 && b->e[w] < fall * b->e[w - 1]) ||
+           (w + 1 < b->nw && b->e[w + 1] < fall * b->e[w]);
+}
+
+/* The largest and mean relative difference of envelope a against the
+ * reference b, over the windows away from b's jumps (*skipped of them
+ * not). */
+static double env_diff(const envelope_t *a, const envelope_t *b, double *mean,
+                       unsigned *skipped)
 {
     double worst = 0.0, sum = 0.0;
-    unsigned w;
+    unsigned w, used = 0;
+    *skipped = 0;
     for (w = 0; w < b->nw; ++w) {
         const double d = fabs(a->e[w] / b->e[w] - 1.0);
+        if (at_jump(b, w)) {
+            ++*skipped;
+            continue;
+        }
         worst = fmax(worst, d);
         sum += d;
+        ++used;
     }
-    *mean = sum / (double)b->nw;
+    *mean = used > 0 ? sum / (double)used : 0.0;
     return worst;
 }
 
@@ -413,6 +438,7 @@ static void ramp_check(const ramp_case_t *c, double *Uf_out)
     aef_model_t m;
     double Uf, omega, x0[AEF_MAX_STATES], max_step, max_step_lag, U_last, t0, t_rt, t_lo, t_hi;
     double d_rt, m_rt, d_lag, m_lag, d_cv, m_cv;
+    unsigned skipped;
     static envelope_t e_rt, e_lag, e_lo, e_hi;
     aef_cvode_opts_t o;
     aef_cvode_stats_t s_lo = {0, 0, 0, 0}, s_hi = {0, 0, 0, 0};
@@ -508,17 +534,20 @@ static void ramp_check(const ramp_case_t *c, double *Uf_out)
                           e_lag.e[w] / e_hi.e[w] - 1.0, e_lo.e[w] / e_hi.e[w] - 1.0);
         }
     }
-    d_rt = env_diff(&e_rt, &e_hi, &m_rt);
-    d_lag = env_diff(&e_lag, &e_hi, &m_lag);
-    d_cv = env_diff(&e_lo, &e_hi, &m_cv);
+    d_rt = env_diff(&e_rt, &e_hi, &m_rt, &skipped);
+    d_lag = env_diff(&e_lag, &e_hi, &m_lag, &skipped);
+    d_cv = env_diff(&e_lo, &e_hi, &m_cv, &skipped);
+    /* a jump is a few windows at most: the rest of the ramp is compared */
+    assert_true(skipped <= 3);
     print_message("%s, %.2f -> %.2f U_f over %.0f s, %u windows of %.2f s: the runtime went "
                   "through %u conditions (speed steps up to %.3f m/s, %.2f %% U_f) in %.3f s; "
                   "CVODE %.2f s at rtol 1e-8 (%ld steps, %ld switches), %.2f s at 1e-6\n",
                   c->name, c->f0, c->f1, c->T, nw, c->W, nconf, max_step,
                   100.0 * max_step / Uf, t_rt, t_hi, s_hi.steps, s_hi.roots, t_lo);
     print_message("%s: envelope, runtime against CVODE: largest %.2e, mean %.2e (lagging "
-                  "follower: %.2e, %.2e); CVODE rtol 1e-6 against 1e-8: %.1e, %.1e\n",
-                  c->name, d_rt, m_rt, d_lag, m_lag, d_cv, m_cv);
+                  "follower: %.2e, %.2e); CVODE rtol 1e-6 against 1e-8: %.1e, %.1e; %u "
+                  "window(s) at a jump of the branch left out\n",
+                  c->name, d_rt, m_rt, d_lag, m_lag, d_cv, m_cv, skipped);
     /* CVODE's own error: the run at rtol 1e-6 within 1e-3 of the one at
      * 1e-8 (its error is then a small fraction of that, a hundredth if it
      * scales with rtol), well below the 1 % under test */
@@ -533,8 +562,9 @@ static void ramp_check(const ramp_case_t *c, double *Uf_out)
      * first change), and the amplitude follows the speed within a few
      * cycles: on the fin, dA/dU ~ 3e-3 half-gaps per m/s over the ramp,
      * times +-1.5 m/s (steps of 3 m/s), ~0.4 % of ~1.1 half-gaps, the size
-     * measured (0.66 % largest, 0.27 % mean); on the section 0.51 %
-     * largest, 0.09 % mean (printed). */
+     * measured (0.63 % largest, 0.29 % mean); on the section 0.54 %
+     * largest, 0.14 % mean, away from the three windows of its fold (both
+     * printed). */
     assert_true(d_rt <= 1e-2);
     /* the check sees the error the centring removes: a follower lagging
      * by 1.5 preparations misses by several times more (both errors scale

@@ -10,6 +10,12 @@
  * the other type is refused (AEF_ERR_VERSION at compile time for C source,
  * AEF_ERR_REAL at load time for a blob).
  *
+ * AEF_MAC(s, a, b) is s + a b in the step's products: in float the fused
+ * fmaf (one rounding; Cortex-M4F and M7 have it as one instruction, and
+ * as a correctly rounded function it gives the same bits on every host),
+ * in double the plain sum of a rounded product (what the double build has
+ * always computed; M7's vmla.f64 rounds the same way).
+ *
  * AEF_R(x) writes a literal in the real type (so float code carries no
  * silent double arithmetic: -Wdouble-promotion stays clean); the AEF_*
  * math names map to the libm function of the type. AEF_REAL_EPS is the
@@ -26,6 +32,7 @@ typedef float aef_real_t;
 #define AEF_REAL_MAX 3.40282347e+38f
 #define AEF_REAL_ID 4u /* bytes of the type: blob flag and signature */
 #define AEF_REAL_NAME "float"
+#define AEF_MAC(s, a, b) fmaf((a), (b), (s))
 #define AEF_SQRT sqrtf
 #define AEF_FABS fabsf
 #define AEF_CEIL ceilf
@@ -48,6 +55,7 @@ typedef double aef_real_t;
 #define AEF_REAL_MAX 1.7976931348623157e+308
 #define AEF_REAL_ID 8u
 #define AEF_REAL_NAME "double"
+#define AEF_MAC(s, a, b) ((s) + (a) * (b))
 #define AEF_SQRT sqrt
 #define AEF_FABS fabs
 #define AEF_CEIL ceil

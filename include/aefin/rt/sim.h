@@ -151,6 +151,7 @@ typedef struct aef_sim_prep {
     unsigned bank;         /* the bank it fills */
     unsigned c, j, i, k;   /* its cursors */
     unsigned sweeps;       /* balancing sweeps of the configuration */
+    unsigned half;         /* which half of a Taylor row's product */
     int scaled;            /* the sweep so far scaled a row */
     aef_status_t status;   /* of the last preparation */
     unsigned long work;    /* multiply-adds of the last (or current) one */
@@ -169,6 +170,7 @@ typedef struct aef_sim {
     aef_real_t x[AEF_MAX_STATES]; /* state */
     aef_real_t t;                 /* time, s */
     int region[AEF_MAX_JOINTS];
+    aef_real_t f0[AEF_MAX_JOINTS][3]; /* joint j's constant force in region r at [r + 1] */
     aef_real_t jeps[AEF_MAX_JOINTS];  /* joint displacements at x (m or rad) */
     aef_real_t jrate[AEF_MAX_JOINTS]; /* and their rates */
     aef_real_t bound_joint; /* |eps_j| limit (m or rad), 0: none */

@@ -61,12 +61,10 @@ static inline size_t aef_sim_blk(unsigned r, unsigned k, unsigned cols)
            (size_t)k * AEF_SIM_BLOCK + r % AEF_SIM_BLOCK;
 }
 
-/* aef_sim_rowdot: row . [x; v], row of nx + nv entries. */
-aef_real_t aef_sim_rowdot(const aef_real_t *row, unsigned nx, unsigned nv,
-                      const aef_real_t *x, const aef_real_t *v);
-
-/* aef_sim_forcing: v = [u (nu, NULL for zero); f0_j(regions[j]) (nj)]. */
-void aef_sim_forcing(const aef_ssm_t *ssm, const aef_real_t *u, const int *regions,
+/* aef_sim_forcing: v = [u (nu, NULL for zero); f0_j(regions[j]) (nj)]
+ * from the table sim->f0 (made at init: the constants depend on the model
+ * alone). */
+void aef_sim_forcing(const aef_sim_t *sim, const aef_real_t *u, const int *regions,
                      aef_real_t *v);
 
 /*
