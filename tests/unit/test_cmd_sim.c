@@ -591,37 +591,48 @@ static void ramp_check(const ramp_case_t *c, double *Uf_out)
  * h = 1e-4 a preparation takes 231 steps of 0.1 ms, 86 conditions, and
  * the envelope agrees within 0.25 %.
  */
-static void test_ramp_section(void **state)
+/* The motion at fixed speeds fr[i] U_f (nu of them, at most 10) of the
+ * table at path, up then down (aef_bif_sweep by the runtime: each run T s
+ * from the last one's state, from A0 half-gaps at the first), printed; a
+ * limit cycle wherever fr >= f_lco, a decay below. */
+static void ramp_sweep(const char *name, const char *path, double rho, double h, double Uf,
+                       const double *fr, unsigned nu, double A0, double T, double f_lco)
 {
-    static const double fr[] = {0.50, 0.55, 0.60, 0.65, 0.70, 0.75, 0.80, 0.85, 0.90, 0.95};
-    const unsigned nu = sizeof fr / sizeof fr[0];
-    ramp_case_t c = {"section", NULL, 1.225, 1e-3, 0.50, 0.95, 60.0, 60.0, 2.5, 2, 1.0, 6};
-    aef_bif_point_t pts[2 * sizeof fr / sizeof fr[0] - 1];
-    double Uf, U[sizeof fr / sizeof fr[0]], x0[AEF_MAX_STATES];
+    aef_bif_point_t pts[2 * 10 - 1];
+    double U[10], x0[AEF_MAX_STATES];
     void *buf = NULL;
     aef_model_t m;
     unsigned i;
+    assert_true(nu <= 10);
+    assert_int_equal(aef_table_read_blob(path, &buf, &m), AEF_OK);
+    for (i = 0; i < nu; ++i) {
+        U[i] = fr[i] * Uf;
+    }
+    assert_int_equal(aef_model_start(&m, 0, A0, x0), AEF_OK);
+    assert_int_equal(aef_bif_sweep(&m, rho, nu, U, x0, AEF_INTEGRATOR_RUNTIME, T, h, 0.5, pts),
+                     AEF_OK);
+    for (i = 0; i < 2 * nu - 1; ++i) {
+        print_message("  %s at %.3f U_f (%s): %s, period %u, %.4f half-gaps, %.3f Hz\n", name,
+                      pts[i].U / Uf, pts[i].dir > 0 ? "up" : "down",
+                      aef_motion_name(pts[i].ex.motion), pts[i].ex.period_count,
+                      pts[i].ex.amplitude, pts[i].ex.frequency);
+        assert_true(pts[i].ex.motion ==
+                    (pts[i].U < f_lco * Uf ? AEF_MOTION_DECAYING : AEF_MOTION_LCO));
+    }
+    free(buf);
+}
+
+static void test_ramp_section(void **state)
+{
+    static const double fr[] = {0.50, 0.55, 0.60, 0.65, 0.70, 0.75, 0.80, 0.85, 0.90, 0.95};
+    ramp_case_t c = {"section", NULL, 1.225, 1e-3, 0.50, 0.95, 60.0, 60.0, 2.5, 2, 1.0, 6};
+    double Uf;
     (void)state;
     c.path = blob;
     ramp_check(&c, &Uf);
     /* the cycle at fixed speeds over the range, up then down (each run
      * 40 s from the last one's state, the second half classified) */
-    assert_int_equal(aef_table_read_blob(blob, &buf, &m), AEF_OK);
-    for (i = 0; i < nu; ++i) {
-        U[i] = fr[i] * Uf;
-    }
-    assert_int_equal(aef_model_start(&m, 0, 2.5, x0), AEF_OK);
-    assert_int_equal(aef_bif_sweep(&m, 1.225, nu, U, x0, AEF_INTEGRATOR_RUNTIME, 40.0, 1e-3,
-                                   0.5, pts),
-                     AEF_OK);
-    for (i = 0; i < 2 * nu - 1; ++i) {
-        print_message("  section at %.2f U_f (%s): %s, period %u, %.4f half-gaps, %.3f Hz\n",
-                      pts[i].U / Uf, pts[i].dir > 0 ? "up" : "down",
-                      aef_motion_name(pts[i].ex.motion), pts[i].ex.period_count,
-                      pts[i].ex.amplitude, pts[i].ex.frequency);
-        assert_true(pts[i].ex.motion == AEF_MOTION_LCO);
-    }
-    free(buf);
+    ramp_sweep("section", blob, 1.225, 1e-3, Uf, fr, sizeof fr / sizeof fr[0], 2.5, 40.0, 0.0);
 }
 
 /*
@@ -639,36 +650,15 @@ static void test_ramp_section(void **state)
 static void test_ramp_fin(void **state)
 {
     static const double fr[] = {0.80, 0.83, 0.85, 0.875, 0.90, 0.925, 0.95};
-    const unsigned nu = sizeof fr / sizeof fr[0];
     ramp_case_t c = {"fin with its actuator", NULL, 1.206, 1e-4, 0.85, 0.95, 2.0, 2.0, 1.5, 1,
                      0.1, 2};
-    aef_bif_point_t pts[2 * sizeof fr / sizeof fr[0] - 1];
-    double Uf, U[sizeof fr / sizeof fr[0]], x0[AEF_MAX_STATES];
+    double Uf;
     char path[256];
-    void *buf = NULL;
-    aef_model_t m;
-    unsigned i;
     (void)state;
     snprintf(path, sizeof path, "%s/fin/tables/model.blob", gen);
     c.path = path;
     ramp_check(&c, &Uf);
-    assert_int_equal(aef_table_read_blob(path, &buf, &m), AEF_OK);
-    for (i = 0; i < nu; ++i) {
-        U[i] = fr[i] * Uf;
-    }
-    assert_int_equal(aef_model_start(&m, 0, 1.5, x0), AEF_OK);
-    assert_int_equal(aef_bif_sweep(&m, 1.206, nu, U, x0, AEF_INTEGRATOR_RUNTIME, 4.0, 1e-4,
-                                   0.5, pts),
-                     AEF_OK);
-    for (i = 0; i < 2 * nu - 1; ++i) {
-        print_message("  fin at %.3f U_f (%s): %s, period %u, %.4f half-gaps, %.2f Hz\n",
-                      pts[i].U / Uf, pts[i].dir > 0 ? "up" : "down",
-                      aef_motion_name(pts[i].ex.motion), pts[i].ex.period_count,
-                      pts[i].ex.amplitude, pts[i].ex.frequency);
-        assert_true(pts[i].ex.motion == (pts[i].U < 0.84 * Uf ? AEF_MOTION_DECAYING
-                                                               : AEF_MOTION_LCO));
-    }
-    free(buf);
+    ramp_sweep("fin", path, 1.206, 1e-4, Uf, fr, sizeof fr / sizeof fr[0], 1.5, 4.0, 0.84);
 }
 
 static void test_errors(void **state)

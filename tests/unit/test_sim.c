@@ -412,11 +412,12 @@ static void test_bad_inputs(void **state)
 }
 
 /* Changing the condition keeps the state and equals a fresh start there. */
-static void test_condition_change(void **state)
+/* `sim` on the freeplay section at U* 4, 300 steps of 1 ms into a motion
+ * through the gap: where the condition-change tests start. */
+static void section_in_motion(void)
 {
-    double x0[6] = {0.001, 0.02, 0.0, 0.1, 0.0, 0.0};
+    const double x0[6] = {0.001, 0.02, 0.0, 0.1, 0.0, 0.0};
     unsigned k;
-    (void)state;
     section(SEC_DELTA);
     assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(4.0), SEC_RHO, 1e-3),
                      AEF_OK);
@@ -424,6 +425,13 @@ static void test_condition_change(void **state)
     for (k = 0; k < 300; ++k) {
         assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
     }
+}
+
+static void test_condition_change(void **state)
+{
+    unsigned k;
+    (void)state;
+    section_in_motion();
     assert_int_equal(aef_sim_init(&sim2, &sec.model, sec_speed(5.5), 1.0, 2e-3),
                      AEF_OK);
     assert_int_equal(aef_sim_set_state(&sim2, sim.x, sim.t), AEF_OK);
@@ -445,18 +453,11 @@ static void test_condition_change(void **state)
  */
 static void test_prepare_in_slices(void **state)
 {
-    double x0[6] = {0.001, 0.02, 0.0, 0.1, 0.0, 0.0};
     unsigned long step_work, largest = 0, slices = 0, before;
     int done = 0;
     unsigned k;
     (void)state;
-    section(SEC_DELTA);
-    assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(4.0), SEC_RHO, 1e-3),
-                     AEF_OK);
-    assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
-    for (k = 0; k < 300; ++k) {
-        assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
-    }
+    section_in_motion();
     step_work = aef_sim_step_work(&sim);
     assert_int_equal(aef_sim_prepare_run(&sim, step_work, &done), AEF_ERR_RANGE);
     assert_int_equal(aef_sim_prepare(&sim, sec_speed(5.5), 1.0, 2e-3), AEF_OK);
