@@ -509,21 +509,25 @@ static void ramp_check(const ramp_case_t *c, double *Uf_out)
     o.condition = ramp_condition;
     o.condition_ctx = &r;
     o.dt_out = c->h;
-    /* atol: a hundredth of rtol of a half-gap, the joint's scale */
-    o.rtol = 1e-6;
-    o.atol = 1e-2 * o.rtol * (double)m.joint_delta[0];
-    env_init(&e_lo, &m, c->h, c->W, nw, x0);
-    t0 = aef_bench_now();
-    assert_int_equal(aef_cvode_sim(&m, r.U0, c->rho, x0, r.T, &o, env_out, &e_lo, &s_lo),
-                     AEF_OK);
-    t_lo = aef_bench_now() - t0;
-    o.rtol = 1e-8;
-    o.atol = 1e-2 * o.rtol * (double)m.joint_delta[0];
-    env_init(&e_hi, &m, c->h, c->W, nw, x0);
-    t0 = aef_bench_now();
-    assert_int_equal(aef_cvode_sim(&m, r.U0, c->rho, x0, r.T, &o, env_out, &e_hi, &s_hi),
-                     AEF_OK);
-    t_hi = aef_bench_now() - t0;
+    {
+        /* CVODE at two tolerances, the second the reference */
+        static const double rtol[2] = {1e-6, 1e-8};
+        envelope_t *env[2] = {&e_lo, &e_hi};
+        aef_cvode_stats_t *st[2] = {&s_lo, &s_hi};
+        double *wall[2] = {&t_lo, &t_hi};
+        unsigned q;
+        for (q = 0; q < 2; ++q) {
+            o.rtol = rtol[q];
+            /* atol: a hundredth of rtol of a half-gap, the joint's scale */
+            o.atol = 1e-2 * o.rtol * (double)m.joint_delta[0];
+            env_init(env[q], &m, c->h, c->W, nw, x0);
+            t0 = aef_bench_now();
+            assert_int_equal(aef_cvode_sim(&m, r.U0, c->rho, x0, r.T, &o, env_out, env[q],
+                                           st[q]),
+                             AEF_OK);
+            *wall[q] = aef_bench_now() - t0;
+        }
+    }
     for (w = 0; w < nw; ++w) {
         assert_true(e_hi.e[w] > 1.0); /* every window oscillates through the gap */
         if (w % c->print_every == 0 || w + 1 == nw) {
