@@ -24,8 +24,8 @@
  *   1. scan the grid points (rows) for the first sub-interval that changes
  *      region or grazes;
  *   2. propagate to its start (one product with P_c(i));
- *   3. locate the crossing s* on the joint's Taylor polynomial (sampling,
- *      then Illinois regula falsi to 1e-14 of the sub-interval);
+ *   3. locate the crossing s* on the joint's Taylor polynomial (8
+ *      samples, then safeguarded Newton to 100 ulps of the sub-interval);
  *   4. switch exactly at s* without propagating to it: the state at the
  *      sub-interval's start is corrected to the one whose flow in the new
  *      configuration c' passes through the true state after the switch,
@@ -34,8 +34,9 @@
  *      series sum_{k+m<K} (-1)^k G_jk S_m s*^(k+m+1) / (k+m+1) (O(K nx));
  *   5. go on scanning in c' from s*; at the end, one product with
  *      P_c'(N - i) gives the state at t + h.
- * The series is exact to its truncation, rho^(K+1)/(K+1)! <= 2^-53 (K <=
- * AEF_SIM_MAX_TERMS); no Taylor propagation runs inside a step. At most
+ * The series is exact to its truncation, rho^(K+1)/(K+1)! <= the unit
+ * roundoff of the real type (K <= AEF_SIM_MAX_TERMS); no Taylor
+ * propagation runs inside a step. At most
  * AEF_MAX_SWITCHES_PER_STEP located crossings (or Hermite alarms that the
  * exact search clears) are handled per step; a step needing more finishes
  * in its last configuration and is counted in switch_overflows
@@ -52,16 +53,19 @@
  *   (products with the transitions and the grid rows, the prediction,
  *   then per handled crossing the Taylor rows and the root search of each
  *   joint, the correction). O(nj) scalar bookkeeping is not counted.
- * On the bundled fin's tables this is 7 to 8 normal steps per located
- * switch (README, "Firmware"). aef_sim_set_condition: per configuration,
- * (nx + nv) exact Taylor propagations over dt (O(16 n nx) each), N - 1
- * compositions of nx^2 r each, and O((K + N) nj r nx) for the rows: no
- * allocation, no factorization in the step, no function pointers.
+ * On the bundled fin's tables the largest step measured is 5 to 8.5
+ * normal steps in instructions (README, "The runtime in firmware").
+ * A condition's preparation (aef_sim_prepare, aef_sim_set_condition): per
+ * configuration, K applies of the state space for each of the r columns
+ * of the sub-interval's transition (one Taylor segment of K terms), N - 1
+ * compositions of nx r multiply-adds per column, and O((K + N) nj r nx)
+ * for the rows. No allocation, no factorization in the step, no function
+ * pointers.
  *
  * Memory: aef_sim_t is the caller's (static storage is fine) and holds
  * everything; it keeps a pointer to the model, which must outlive it. Its
- * size is dominated by the transitions: AEF_MAX_CONFIGS AEF_SIM_MAX_GRID
- * AEF_SIM_ROWS_PAD AEF_SIM_ROW doubles (config.h).
+ * size is dominated by the transitions: AEF_SIM_BANKS AEF_MAX_CONFIGS
+ * AEF_SIM_MAX_GRID AEF_SIM_ROWS_PAD AEF_SIM_ROW reals (config.h).
  */
 #ifndef AEFIN_RT_SIM_H
 #define AEFIN_RT_SIM_H
