@@ -444,7 +444,7 @@ bench: $(BENCHES) $(AEFIN)
 	      >$$out.log 2>&1 || { cat $$out.log; exit 1; }; \
 	    ir=$$(sed -n 's/^summary: *\([0-9]*\).*/\1/p' $$out | head -n 1); \
 	    awk -v m=$$name -v ir=$$ir -v n=$$n -v nx=$$nx 'BEGIN { \
-	      printf "  %-8s nx %2d: %8.0f instructions/step = %.2f nx^2 (target <= 3 nx^2 without a switch)\n", \
+	      printf "  %-8s nx %2d: %8.0f instructions/step = %.2f nx^2 (target <= 3 nx^2 without a switch; the prediction rows add 2 nj (nx + nv) multiply-adds)\n", \
 	        m, nx, ir / n, ir / n / (nx * nx) }'; \
 	  done; \
 	else echo "valgrind not found: no instruction counts"; fi
