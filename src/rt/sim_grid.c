@@ -41,7 +41,7 @@ const aef_real_t aef_sim_inv[AEF_SIM_INV_LEN] = {
     INV(57), INV(58), INV(59), INV(60), INV(61), INV(62), INV(63), INV(64)};
 #undef INV
 
-/* K: the fewest terms (at least 8) with rho^(K+1) / (K+1)! <= 2^-53, or 0
+/* K: the fewest terms (at least 8) with rho^(K+1) / (K+1)! <= TRUNC_TOL, or 0
  * when more than AEF_SIM_MAX_TERMS would be needed. */
 static unsigned terms_for(aef_real_t rho)
 {
@@ -189,6 +189,14 @@ static unsigned long unit_cost(const aef_sim_t *sim)
     }
 }
 
+/* Row p->i of A_c (configuration p->c) into the row-major scratch a;
+ * 1 after the last row. */
+static int dense_row(aef_sim_prep_t *p, const aef_ssm_t *s, aef_real_t *a)
+{
+    aef_ssm_dense_row(s, p->c, p->i, a + (size_t)p->i * s->nx);
+    return ++p->i == s->nx;
+}
+
 /* Move to the next configuration's `phase`, or to `next` after the last. */
 static void next_conf(aef_sim_prep_t *p, const aef_sim_bank_t *b, int phase, int next)
 {
@@ -243,8 +251,7 @@ static void unit(aef_sim_t *sim)
         p->phase = PH_NDENSE;
         break;
     case PH_NDENSE: /* row i of A_c into the first transition, the scratch */
-        aef_ssm_dense_row(s, p->c, p->i, cf->pg[0] + (size_t)p->i * nx);
-        if (++p->i == nx) {
+        if (dense_row(p, s, cf->pg[0])) {
             p->i = 1;
             p->sweeps = 0;
             p->scaled = 0;
@@ -299,9 +306,8 @@ static void unit(aef_sim_t *sim)
         break;
     }
     case PH_TDENSE: /* row i of A_c into the last transition, the scratch
-                     * until composed */
-        aef_ssm_dense_row(s, p->c, p->i, cf->pg[b->ngrid - 1] + (size_t)p->i * nx);
-        if (++p->i == nx) {
+                     * until composed (the first holds the balanced one) */
+        if (dense_row(p, s, cf->pg[b->ngrid - 1])) {
             p->i = 0;
             p->j = p->k = 0;
             p->phase = s->nj > 0 ? PH_TAYLOR : PH_GCORR;
