@@ -38,8 +38,14 @@
  * at each k the largest |dQ_ij| over the largest |Q_ij| at that k, its
  * worst k.
  *
- * Memory: aef_rfa_fit allocates the result's arrays; aef_rfa_free
- * releases them.
+ * Several Mach numbers (aef_rfa_fit_mach): one fit over all their tables
+ * with the lag roots R and (minimum-state) the matrix D shared, A0, A1,
+ * A2 and E per Mach. With R and D common the approximation is linear in
+ * (A0, A1, A2, E), so the runtime's linear interpolation of those
+ * matrices in Mach is the interpolation of the approximated GAFs.
+ *
+ * Memory: aef_rfa_fit and aef_rfa_fit_mach allocate the results' arrays;
+ * aef_rfa_free releases them (each result separately).
  */
 #ifndef AEFIN_RFA_H
 #define AEFIN_RFA_H
@@ -54,6 +60,7 @@ typedef enum aef_rfa_kind {
 } aef_rfa_kind_t;
 
 #define AEF_RFA_MAX_LAGS 32
+#define AEF_RFA_MAX_MACH 16 /* tables of aef_rfa_fit_mach */
 
 typedef struct aef_rfa_opts {
     aef_rfa_kind_t kind;
@@ -94,10 +101,57 @@ void aef_rfa_opts_default(aef_rfa_opts_t *o);
  * into *out. AEF_ERR_NULL, AEF_ERR_RANGE (nk too small for the unknowns,
  * k not rising, exact_k0 without k = 0 in the table, k_exact outside the
  * table or with A2 held, a beta not > 0), AEF_ERR_SINGULAR (LAPACK
- * failed), AEF_ERR_NOMEM.
+ * failed), AEF_ERR_NOMEM; on failure *out is left zeroed (out not NULL).
+ * It is aef_rfa_fit_mach with one table.
  */
 aef_status_t aef_rfa_fit(unsigned nk, const double *k, unsigned n, const double complex *Q,
                          const aef_rfa_opts_t *o, aef_rfa_t *out);
+
+/*
+ * aef_rfa_fit_mach: fit nmach tables at once, Q[mu] Mach mu's (nk x n x n,
+ * row-major, all at the same rising k >= 0, reduced frequency), into
+ * out[0 .. nmach - 1] (out[mu] Mach mu's fit, a complete aef_rfa_t as
+ * aef_rfa_fit gives: n, nl, A0 .. R, the errors, iterations).
+ * - Shared: every out[mu].R is bitwise the same (the roots, optimized
+ *   over all tables with optimize_roots); minimum-state, every out[mu].D
+ *   is bitwise the same too. A0, A1, A2, E are Mach mu's. Roger's D = [I
+ *   ... I] and R = -beta are common anyway: Roger over several Mach is
+ *   Roger per Mach with the same beta.
+ * - Minimum-state method: Karpel's alternation on the wide table of n
+ *   rows and nmach n columns, Q'[q][i][mu n + j] = Q[mu][q][i][j]: the
+ *   E-step (D fixed) gives [E_0 E_1 ...] and the A's, the D-step (all
+ *   E fixed) the one D, each least squares over all Mach at once. The
+ *   weights are those of aef_rfa_fit on the wide table (row i: its
+ *   largest |Q| over every k and Mach; column mu n + j: Mach mu's column
+ *   j; with weight_k, k_q: its largest term over every Mach), so the
+ *   objective is one weighted sum over all Mach, which both half-steps
+ *   lower. Constraints per Mach: exact_k0 (A0 = Re Q[mu](0)), k_exact
+ *   (each table's own spline value at k_exact), a2_zero.
+ * - Held A2: a2_fixed is NULL or nmach pointers, a2_fixed[mu] (n x n)
+ *   Mach mu's held A2. When a2_fixed is not NULL it replaces o->a2_fixed
+ *   (ignored then) and every Mach's A2 is held; when NULL, o->a2_fixed
+ *   (NULL: A2 free or, with a2_zero, zero) holds every Mach's.
+ * - Errors: out[mu].err_* against Mach mu's own table (aef_rfa_errors);
+ *   out[mu].iterations the shared alternation's count (0 for Roger).
+ * - nmach = 1 is aef_rfa_fit (which is aef_rfa_fit_mach(1, nk, k, n, &Q,
+ *   NULL, o, out)), bit for bit.
+ * Memory: the arrays are only read (each table and held A2 the caller's);
+ * on success each out[mu] owns its arrays, the caller frees each with
+ * aef_rfa_free. On any failure every out[mu] (nmach <= AEF_RFA_MAX_MACH)
+ * is left zeroed, with nothing to free (aef_rfa_free on it is harmless);
+ * for nmach out of range out is not touched.
+ * Status: AEF_ERR_NULL (k, Q, o or out NULL, a Q[mu] NULL, a2_fixed not
+ * NULL with an a2_fixed[mu] NULL), AEF_ERR_RANGE (nmach 0 or above
+ * AEF_RFA_MAX_MACH, and aef_rfa_fit's: nk too small for the unknowns, k
+ * not rising, exact_k0 without k = 0, k_exact outside the table or with
+ * A2 held, a beta not > 0), AEF_ERR_SINGULAR (LAPACK failed),
+ * AEF_ERR_NOMEM. Cost: the D-step's least squares, 2 nk nc rows by
+ * 3 nc + nl unknowns (nc = nmach n), about 2 nk nc (3 nc + nl)^2 flops
+ * per alternation, and memory of 2 nk nc (3 nc + nl) doubles.
+ */
+aef_status_t aef_rfa_fit_mach(unsigned nmach, unsigned nk, const double *k, unsigned n,
+                              const double complex *const *Q, const double *const *a2_fixed,
+                              const aef_rfa_opts_t *o, aef_rfa_t *out);
 
 /*
  * aef_rfa_apparent_mass: A2 (n x n) from the top of the table, where the
