@@ -28,8 +28,8 @@ static unsigned spare_bank(const aef_sim_t *sim)
     return AEF_SIM_BANKS > 1 ? 1u - sim->active : 0u;
 }
 
-aef_status_t aef_sim_set_condition(aef_sim_t *sim, aef_real_t U, aef_real_t rho,
-                                   aef_real_t h)
+aef_status_t aef_sim_set_condition_mach(aef_sim_t *sim, aef_real_t U, aef_real_t rho,
+                                        aef_real_t mach, aef_real_t h)
 {
     unsigned bank;
     aef_status_t st;
@@ -41,7 +41,7 @@ aef_status_t aef_sim_set_condition(aef_sim_t *sim, aef_real_t U, aef_real_t rho,
     if (sim->model == NULL) {
         return AEF_ERR_RANGE;
     }
-    st = aef_sim_grid_begin(sim, bank, U, rho, h);
+    st = aef_sim_grid_begin(sim, bank, U, rho, mach, h);
     if (st == AEF_OK) {
         if (AEF_SIM_BANKS == 1) {
             sim->ready = 0; /* the one bank is being rewritten */
@@ -58,7 +58,17 @@ aef_status_t aef_sim_set_condition(aef_sim_t *sim, aef_real_t U, aef_real_t rho,
     return AEF_OK;
 }
 
-aef_status_t aef_sim_prepare(aef_sim_t *sim, aef_real_t U, aef_real_t rho, aef_real_t h)
+aef_status_t aef_sim_set_condition(aef_sim_t *sim, aef_real_t U, aef_real_t rho,
+                                   aef_real_t h)
+{
+    if (sim == NULL) {
+        return AEF_ERR_NULL;
+    }
+    return aef_sim_set_condition_mach(sim, U, rho, BANK(sim)->mach, h);
+}
+
+aef_status_t aef_sim_prepare_mach(aef_sim_t *sim, aef_real_t U, aef_real_t rho,
+                                  aef_real_t mach, aef_real_t h)
 {
     if (sim == NULL) {
         return AEF_ERR_NULL;
@@ -66,7 +76,15 @@ aef_status_t aef_sim_prepare(aef_sim_t *sim, aef_real_t U, aef_real_t rho, aef_r
     if (AEF_SIM_BANKS == 1 || !sim->ready) {
         return AEF_ERR_RANGE;
     }
-    return aef_sim_grid_begin(sim, spare_bank(sim), U, rho, h);
+    return aef_sim_grid_begin(sim, spare_bank(sim), U, rho, mach, h);
+}
+
+aef_status_t aef_sim_prepare(aef_sim_t *sim, aef_real_t U, aef_real_t rho, aef_real_t h)
+{
+    if (sim == NULL) {
+        return AEF_ERR_NULL;
+    }
+    return aef_sim_prepare_mach(sim, U, rho, BANK(sim)->mach, h);
 }
 
 aef_status_t aef_sim_prepare_run(aef_sim_t *sim, unsigned long budget, int *done)
@@ -101,6 +119,30 @@ const aef_sim_bank_t *aef_sim_active(const aef_sim_t *sim)
     return sim != NULL ? BANK(sim) : NULL;
 }
 
+/* Init on model (checked), or on sched's tables when sched is not NULL. */
+static aef_status_t init(aef_sim_t *sim, const aef_model_t *model,
+                         const aef_schedule_t *sched, aef_real_t U, aef_real_t rho,
+                         aef_real_t mach, aef_real_t h)
+{
+    aef_status_t st;
+    memset(sim, 0, sizeof *sim);
+    sim->model = model;
+    sim->sched = sched;
+    sim->active = spare_bank(sim); /* so that the first goes to bank 0 */
+    st = aef_sim_set_condition_mach(sim, U, rho, mach, h);
+    if (st == AEF_OK) {
+        const aef_ssm_t *s = &BANK(sim)->ssm;
+        unsigned j;
+        int r;
+        for (j = 0; j < s->nj; ++j) {
+            for (r = -1; r <= 1; ++r) {
+                sim->f0[j][r + 1] = aef_ssm_joint_constant(s, j, r);
+            }
+        }
+    }
+    return st;
+}
+
 aef_status_t aef_sim_init_cfg(unsigned long signature, size_t size,
                               aef_sim_t *sim, const aef_model_t *model,
                               aef_real_t U, aef_real_t rho, aef_real_t h)
@@ -117,20 +159,26 @@ aef_status_t aef_sim_init_cfg(unsigned long signature, size_t size,
     if (st != AEF_OK) {
         return st;
     }
-    sim->model = model;
-    sim->active = spare_bank(sim); /* so that the first goes to bank 0 */
-    st = aef_sim_set_condition(sim, U, rho, h);
-    if (st == AEF_OK) {
-        const aef_ssm_t *s = &BANK(sim)->ssm;
-        unsigned j;
-        int r;
-        for (j = 0; j < s->nj; ++j) {
-            for (r = -1; r <= 1; ++r) {
-                sim->f0[j][r + 1] = aef_ssm_joint_constant(s, j, r);
-            }
-        }
+    return init(sim, model, NULL, U, rho, model->mach, h);
+}
+
+aef_status_t aef_sim_init_schedule_cfg(unsigned long signature, size_t size,
+                                       aef_sim_t *sim, const aef_schedule_t *sched,
+                                       aef_real_t U, aef_real_t rho, aef_real_t mach,
+                                       aef_real_t h)
+{
+    aef_status_t st = aef_config_check(signature, size, sizeof(aef_sim_t));
+    if (st != AEF_OK) {
+        return st;
     }
-    return st;
+    if (sim == NULL || sched == NULL) {
+        return AEF_ERR_NULL;
+    }
+    memset(sim, 0, sizeof *sim);
+    if (sched->n == 0 || sched->n > AEF_MAX_MACH) {
+        return AEF_ERR_DIM;
+    }
+    return init(sim, &sched->model[0], sched, U, rho, mach, h);
 }
 
 aef_status_t aef_sim_set_state(aef_sim_t *sim, const aef_real_t *x, aef_real_t t)

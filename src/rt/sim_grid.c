@@ -158,8 +158,8 @@ static unsigned long unit_cost(const aef_sim_t *sim)
     const unsigned long n = s->n, nx = s->nx, cols = s->nx + s->nv;
     const unsigned long apply = n * nx + (unsigned long)s->nl * s->nm;
     switch (p->phase) {
-    case PH_ROWS:
-        return 2 * n * nx;
+    case PH_ROWS: /* with a schedule's interpolation (schedule.h) */
+        return 2 * n * nx + 2 * (3 * s->nm + (s->nl + n - 1) / n * s->nm);
     case PH_FACTOR:
         return 3 * (n - p->i) * (n - p->i) + 4 * n;
     case PH_SOLVE:
@@ -223,7 +223,11 @@ static void unit(aef_sim_t *sim)
     aef_status_t st = AEF_OK;
     unsigned k;
     switch (p->phase) {
-    case PH_ROWS:
+    case PH_ROWS: /* a schedule's row of the aerodynamics at mach, then the
+                   * state space's */
+        if (sim->sched != NULL) {
+            aef_schedule_interp_row(sim->sched, b->lo, b->w, p->i, &b->aero);
+        }
         aef_ssm_form_row(s, p->i);
         if (++p->i == n) {
             p->i = 0;
@@ -446,21 +450,50 @@ static void unit(aef_sim_t *sim)
     }
 }
 
+/* The interval of mach in sim's schedule; one table takes its own only. */
+static aef_status_t locate(const aef_sim_t *sim, aef_real_t mach, unsigned *lo,
+                           aef_real_t *w)
+{
+    if (sim->sched != NULL) {
+        return aef_schedule_locate(sim->sched, mach, lo, w);
+    }
+    if (!isfinite(mach)) {
+        return AEF_ERR_NONFINITE;
+    }
+    *lo = 0;
+    *w = AEF_R(0.0);
+    return mach == sim->model->mach ? AEF_OK : AEF_ERR_RANGE;
+}
+
 aef_status_t aef_sim_grid_begin(aef_sim_t *sim, unsigned bank, aef_real_t U,
-                                aef_real_t rho, aef_real_t h)
+                                aef_real_t rho, aef_real_t mach, aef_real_t h)
 {
     aef_sim_prep_t *p = &sim->prep;
     aef_sim_bank_t *b = &sim->bank[bank];
     aef_status_t st;
+    unsigned lo;
+    aef_real_t w;
     if (!isfinite(h)) {
         return AEF_ERR_NONFINITE;
     }
     if (!(h > AEF_R(0.0))) {
         return AEF_ERR_RANGE;
     }
+    st = locate(sim, mach, &lo, &w);
+    if (st != AEF_OK) {
+        return st;
+    }
+    /* the dimensions and scalars are the schedule's first table's */
     st = aef_ssm_begin(&b->ssm, sim->model, U, rho);
     if (st != AEF_OK) {
         return st;
+    }
+    b->mach = mach;
+    b->lo = lo;
+    b->w = w;
+    if (sim->sched != NULL) {
+        aef_schedule_view(sim->sched, lo, w, mach, &b->aero);
+        b->ssm.model = &b->aero.model;
     }
     b->h = h;
     p->bank = bank;

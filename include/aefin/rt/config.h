@@ -80,6 +80,11 @@
 #define AEF_MAX_LCO_POINTS 64
 #endif
 
+/* Tables of a schedule over Mach number (aefin/rt/schedule.h). */
+#ifndef AEF_MAX_MACH
+#define AEF_MAX_MACH 8
+#endif
+
 /* Generalized coordinates n = nm + na. */
 #define AEF_MAX_DOFS (AEF_MAX_MODES + AEF_MAX_EXTRA_DOFS)
 
@@ -93,7 +98,7 @@
     AEF_MAX_JOINTS < 0 || AEF_MAX_JOINTS > 8 || AEF_MAX_INPUTS < 0 ||     \
     AEF_MAX_LCO_POINTS < 2 || AEF_MAX_SWITCHES_PER_STEP < 1 ||            \
     AEF_SIM_MAX_GRID < 1 || AEF_SIM_MAX_TERMS < 8 || AEF_SIM_BANKS < 1 ||  \
-    AEF_SIM_BANKS > 2
+    AEF_SIM_BANKS > 2 || AEF_MAX_MACH < 1
 #error "aefin: invalid compile-time maxima in aefin/rt/config.h"
 #endif
 
@@ -115,23 +120,24 @@
 #define AEF_CONFIG_MIX_(h, v) \
     ((((h) ^ (unsigned long)(v)) * 16777619ul) & 0xFFFFFFFFul)
 #define AEF_CONFIG_SIGNATURE_OF(modes, extra, lags, joints, inputs, switches, \
-                                lco, grid, terms, banks, real)                \
+                                lco, grid, terms, banks, real, mach)          \
     AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(           \
     AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(           \
-    AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(2166136261ul, modes),     \
-    extra), lags), joints), inputs), switches), lco), grid), terms), banks),  \
-    real)
+    AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(           \
+    2166136261ul, modes), extra), lags), joints), inputs), switches), lco),   \
+    grid), terms), banks), real), mach)
 #define AEF_CONFIG_SIGNATURE                                                  \
     AEF_CONFIG_SIGNATURE_OF(AEF_MAX_MODES, AEF_MAX_EXTRA_DOFS, AEF_MAX_LAGS,   \
                             AEF_MAX_JOINTS, AEF_MAX_INPUTS,                   \
                             AEF_MAX_SWITCHES_PER_STEP, AEF_MAX_LCO_POINTS,    \
                             AEF_SIM_MAX_GRID, AEF_SIM_MAX_TERMS,              \
-                            AEF_SIM_BANKS, AEF_REAL_ID)
+                            AEF_SIM_BANKS, AEF_REAL_ID, AEF_MAX_MACH)
 
 /*
  * Init functions. Every runtime function that initializes an object of the
- * caller's (aef_ssm_build, aef_sim_init, aef_monitor_init,
- * aef_model_from_blob) is a macro of that name over the real function,
+ * caller's (aef_ssm_build, aef_sim_init, aef_sim_init_schedule,
+ * aef_monitor_init, aef_model_from_blob, aef_schedule_init,
+ * aef_schedule_from_blob) is a macro of that name over the real function,
  * named with the suffix _cfg, which takes two more leading arguments,
  * AEF_CONFIG_ARGS(type): the signature and sizeof(type) as the caller's
  * build sees them, e.g.

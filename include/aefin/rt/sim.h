@@ -63,15 +63,18 @@
  * pointers.
  *
  * Memory: aef_sim_t is the caller's (static storage is fine) and holds
- * everything; it keeps a pointer to the model, which must outlive it. Its
- * size is dominated by the transitions: AEF_SIM_BANKS AEF_MAX_CONFIGS
- * AEF_SIM_MAX_GRID AEF_SIM_ROWS_PAD AEF_SIM_ROW reals (config.h).
+ * everything; it keeps a pointer to the model (or the schedule), which
+ * must outlive it. Its size is dominated by the transitions:
+ * AEF_SIM_BANKS AEF_MAX_CONFIGS AEF_SIM_MAX_GRID AEF_SIM_ROWS_PAD
+ * AEF_SIM_ROW reals (config.h); each bank also holds a schedule's
+ * interpolated aerodynamics (aef_model_mach_t, aefin/rt/schedule.h).
  */
 #ifndef AEFIN_RT_SIM_H
 #define AEFIN_RT_SIM_H
 
 #include "aefin/rt/config.h"
 #include "aefin/rt/model.h"
+#include "aefin/rt/schedule.h"
 #include "aefin/rt/ssm.h"
 #include "aefin/rt/status.h"
 
@@ -139,6 +142,10 @@ typedef struct aef_sim_conf {
  * active bank while a preparation fills the other. */
 typedef struct aef_sim_bank {
     aef_ssm_t ssm;   /* the condition's state space */
+    aef_real_t mach;     /* Mach number */
+    unsigned lo;         /* a schedule's interval (aef_schedule_locate) */
+    aef_real_t w;        /*   and the upper table's weight */
+    aef_model_mach_t aero; /* a schedule's model at mach (the ssm's model) */
     aef_real_t h;        /* step, s */
     aef_real_t dt;       /* grid sub-interval h / ngrid, s */
     aef_real_t rho;      /* largest ||A_c|| dt */
@@ -167,7 +174,8 @@ typedef struct aef_sim_prep {
 } aef_sim_prep_t;
 
 typedef struct aef_sim {
-    const aef_model_t *model;
+    const aef_model_t *model;     /* the table, or a schedule's first */
+    const aef_schedule_t *sched;  /* the schedule, or NULL for one table */
     aef_sim_bank_t bank[AEF_SIM_BANKS];
     unsigned active; /* the bank the step reads */
     aef_sim_prep_t prep;
@@ -195,12 +203,12 @@ typedef struct aef_sim {
 /*
  * aef_sim_init: set up for model (checked) at airspeed U > 0 (m/s), density
  * rho >= 0 (kg/m^3), step h > 0 (s); state zero, t = 0, no divergence
- * bound. Statuses of aef_ssm_build, AEF_ERR_RANGE for h <= 0 or a step too
- * long for the grid (||A_c|| h / AEF_SIM_MAX_GRID needs more than
- * AEF_SIM_MAX_TERMS Taylor terms: shorten h or raise AEF_SIM_MAX_GRID),
- * AEF_ERR_CONFIG (sim's type from a build with other compile-time maxima:
- * nothing written). A macro over aef_sim_init_cfg (aefin/rt/config.h,
- * "Init functions").
+ * bound; the Mach number is the model's. Statuses of aef_ssm_build,
+ * AEF_ERR_RANGE for h <= 0 or a step too long for the grid (||A_c|| h /
+ * AEF_SIM_MAX_GRID needs more than AEF_SIM_MAX_TERMS Taylor terms: shorten
+ * h or raise AEF_SIM_MAX_GRID), AEF_ERR_CONFIG (sim's type from a build
+ * with other compile-time maxima: nothing written). A macro over
+ * aef_sim_init_cfg (aefin/rt/config.h, "Init functions").
  */
 #define aef_sim_init(sim, model, U, rho, h)                                  \
     aef_sim_init_cfg(AEF_CONFIG_ARGS(aef_sim_t), (sim), (model), (U), (rho), (h))
@@ -208,14 +216,38 @@ aef_status_t aef_sim_init_cfg(unsigned long signature, size_t size,
                               aef_sim_t *sim, const aef_model_t *model,
                               aef_real_t U, aef_real_t rho, aef_real_t h);
 
-/* aef_sim_set_condition: new U, rho, h; keeps the state and time. Runs
- * a whole preparation (below) at once: it blocks for its work, about
- * aef_sim_t.prep.work multiply-adds. On failure the condition before it
- * stays in force (with AEF_SIM_BANKS 1, the simulator is unusable until a
- * successful call: aef_sim_step returns AEF_ERR_RANGE). Statuses of
- * aef_sim_init. */
+/*
+ * aef_sim_init_schedule: the same over a schedule of tables
+ * (aefin/rt/schedule.h, made by aef_schedule_init or
+ * aef_schedule_from_blob), at Mach number mach within the schedule's
+ * range: the model is the schedule's interpolated to mach, made inside
+ * the preparation (its ROWS phase interpolates one row of the aerodynamic
+ * matrices before forming that row of the state space, so a condition
+ * change with a new Mach stays in slices). The schedule must outlive sim.
+ * Statuses of aef_sim_init, and aef_schedule_locate's for mach
+ * (AEF_ERR_RANGE outside the schedule, AEF_ERR_NONFINITE); AEF_ERR_DIM for
+ * an empty schedule. A macro over aef_sim_init_schedule_cfg.
+ */
+#define aef_sim_init_schedule(sim, sched, U, rho, mach, h)                    \
+    aef_sim_init_schedule_cfg(AEF_CONFIG_ARGS(aef_sim_t), (sim), (sched), (U), \
+                              (rho), (mach), (h))
+aef_status_t aef_sim_init_schedule_cfg(unsigned long signature, size_t size,
+                                       aef_sim_t *sim, const aef_schedule_t *sched,
+                                       aef_real_t U, aef_real_t rho, aef_real_t mach,
+                                       aef_real_t h);
+
+/* aef_sim_set_condition: new U, rho, h at the same Mach; keeps the state
+ * and time. Runs a whole preparation (below) at once: it blocks for its
+ * work, about aef_sim_t.prep.work multiply-adds. On failure the condition
+ * before it stays in force (with AEF_SIM_BANKS 1, the simulator is
+ * unusable until a successful call: aef_sim_step returns AEF_ERR_RANGE).
+ * Statuses of aef_sim_init. aef_sim_set_condition_mach: the same with a
+ * new Mach number, within the schedule's range (a simulator of one table:
+ * its Mach only, else AEF_ERR_RANGE). */
 aef_status_t aef_sim_set_condition(aef_sim_t *sim, aef_real_t U, aef_real_t rho,
                                    aef_real_t h);
+aef_status_t aef_sim_set_condition_mach(aef_sim_t *sim, aef_real_t U, aef_real_t rho,
+                                        aef_real_t mach, aef_real_t h);
 
 /*
  * Changing the condition while the loop runs. aef_sim_prepare starts a
@@ -242,6 +274,10 @@ aef_status_t aef_sim_set_condition(aef_sim_t *sim, aef_real_t U, aef_real_t rho,
  * preparation that failed (aef_sim_init's: the old condition stays).
  */
 aef_status_t aef_sim_prepare(aef_sim_t *sim, aef_real_t U, aef_real_t rho, aef_real_t h);
+/* aef_sim_prepare_mach: the same with a new Mach number (as
+ * aef_sim_set_condition_mach); its interpolation is part of the slices. */
+aef_status_t aef_sim_prepare_mach(aef_sim_t *sim, aef_real_t U, aef_real_t rho,
+                                  aef_real_t mach, aef_real_t h);
 aef_status_t aef_sim_prepare_run(aef_sim_t *sim, unsigned long budget, int *done);
 
 /* The multiply-adds of a normal step at the active condition,

@@ -24,16 +24,17 @@ extern "C" {
 extern const aef_real_t aef_sim_inv[AEF_SIM_INV_LEN];
 
 /*
- * aef_sim_grid_begin: start a preparation of (U, rho, h) into bank `bank`
- * of sim (its model checked): statuses of aef_ssm_begin, AEF_ERR_RANGE for
- * h <= 0, AEF_ERR_NONFINITE. aef_sim_grid_run: units of it until budget
+ * aef_sim_grid_begin: start a preparation of (U, rho, mach, h) into bank
+ * `bank` of sim (its model checked): statuses of aef_ssm_begin and of
+ * aef_schedule_locate (a simulator of one table: AEF_ERR_RANGE for another
+ * Mach than the table's), AEF_ERR_RANGE for h <= 0, AEF_ERR_NONFINITE. aef_sim_grid_run: units of it until budget
  * multiply-adds are spent (the last may pass it by AEF_SIM_UNIT_MAX); *done
  * = 1 when the bank is complete. AEF_ERR_RANGE when none is in progress,
  * or the status it failed with (AEF_ERR_SINGULAR, AEF_ERR_RANGE for a step
  * too long for the grid). Work as in sim.h.
  */
 aef_status_t aef_sim_grid_begin(aef_sim_t *sim, unsigned bank, aef_real_t U,
-                                aef_real_t rho, aef_real_t h);
+                                aef_real_t rho, aef_real_t mach, aef_real_t h);
 aef_status_t aef_sim_grid_run(aef_sim_t *sim, unsigned long budget, int *done);
 
 /*
