@@ -2,6 +2,7 @@
 #include "aero_wing.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -13,13 +14,18 @@
 #include "aefin/strip.h"
 #include "cli.h"
 
-aef_status_t aef_aero_write_gaf(const char *dir, unsigned nk, const double *k, unsigned nm,
-                                double mach, double b_ref, const double complex *Q)
+aef_status_t aef_aero_write_gaf(const char *dir, const char *stem, unsigned nk,
+                                const double *k, unsigned nm, double mach, double b_ref,
+                                const double complex *Q)
 {
     aef_status_t st = aef_mkdirs(dir);
     if (st == AEF_OK) {
         aef_gaf_file_t g;
-        char *bin = aef_cli_join(dir, "gaf.bin"), *csv = aef_cli_join(dir, "gaf.csv");
+        char name[2][64], *bin, *csv;
+        snprintf(name[0], sizeof name[0], "%s.bin", stem);
+        snprintf(name[1], sizeof name[1], "%s.csv", stem);
+        bin = aef_cli_join(dir, name[0]);
+        csv = aef_cli_join(dir, name[1]);
         g.nk = nk;
         g.nm = nm;
         g.mach = mach;
@@ -185,7 +191,7 @@ int aef_aero_wing(const char *cmd, const aef_case_wing_t *w, const char *modes_p
         aef_cli_error(cmd, "GAFs: %s", aef_status_str(st));
         goto out;
     }
-    st = aef_aero_write_gaf(dir, w->nk, w->k, nm, w->dlm.mach, w->dlm.b_ref, Q);
+    st = aef_aero_write_gaf(dir, "gaf", w->nk, w->k, nm, w->dlm.mach, w->dlm.b_ref, Q);
     if (st != AEF_OK) {
         aef_cli_error(cmd, "%s: %s", dir, aef_status_str(st));
         goto out;

@@ -10,9 +10,11 @@
 
 #include "aefin/case_wing.h"
 
-/* gaf.bin and gaf.csv (aefin/gaf_file.h) into dir (created). */
-aef_status_t aef_aero_write_gaf(const char *dir, unsigned nk, const double *k, unsigned nm,
-                                double mach, double b_ref, const double complex *Q);
+/* STEM.bin and STEM.csv (aefin/gaf_file.h; stem "gaf", or "gaf_1", ...
+ * for the Mach numbers of a list) into dir (created). */
+aef_status_t aef_aero_write_gaf(const char *dir, const char *stem, unsigned nk,
+                                const double *k, unsigned nm, double mach, double b_ref,
+                                const double complex *Q);
 
 /*
  * aef_aero_wing: the modes file's nodes on the wing's elastic axis (x =

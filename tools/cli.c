@@ -57,6 +57,29 @@ int aef_cli_double(const char *cmd, const char *name, const char *text,
     return 0;
 }
 
+int aef_cli_list(const char *cmd, const char *name, const char *text, double lo,
+                 double hi, unsigned max, double *out, unsigned *n)
+{
+    char buf[1024], *tok, *save = NULL;
+    snprintf(buf, sizeof buf, "%s", text);
+    *n = 0;
+    for (tok = strtok_r(buf, ",", &save); tok != NULL; tok = strtok_r(NULL, ",", &save)) {
+        if (*n == max) {
+            aef_cli_error(cmd, "%s: more than %u values", name, max);
+            return 1;
+        }
+        if (aef_cli_double(cmd, name, tok, lo, hi, &out[*n])) {
+            return 1;
+        }
+        ++*n;
+    }
+    if (*n == 0) {
+        aef_cli_error(cmd, "%s: no value", name);
+        return 1;
+    }
+    return 0;
+}
+
 int aef_cli_int(const char *cmd, const char *name, const char *text, long lo,
                 long hi, long *value)
 {

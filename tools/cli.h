@@ -35,6 +35,15 @@ int aef_cli_double(const char *cmd, const char *name, const char *text,
 int aef_cli_int(const char *cmd, const char *name, const char *text, long lo,
                 long hi, long *value);
 
+/*
+ * aef_cli_list: parse text as a comma-separated list of 1..max finite
+ * doubles, each in [lo, hi], into out (*n of them); on failure (an empty
+ * list, more than max, a bad number) prints an error naming the option
+ * and returns nonzero.
+ */
+int aef_cli_list(const char *cmd, const char *name, const char *text, double lo,
+                 double hi, unsigned max, double *out, unsigned *n);
+
 /* aef_cli_now: seconds on a monotonic clock (for the stage and run times
  * the commands print). */
 double aef_cli_now(void);

@@ -3,7 +3,7 @@
  * aerodynamic forces of its modes.
  *
  *   aefin aero CASE.ini [--modes FILE | --box-modes FILE.csv] [-o DIR]
- *                       [--scheme S] [--mem MB]
+ *                       [--scheme S] [--mem MB] [--mach M1,M2,...]
  *
  * Reads the case's [planform] and [aero] (aefin/case_fin.h) and a modes
  * file (aefin/modes_file.h, written by aefin modes: fm_basis.bin), splines
@@ -22,6 +22,13 @@
  * Writes into DIR (default out/aero): gaf.bin and gaf.csv
  * (aefin/gaf_file.h), boxes.csv (the boxes: doublet and control points,
  * normal, area, chord, and the modes at them) and (with gnuplot) gaf.png.
+ *
+ * --mach replaces the case's [aero] mach: one value, the same files at
+ * that Mach; a list of rising Mach numbers (at most AEF_MAX_MACH, the
+ * runtime's schedule), the GAFs at each on the same reduced frequencies,
+ * gaf_1.bin, gaf_1.csv, gaf_1.png, gaf_2.bin, ... in the list's order
+ * and mach.csv (columns index, mach), for `aefin rfa --gaf gaf_1.bin
+ * --gaf gaf_2.bin ...` (a fit over all of them) and a table schedule.
  */
 #include <math.h>
 #include <stdio.h>
@@ -36,6 +43,7 @@
 #include "aefin/gaf_file.h"
 #include "aefin/modes_file.h"
 #include "aefin/plot.h"
+#include "aefin/rt/config.h"
 #include "aero_wing.h"
 #include "cli.h"
 #include "commands.h"
@@ -53,7 +61,10 @@ static void aero_usage(FILE *fp)
             "  -o DIR        output directory (default out/aero; created)\n"
             "  --scheme S    dhm, parabolic or quartic (default: the case's [aero] scheme)\n"
             "  --mem MB      memory for the kernel matrices of a batch of reduced\n"
-            "                frequencies (default 512)\n");
+            "                frequencies (default 512)\n"
+            "  --mach LIST   Mach number(s) instead of the case's [aero] mach; a rising\n"
+            "                list (at most %d) writes gaf_1.bin, gaf_2.bin, ... and mach.csv\n",
+            AEF_MAX_MACH);
 }
 
 /* Modes at the boxes from a CSV (see the file's comment): *nm and the
@@ -252,12 +263,16 @@ static size_t plot_diagonal(char *script, size_t size, size_t len, const char *c
 }
 
 /* gaf.png: real and imaginary parts of the first diagonal terms vs k. */
-static aef_status_t write_plot(const char *dir, unsigned nm)
+static aef_status_t write_plot(const char *dir, const char *stem, unsigned nm)
 {
-    char script[2048], *csv = aef_cli_join(dir, "gaf.csv"), *png = aef_cli_join(dir, "gaf.png");
+    char script[2048], name[2][64], *csv, *png;
     const unsigned np = nm < 4 ? nm : 4;
     size_t len;
     aef_status_t st = AEF_ERR_NOMEM;
+    snprintf(name[0], sizeof name[0], "%s.csv", stem);
+    snprintf(name[1], sizeof name[1], "%s.png", stem);
+    csv = aef_cli_join(dir, name[0]);
+    png = aef_cli_join(dir, name[1]);
     if (csv != NULL && png != NULL) {
         len = (size_t)snprintf(script, sizeof script,
                                "set datafile separator ','\nset key outside right\n"
@@ -273,6 +288,61 @@ static aef_status_t write_plot(const char *dir, unsigned nm)
     return st;
 }
 
+/* The GAFs at the case's Mach (cs->aero.dlm.mach) into Q, written as
+ * STEM.bin, STEM.csv and (plotted) STEM.png into dir: 0, or 1 with a
+ * message. */
+static int gaf_at(const aef_case_fin_t *cs, const aef_aero_mesh_t *mesh, unsigned nm,
+                  const double *hd, const double *hc, const double *dhc, double mem_mb,
+                  const char *dir, const char *stem, int plotted, double complex *Q)
+{
+    aef_status_t st;
+    aef_cli_progress(cmd, "%u boxes (%u x (%u + %u)), %u modes, %u reduced frequencies, "
+                          "Mach %g, b_ref %g m, %s",
+                     mesh->nbox, cs->aero.nchord, cs->aero.nspan_lower, cs->aero.nspan_upper,
+                     nm, cs->aero.nk, cs->aero.dlm.mach, cs->aero.dlm.b_ref,
+                     cs->aero.dlm.scheme == AEF_DHM           ? "doublet-hybrid"
+                     : cs->aero.dlm.scheme == AEF_DLM_QUARTIC ? "doublet-lattice, quartic"
+                                                              : "doublet-lattice, parabolic");
+    st = aef_gaf_compute(mesh, &cs->aero.dlm, cs->aero.nk, cs->aero.k, nm, hd, hc, dhc,
+                         (size_t)(mem_mb * 1048576.0), progress, NULL, Q);
+    if (st != AEF_OK) {
+        aef_cli_error(cmd, "GAFs at Mach %g: %s", cs->aero.dlm.mach, aef_status_str(st));
+        return 1;
+    }
+    st = aef_aero_write_gaf(dir, stem, cs->aero.nk, cs->aero.k, nm, cs->aero.dlm.mach,
+                            cs->aero.dlm.b_ref, Q);
+    if (st == AEF_OK && plotted) {
+        st = write_plot(dir, stem, nm);
+    }
+    if (st != AEF_OK) {
+        aef_cli_error(cmd, "%s: %s: %s", dir, stem, aef_status_str(st));
+        return 1;
+    }
+    return 0;
+}
+
+/* mach.csv: the list's index (the files' number) and Mach. */
+static aef_status_t write_mach_list(const char *dir, const double *mach, unsigned n)
+{
+    static const char *const names[2] = {"index", "mach"};
+    static const char *const units[2] = {"-", "-"};
+    char *path = aef_cli_join(dir, "mach.csv");
+    aef_csv_t csv;
+    unsigned i;
+    aef_status_t st = path != NULL ? aef_csv_open(&csv, path, "the Mach numbers of gaf_INDEX.bin",
+                                                  2, names, units)
+                                   : AEF_ERR_NOMEM;
+    for (i = 0; i < n && st == AEF_OK; ++i) {
+        const double row[2] = {i + 1.0, mach[i]};
+        st = aef_csv_row(&csv, row);
+    }
+    if (st == AEF_OK) {
+        st = aef_csv_close(&csv);
+    }
+    free(path);
+    return st;
+}
+
 int aef_cmd_aero(int argc, char **argv)
 {
     const char *case_path = NULL, *modes_path = "out/modes/fm_basis.bin", *dir = "out/aero";
@@ -285,7 +355,8 @@ int aef_cmd_aero(int argc, char **argv)
     double complex *Q = NULL;
     char err[512];
     aef_status_t st;
-    unsigned nm = 0;
+    double mach[AEF_MAX_MACH];
+    unsigned nm = 0, nmach = 0, im;
     int a, rc = 1, plotted, modes_given = 0;
     for (a = 1; a < argc; ++a) {
         if (strcmp(argv[a], "-h") == 0 || strcmp(argv[a], "--help") == 0) {
@@ -303,6 +374,18 @@ int aef_cmd_aero(int argc, char **argv)
         } else if (strcmp(argv[a], "--mem") == 0 && a + 1 < argc) {
             if (aef_cli_double(cmd, "--mem", argv[++a], 1.0, 1e6, &mem_mb) != 0) {
                 return 2;
+            }
+        } else if (strcmp(argv[a], "--mach") == 0 && a + 1 < argc) {
+            if (aef_cli_list(cmd, "--mach", argv[++a], 0.0, 0.99, AEF_MAX_MACH, mach,
+                             &nmach) != 0) {
+                return 2;
+            }
+            for (im = 1; im < nmach; ++im) {
+                if (!(mach[im] > mach[im - 1])) {
+                    aef_cli_error(cmd, "--mach: the list must rise (%g after %g)", mach[im],
+                                  mach[im - 1]);
+                    return 2;
+                }
             }
         } else if (argv[a][0] == '-' || case_path != NULL) {
             aef_cli_error(cmd, "unexpected argument '%s'", argv[a]);
@@ -324,9 +407,9 @@ int aef_cmd_aero(int argc, char **argv)
         aef_case_wing_t wg;
         st = aef_case_wing_load(case_path, &wg, err, sizeof err);
         if (st == AEF_OK) {
-            if (box_modes != NULL || scheme != NULL) {
-                aef_cli_error(cmd, "--box-modes and --scheme are for fin cases; a [wing] has "
-                                   "method and scheme keys");
+            if (box_modes != NULL || scheme != NULL || nmach > 0) {
+                aef_cli_error(cmd, "--box-modes, --scheme and --mach are for fin cases; a "
+                                   "[wing] has method, scheme and mach keys");
                 return 2;
             }
             return aef_aero_wing(cmd, &wg, modes_given ? modes_path : "out/modes/modes.bin",
@@ -343,7 +426,7 @@ int aef_cmd_aero(int argc, char **argv)
         return 1;
     }
     if (scheme != NULL) {
-        const double mach = cs.aero.dlm.mach, b = cs.aero.dlm.b_ref;
+        const double m0 = cs.aero.dlm.mach, b = cs.aero.dlm.b_ref;
         const int sym = cs.aero.dlm.symmetry;
         aef_dlm_scheme_t s;
         if (strcmp(scheme, "dhm") == 0) {
@@ -357,7 +440,7 @@ int aef_cmd_aero(int argc, char **argv)
             return 2;
         }
         aef_dlm_opts_default(&cs.aero.dlm, s);
-        cs.aero.dlm.mach = mach;
+        cs.aero.dlm.mach = m0;
         cs.aero.dlm.b_ref = b;
         cs.aero.dlm.symmetry = sym;
     }
@@ -378,40 +461,32 @@ int aef_cmd_aero(int argc, char **argv)
         aef_cli_error(cmd, "%s", aef_status_str(AEF_ERR_NOMEM));
         goto out;
     }
-    aef_cli_progress(cmd, "%u boxes (%u x (%u + %u)), %u modes, %u reduced frequencies, "
-                          "Mach %g, b_ref %g m, %s",
-                     mesh.nbox, cs.aero.nchord, cs.aero.nspan_lower, cs.aero.nspan_upper, nm,
-                     cs.aero.nk, cs.aero.dlm.mach, cs.aero.dlm.b_ref,
-                     cs.aero.dlm.scheme == AEF_DHM           ? "doublet-hybrid"
-                     : cs.aero.dlm.scheme == AEF_DLM_QUARTIC ? "doublet-lattice, quartic"
-                                                             : "doublet-lattice, parabolic");
-    st = aef_gaf_compute(&mesh, &cs.aero.dlm, cs.aero.nk, cs.aero.k, nm, hd, hc, dhc,
-                         (size_t)(mem_mb * 1048576.0), progress, NULL, Q);
-    if (st != AEF_OK) {
-        aef_cli_error(cmd, "GAFs: %s", aef_status_str(st));
-        goto out;
+    if (nmach == 0) {
+        mach[nmach++] = cs.aero.dlm.mach;
     }
-    st = aef_aero_write_gaf(dir, cs.aero.nk, cs.aero.k, nm, cs.aero.dlm.mach, cs.aero.dlm.b_ref,
-                            Q);
-    if (st == AEF_OK) {
-        st = write_boxes(dir, &mesh, nm, hd, hc, dhc);
+    plotted = aef_plot_available();
+    if (!plotted) {
+        aef_cli_progress(cmd, "gnuplot not found, no plots (tools/install-deps.sh installs it)");
+    }
+    for (im = 0; im < nmach; ++im) {
+        char stem[32];
+        snprintf(stem, sizeof stem, nmach > 1 ? "gaf_%u" : "gaf", im + 1);
+        cs.aero.dlm.mach = mach[im];
+        if (gaf_at(&cs, &mesh, nm, hd, hc, dhc, mem_mb, dir, stem, plotted, Q) != 0) {
+            goto out;
+        }
+    }
+    st = write_boxes(dir, &mesh, nm, hd, hc, dhc);
+    if (st == AEF_OK && nmach > 1) {
+        st = write_mach_list(dir, mach, nmach);
     }
     if (st != AEF_OK) {
         aef_cli_error(cmd, "%s: %s", dir, aef_status_str(st));
         goto out;
     }
-    plotted = aef_plot_available();
-    if (plotted) {
-        st = write_plot(dir, nm);
-        if (st != AEF_OK) {
-            aef_cli_error(cmd, "%s: gaf.png: %s", dir, aef_status_str(st));
-            goto out;
-        }
-    } else {
-        aef_cli_progress(cmd, "gnuplot not found, no gaf.png (tools/install-deps.sh installs it)");
-    }
-    aef_cli_progress(cmd, "wrote %s/gaf.bin, gaf.csv, boxes.csv%s", dir,
-                     plotted ? ", gaf.png" : "");
+    aef_cli_progress(cmd, "wrote %s/%s, boxes.csv%s", dir,
+                     nmach > 1 ? "gaf_1.bin ... (one per Mach), mach.csv" : "gaf.bin, gaf.csv",
+                     plotted ? ", the plots" : "");
     rc = 0;
 out:
     free(hd);

@@ -183,20 +183,6 @@ static aef_status_t write_plot(const char *png, const char *grid,
     return aef_plot_png(png, 1000, 900, script);
 }
 
-static int parse_list(const char *text, double *out, unsigned *n)
-{
-    char buf[512], *tok, *save = NULL;
-    snprintf(buf, sizeof buf, "%s", text);
-    *n = 0;
-    for (tok = strtok_r(buf, ",", &save); tok != NULL; tok = strtok_r(NULL, ",", &save)) {
-        if (*n == MAX_KT || aef_cli_double(cmd, "--k-theta", tok, 0.0, 1e12, &out[*n])) {
-            return 1;
-        }
-        ++*n;
-    }
-    return *n == 0;
-}
-
 /* A general structure case (aefin/case_struct.h): modes, frequencies,
  * shapes and the binary file (no fictitious mass, no root row). */
 static int run_struct_case(const char *case_path, const char *dir)
@@ -345,7 +331,7 @@ int aef_cmd_modes(int argc, char **argv)
         return 1;
     }
     if (klist != NULL) {
-        if (parse_list(klist, kt, &nkt)) {
+        if (aef_cli_list(cmd, "--k-theta", klist, 0.0, 1e12, MAX_KT, kt, &nkt)) {
             return 2;
         }
     } else {

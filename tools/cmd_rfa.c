@@ -2,7 +2,7 @@
  * `aefin rfa`: rational-function approximation of a GAF table (aefin/rfa.h)
  * for the time domain.
  *
- *   aefin rfa CASE.ini [--gaf FILE] [-o DIR]
+ *   aefin rfa CASE.ini [--gaf FILE ...] [-o DIR]
  *
  * Fits Roger and minimum-state approximations with 1 to [rfa] max_lags
  * lags (aefin/case_rfa.h) and keeps one: [rfa] lags of [rfa] method, or by
@@ -25,6 +25,17 @@
  *                   terms on 200 reduced frequencies)
  *   rfa.bin         the kept fit (aefin/rfa_file.h), for aefin tables
  *   rfa.png         error against lags; the diagonal terms, table and fit
+ *
+ * Several --gaf (the tables of `aefin aero --mach M1,M2,...`, one per
+ * Mach, on the same reduced frequencies, in order of rising Mach): one
+ * fit over all of them (aef_rfa_fit_mach), the lag roots and (minimum-
+ * state) D shared, so that the runtime can interpolate its tables in Mach
+ * (aefin/rt/schedule.h). The errors in rfa_errors.csv and the choice are
+ * then the worst over the Mach numbers; rfa_mach.csv (index, mach,
+ * err_max, err_rms, err_kmax) has the kept fit's per Mach, and the files
+ * above are written per Mach with the suffix _1, _2, ... (rfa_1.bin, the
+ * fit at the first Mach, for `aefin tables --rfa rfa_1.bin --rfa
+ * rfa_2.bin ...`).
  */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
@@ -47,8 +58,9 @@ static const char cmd[] = "rfa";
 
 static void usage(FILE *fp)
 {
-    fprintf(fp, "usage: aefin rfa CASE.ini [--gaf FILE] [-o DIR]\n"
-                "  --gaf FILE  gaf.bin from aefin aero (default out/aero/gaf.bin)\n"
+    fprintf(fp, "usage: aefin rfa CASE.ini [--gaf FILE ...] [-o DIR]\n"
+                "  --gaf FILE  gaf.bin from aefin aero (default out/aero/gaf.bin); repeated,\n"
+                "              tables at rising Mach fitted together (shared lags)\n"
                 "  -o DIR      output directory (default out/rfa; created)\n"
                 "The case's [rfa] section sets the method, the lag sweep, the target error\n"
                 "and the constraints (see the README).\n");
@@ -68,14 +80,23 @@ static void fit_opts(const aef_case_rfa_t *c, aef_rfa_kind_t kind, unsigned m, c
     o->weight_k = c->weight_k;
 }
 
-static aef_status_t write_outputs(const char *dir, const aef_gaf_file_t *g, const aef_rfa_t *r)
+/* dir/NAME SFX.EXT (sfx "" or "_1", ...) in a new heap string. */
+static char *suffixed(const char *dir, const char *name, const char *sfx, const char *ext)
+{
+    char file[96];
+    snprintf(file, sizeof file, "%s%s.%s", name, sfx, ext);
+    return aef_cli_join(dir, file);
+}
+
+static aef_status_t write_outputs(const char *dir, const char *sfx, const aef_gaf_file_t *g,
+                                  const aef_rfa_t *r)
 {
     static const char *const tn[3] = {"row", "col", "err"};
     static const char *const tu[3] = {"-", "-", "-"};
     static const char *const fn[7] = {"k", "row", "col", "re", "im", "fit_re", "fit_im"};
     static const char *const fu[7] = {"-", "-", "-", "m^2", "m^2", "m^2", "m^2"};
     const unsigned n = g->nm;
-    char *tp = aef_cli_join(dir, "rfa_terms.csv"), *fp = aef_cli_join(dir, "rfa_fit.csv");
+    char *tp = suffixed(dir, "rfa_terms", sfx, "csv"), *fp = suffixed(dir, "rfa_fit", sfx, "csv");
     double complex *Qp = malloc((size_t)n * n * sizeof *Qp);
     aef_csv_t csv;
     unsigned i, j, q;
@@ -117,7 +138,7 @@ static aef_status_t write_outputs(const char *dir, const aef_gaf_file_t *g, cons
         char **names = malloc((2 * (size_t)n + 1) * sizeof *names);
         const char **units = malloc((2 * (size_t)n + 1) * sizeof *units);
         double *row = malloc((2 * (size_t)n + 1) * sizeof *row);
-        char *cp = aef_cli_join(dir, "rfa_curve.csv");
+        char *cp = suffixed(dir, "rfa_curve", sfx, "csv");
         st = names != NULL && units != NULL && row != NULL && cp != NULL ? AEF_OK : AEF_ERR_NOMEM;
         for (i = 0; i <= 2 * n && st == AEF_OK; ++i) {
             names[i] = malloc(16);
@@ -158,11 +179,11 @@ static aef_status_t write_outputs(const char *dir, const aef_gaf_file_t *g, cons
     return st;
 }
 
-static aef_status_t plot(const char *dir, unsigned n, double target)
+static aef_status_t plot(const char *dir, const char *sfx, unsigned n, double target)
 {
     char script[4096], *ep = aef_cli_join(dir, "rfa_errors.csv");
-    char *fp = aef_cli_join(dir, "rfa_fit.csv"), *png = aef_cli_join(dir, "rfa.png");
-    char *cp = aef_cli_join(dir, "rfa_curve.csv");
+    char *fp = suffixed(dir, "rfa_fit", sfx, "csv"), *png = suffixed(dir, "rfa", sfx, "png");
+    char *cp = suffixed(dir, "rfa_curve", sfx, "csv");
     const unsigned nd = n < 4 ? n : 4;
     size_t len;
     unsigned j;
@@ -204,21 +225,127 @@ static aef_status_t plot(const char *dir, unsigned n, double target)
     return st;
 }
 
+/* The tables of the --gaf files: read, and checked to share the modes,
+ * the reduced frequencies and b_ref, at rising Mach. 0, or 1 with a
+ * message (the tables read so far freed, *n 0). */
+static int read_tables(const char *const *paths, unsigned n, aef_gaf_file_t *g)
+{
+    unsigned i, q;
+    for (i = 0; i < n; ++i) {
+        const aef_status_t st = aef_gaf_read(paths[i], &g[i]);
+        int bad = 0;
+        if (st != AEF_OK) {
+            aef_cli_error(cmd, "%s: %s (run aefin aero first)", paths[i], aef_status_str(st));
+            bad = 1;
+        } else if (i > 0 && (g[i].nm != g[0].nm || g[i].nk != g[0].nk ||
+                             g[i].b_ref != g[0].b_ref)) {
+            aef_cli_error(cmd, "%s: not the modes, reduced frequencies or b_ref of %s",
+                          paths[i], paths[0]);
+            bad = 2;
+        } else if (i > 0 && !(g[i].mach > g[i - 1].mach)) {
+            aef_cli_error(cmd, "%s: Mach %g after %g; give the tables in order of rising Mach",
+                          paths[i], g[i].mach, g[i - 1].mach);
+            bad = 2;
+        }
+        for (q = 0; bad == 0 && i > 0 && q < g[0].nk; ++q) {
+            if (g[i].k[q] != g[0].k[q]) {
+                aef_cli_error(cmd, "%s: reduced frequency %u is %g, %g in %s", paths[i], q + 1,
+                              g[i].k[q], g[0].k[q], paths[0]);
+                bad = 2;
+            }
+        }
+        if (bad != 0) {
+            unsigned j;
+            for (j = 0; j < (bad == 2 ? i + 1 : i); ++j) {
+                aef_gaf_file_free(&g[j]);
+            }
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* The worst of the fits' error measures over the Mach numbers. */
+static void worst(const aef_rfa_t *r, unsigned n, double *emax, double *erms, double *ekmax)
+{
+    unsigned i;
+    *emax = *erms = *ekmax = 0.0;
+    for (i = 0; i < n; ++i) {
+        *emax = fmax(*emax, r[i].err_max);
+        *erms = fmax(*erms, r[i].err_rms);
+        *ekmax = fmax(*ekmax, r[i].err_kmax);
+    }
+}
+
+static void free_fits(aef_rfa_t *r, unsigned n)
+{
+    unsigned i;
+    for (i = 0; i < n; ++i) {
+        aef_rfa_free(&r[i]);
+    }
+}
+
+/* The kept fits: rfa.bin (one Mach) or rfa_1.bin, ... with their tables'
+ * files and plots, and rfa_mach.csv. */
+static aef_status_t write_kept(const char *dir, const aef_gaf_file_t *g, const aef_rfa_t *keep,
+                               unsigned n, double target, int plotted)
+{
+    static const char *const mn[5] = {"index", "mach", "err_max", "err_rms", "err_kmax"};
+    static const char *const mu[5] = {"-", "-", "-", "-", "-"};
+    aef_status_t st = AEF_OK;
+    unsigned i;
+    for (i = 0; i < n && st == AEF_OK; ++i) {
+        char sfx[16], *path;
+        aef_rfa_meta_t meta;
+        snprintf(sfx, sizeof sfx, n > 1 ? "_%u" : "", i + 1);
+        meta.mach = g[i].mach;
+        meta.b_ref = g[i].b_ref;
+        meta.k_min = g[i].k[0];
+        meta.k_max = g[i].k[g[i].nk - 1];
+        path = suffixed(dir, "rfa", sfx, "bin");
+        st = path != NULL ? aef_rfa_write(path, &keep[i], &meta) : AEF_ERR_NOMEM;
+        free(path);
+        if (st == AEF_OK) {
+            st = write_outputs(dir, sfx, &g[i], &keep[i]);
+        }
+        if (st == AEF_OK && plotted) {
+            st = plot(dir, sfx, g[i].nm, target);
+        }
+    }
+    if (st == AEF_OK && n > 1) {
+        char *path = aef_cli_join(dir, "rfa_mach.csv");
+        aef_csv_t csv;
+        st = path != NULL ? aef_csv_open(&csv, path, "the kept fit's errors per Mach", 5, mn, mu)
+                          : AEF_ERR_NOMEM;
+        for (i = 0; i < n && st == AEF_OK; ++i) {
+            const double row[5] = {i + 1.0, g[i].mach, keep[i].err_max, keep[i].err_rms,
+                                   keep[i].err_kmax};
+            st = aef_csv_row(&csv, row);
+        }
+        if (st == AEF_OK) {
+            st = aef_csv_close(&csv);
+        }
+        free(path);
+    }
+    return st;
+}
+
 int aef_cmd_rfa(int argc, char **argv)
 {
     static const char *const en[7] = {"method",  "lags",     "states", "err_max",
                                       "err_rms", "err_kmax", "seconds"};
     static const char *const eu[7] = {"-", "-", "-", "-", "-", "-", "s"};
-    const char *case_path = NULL, *gaf = "out/aero/gaf.bin", *dir = "out/rfa";
+    const char *case_path = NULL, *gaf[AEF_MAX_MACH] = {"out/aero/gaf.bin"}, *dir = "out/rfa";
     aef_case_rfa_t c;
-    aef_gaf_file_t g;
-    aef_rfa_t keep;
-    aef_rfa_meta_t meta;
+    aef_gaf_file_t g[AEF_MAX_MACH];
+    aef_rfa_t keep[AEF_MAX_MACH];
     aef_csv_t csv;
     char err[512], *path = NULL;
     double *a2 = NULL;
-    unsigned kind, m, keep_m = 0;
-    double keep_err = INFINITY;
+    const double *a2p[AEF_MAX_MACH];
+    const double complex *Qp[AEF_MAX_MACH];
+    unsigned kind, m, keep_m = 0, ngaf = 0, i;
+    double keep_err = INFINITY, emax, erms, ekmax;
     int a, rc = 1, have_keep = 0, plotted;
     aef_status_t st;
     for (a = 1; a < argc; ++a) {
@@ -228,7 +355,12 @@ int aef_cmd_rfa(int argc, char **argv)
         } else if (strcmp(argv[a], "-o") == 0 && a + 1 < argc) {
             dir = argv[++a];
         } else if (strcmp(argv[a], "--gaf") == 0 && a + 1 < argc) {
-            gaf = argv[++a];
+            if (ngaf == AEF_MAX_MACH) {
+                aef_cli_error(cmd, "--gaf: more than %d tables (the runtime's AEF_MAX_MACH)",
+                              AEF_MAX_MACH);
+                return 2;
+            }
+            gaf[ngaf++] = argv[++a];
         } else if (argv[a][0] == '-' || case_path != NULL) {
             aef_cli_error(cmd, "unexpected argument '%s'", argv[a]);
             usage(stderr);
@@ -241,47 +373,64 @@ int aef_cmd_rfa(int argc, char **argv)
         usage(stderr);
         return 2;
     }
+    ngaf = ngaf > 0 ? ngaf : 1;
     st = aef_case_rfa_load(case_path, &c, err, sizeof err);
     if (st != AEF_OK) {
         aef_cli_error(cmd, "%s", st == AEF_ERR_PARSE ? err : aef_status_str(st));
         return 1;
     }
-    st = aef_gaf_read(gaf, &g);
-    if (st != AEF_OK) {
-        aef_cli_error(cmd, "%s: %s (run aefin aero first)", gaf, aef_status_str(st));
+    if (read_tables(gaf, ngaf, g) != 0) {
         return 1;
     }
-    memset(&keep, 0, sizeof keep);
-    a2 = malloc((size_t)g.nm * g.nm * sizeof *a2);
-    if (a2 == NULL || aef_rfa_apparent_mass(g.nk, g.k, g.nm, g.Q, a2) != AEF_OK) {
-        aef_cli_error(cmd, "%s: the apparent mass needs two reduced frequencies", gaf);
-        goto out;
+    memset(keep, 0, sizeof keep);
+    a2 = malloc((size_t)ngaf * g[0].nm * g[0].nm * sizeof *a2);
+    for (i = 0; i < ngaf; ++i) {
+        if (a2 == NULL ||
+            aef_rfa_apparent_mass(g[i].nk, g[i].k, g[i].nm, g[i].Q,
+                                  a2 + (size_t)i * g[0].nm * g[0].nm) != AEF_OK) {
+            aef_cli_error(cmd, "%s: the apparent mass needs two reduced frequencies", gaf[i]);
+            goto out;
+        }
+        a2p[i] = a2 + (size_t)i * g[0].nm * g[0].nm;
+        Qp[i] = g[i].Q;
     }
     st = aef_mkdirs(dir);
     path = aef_cli_join(dir, "rfa_errors.csv");
     if (st == AEF_OK) {
-        st = path != NULL ? aef_csv_open(&csv, path, "fit error against lags", 7, en, eu)
+        st = path != NULL ? aef_csv_open(&csv, path,
+                                         ngaf > 1 ? "fit error against lags, the worst Mach's"
+                                                  : "fit error against lags",
+                                         7, en, eu)
                           : AEF_ERR_NOMEM;
     }
     if (st != AEF_OK) {
         aef_cli_error(cmd, "%s: %s", dir, aef_status_str(st));
         goto out;
     }
-    aef_cli_progress(cmd, "%u modes, %u reduced frequencies %g..%g, Mach %g; lags 1..%u%s", g.nm,
-                     g.nk, g.k[0], g.k[g.nk - 1], g.mach, c.max_lags,
-                     c.optimize ? ", minimum-state roots optimized" : "");
+    if (ngaf > 1) {
+        aef_cli_progress(cmd, "%u modes, %u reduced frequencies %g..%g, Mach %g to %g (%u "
+                              "tables, lags shared); lags 1..%u%s",
+                         g[0].nm, g[0].nk, g[0].k[0], g[0].k[g[0].nk - 1], g[0].mach,
+                         g[ngaf - 1].mach, ngaf, c.max_lags,
+                         c.optimize ? ", minimum-state roots optimized" : "");
+    } else {
+        aef_cli_progress(cmd, "%u modes, %u reduced frequencies %g..%g, Mach %g; lags 1..%u%s",
+                         g[0].nm, g[0].nk, g[0].k[0], g[0].k[g[0].nk - 1], g[0].mach,
+                         c.max_lags, c.optimize ? ", minimum-state roots optimized" : "");
+    }
     for (kind = 0; kind < 2 && st == AEF_OK; ++kind) {
         for (m = 1; m <= c.max_lags && st == AEF_OK; ++m) {
             aef_rfa_opts_t o;
-            aef_rfa_t r;
+            aef_rfa_t r[AEF_MAX_MACH];
             const double t0 = aef_cli_now();
             aef_status_t sf;
-            fit_opts(&c, (aef_rfa_kind_t)kind, m, a2, &o);
-            sf = aef_rfa_fit(g.nk, g.k, g.nm, g.Q, &o, &r);
+            fit_opts(&c, (aef_rfa_kind_t)kind, m, NULL, &o);
+            sf = aef_rfa_fit_mach(ngaf, g[0].nk, g[0].k, g[0].nm, Qp, c.a2 == 2 ? a2p : NULL, &o,
+                                  r);
             if (sf == AEF_ERR_RANGE) {
                 aef_cli_progress(cmd, "%s with %u lags: not fitted (%u reduced frequencies are "
                                       "too few for its unknowns)",
-                                 kind == 0 ? "Roger" : "minimum-state", m, g.nk);
+                                 kind == 0 ? "Roger" : "minimum-state", m, g[0].nk);
                 continue;
             }
             if (sf != AEF_OK) {
@@ -290,30 +439,29 @@ int aef_cmd_rfa(int argc, char **argv)
                 st = sf;
                 break;
             }
+            worst(r, ngaf, &emax, &erms, &ekmax);
             {
-                const double row[7] = {kind + 1.0, m,          r.nl,        r.err_max,
-                                       r.err_rms,  r.err_kmax, aef_cli_now() - t0};
+                const double row[7] = {kind + 1.0, m,     r[0].nl, emax,
+                                       erms,       ekmax, aef_cli_now() - t0};
                 st = aef_csv_row(&csv, row);
             }
             aef_cli_progress(cmd, "%-13s %u lags (%3u states): max %.4f, rms %.4f, "
-                                  "frequency-normalized max %.4f",
-                             kind == 0 ? "Roger" : "minimum-state", m, r.nl, r.err_max, r.err_rms,
-                             r.err_kmax);
+                                  "frequency-normalized max %.4f%s",
+                             kind == 0 ? "Roger" : "minimum-state", m, r[0].nl, emax, erms,
+                             ekmax, ngaf > 1 ? " (the worst Mach's)" : "");
             /* keep: the asked count, or the smallest within target that
              * fits the runtime (else the best that fits) */
             if ((aef_rfa_kind_t)kind == c.kind &&
                 (c.lags > 0 ? m == c.lags
-                            : r.nl <= AEF_MAX_LAGS && !(keep_err <= c.target) &&
-                                  (r.err_max <= c.target || r.err_max < keep_err))) {
-                if (have_keep) {
-                    aef_rfa_free(&keep);
-                }
-                keep = r;
+                            : r[0].nl <= AEF_MAX_LAGS && !(keep_err <= c.target) &&
+                                  (emax <= c.target || emax < keep_err))) {
+                free_fits(keep, ngaf);
+                memcpy(keep, r, ngaf * sizeof r[0]);
                 keep_m = m;
-                keep_err = r.err_max;
+                keep_err = emax;
                 have_keep = 1;
             } else {
-                aef_rfa_free(&r);
+                free_fits(r, ngaf);
             }
         }
     }
@@ -330,43 +478,40 @@ int aef_cmd_rfa(int argc, char **argv)
         }
         goto out;
     }
-    if (!(keep.err_max <= c.target)) {
+    if (!(keep_err <= c.target)) {
         aef_cli_progress(cmd, "warning: no fit within the target %g that fits the runtime's %d lag "
                               "states; kept the best, %.4f",
-                         c.target, AEF_MAX_LAGS, keep.err_max);
+                         c.target, AEF_MAX_LAGS, keep_err);
     }
-    meta.mach = g.mach;
-    meta.b_ref = g.b_ref;
-    meta.k_min = g.k[0];
-    meta.k_max = g.k[g.nk - 1];
-    free(path);
-    path = aef_cli_join(dir, "rfa.bin");
-    st = path != NULL ? aef_rfa_write(path, &keep, &meta) : AEF_ERR_NOMEM;
-    if (st == AEF_OK) {
-        st = write_outputs(dir, &g, &keep);
-    }
+    plotted = aef_plot_available();
+    st = write_kept(dir, g, keep, ngaf, c.target, plotted);
     if (st != AEF_OK) {
         aef_cli_error(cmd, "%s: %s", dir, aef_status_str(st));
         goto out;
     }
+    worst(keep, ngaf, &emax, &erms, &ekmax);
     aef_cli_progress(cmd, "kept: %s, %u lags (%u lag states), normalized max error %.4f, "
-                          "frequency-normalized %.4f",
-                     c.kind == AEF_RFA_ROGER ? "Roger" : "minimum-state", keep_m, keep.nl,
-                     keep.err_max, keep.err_kmax);
-    plotted = aef_plot_available();
-    if (plotted && plot(dir, g.nm, c.target) != AEF_OK) {
-        aef_cli_error(cmd, "%s: rfa.png failed", dir);
-        goto out;
+                          "frequency-normalized %.4f%s",
+                     c.kind == AEF_RFA_ROGER ? "Roger" : "minimum-state", keep_m, keep[0].nl,
+                     emax, ekmax, ngaf > 1 ? " (the worst Mach's)" : "");
+    if (ngaf > 1) {
+        aef_cli_progress(cmd, "wrote %s/rfa_errors.csv, rfa_mach.csv and per Mach rfa_N.bin, "
+                              "rfa_terms_N.csv, rfa_fit_N.csv, rfa_curve_N.csv%s (N = 1..%u)",
+                         dir, plotted ? ", rfa_N.png" : "", ngaf);
+    } else {
+        aef_cli_progress(cmd, "wrote %s/rfa_errors.csv, rfa_terms.csv, rfa_fit.csv, "
+                              "rfa_curve.csv, rfa.bin%s",
+                         dir, plotted ? ", rfa.png" : "");
     }
-    aef_cli_progress(cmd, "wrote %s/rfa_errors.csv, rfa_terms.csv, rfa_fit.csv, rfa_curve.csv, rfa.bin%s", dir,
-                     plotted ? ", rfa.png" : "");
     rc = 0;
 out:
     if (have_keep) {
-        aef_rfa_free(&keep);
+        free_fits(keep, ngaf);
     }
     free(path);
     free(a2);
-    aef_gaf_file_free(&g);
+    for (i = 0; i < ngaf; ++i) {
+        aef_gaf_file_free(&g[i]);
+    }
     return rc;
 }

@@ -4,8 +4,18 @@
  * its freeplay or by the case's actuator drive train, and the optional LCO
  * monitoring points of `aefin lco`.
  *
- *   aefin tables CASE.ini [--modes FILE] [--rfa FILE] [--actuator]
+ *   aefin tables CASE.ini [--modes FILE] [--rfa FILE ...] [--actuator]
  *                [--freeplay ANGLE] [--lco FILE [--lco-set N]] [--symbol NAME] [-o DIR]
+ *
+ * Several --rfa (the fits of one `aefin rfa` over several Mach numbers,
+ * rfa_1.bin, rfa_2.bin, ... in order of rising Mach) make a schedule
+ * (aefin/rt/schedule.h): model.c defines NAME_1 .. NAME_n and
+ * NAME_schedule, model.h declares them with NAME_count, and
+ * schedule.blob holds the tables' blobs (aef_schedule_from_blob). It
+ * prints each table's flutter point, the flutter point of the model
+ * interpolated at each interval's midpoint and, with three or more
+ * tables, a bound on the interpolation error of the GAFs there. A
+ * schedule takes no --lco (a branch is one Mach number's).
  *
  * Writes into DIR (default out/tables): model.c and model.h (the C source
  * table for firmware, `const aef_model_t NAME`, default aef_table_fin) and
@@ -15,6 +25,7 @@
  * flutter point of the table's own state space (every joint in contact) at
  * the case's [flutter] density, the check against the flutter stage.
  */
+#include <complex.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,6 +39,7 @@
 #include "aefin/fin_table.h"
 #include "aefin/ini_lines.h"
 #include "aefin/model_flutter.h"
+#include "aefin/rt/schedule.h"
 #include "aefin/rt/version.h"
 #include "aefin/sha256.h"
 #include "aefin/table.h"
@@ -40,11 +52,13 @@ static const char cmd[] = "tables";
 static void usage(FILE *fp)
 {
     fprintf(fp,
-            "usage: aefin tables CASE.ini [--modes FILE] [--rfa FILE] [--actuator]\n"
+            "usage: aefin tables CASE.ini [--modes FILE] [--rfa FILE ...] [--actuator]\n"
             "                    [--freeplay ANGLE] [--lco FILE [--lco-set N]] [--symbol NAME]\n"
             "                    [--real double|float] [-o DIR]\n"
             "  --modes FILE     modes file (default out/modes/fm_basis.bin)\n"
-            "  --rfa FILE       fit from aefin rfa (default out/rfa/rfa.bin)\n"
+            "  --rfa FILE       fit from aefin rfa (default out/rfa/rfa.bin); repeated, the\n"
+            "                   fits of one aefin rfa over several Mach numbers (rising):\n"
+            "                   a schedule, schedule.blob instead of model.blob\n"
             "  --actuator       hold the root by the case's [actuator] drive train (its\n"
             "                   transmission freeplay the joint); default: the root spring\n"
             "  --freeplay A     the root spring's half-gap (e.g. 0.5 mrad; default the\n"
@@ -110,20 +124,135 @@ static int load_lco(const char *path, int set, unsigned *n, double *amp, double 
     return 0;
 }
 
+/* The flutter point of a table's own state space (every joint in
+ * contact), for comparison with aefin flutter; *U 0 when none. */
+static void table_flutter(const aef_model_t *m, const aef_case_flutter_t *cf, double *U,
+                          double *f)
+{
+    double w;
+    const double umax = cf->speed_max > 0.0 ? cf->speed_max : 2000.0;
+    if (aef_model_flutter(m, cf->rho, umax / 400.0, umax, 400, U, &w) == AEF_OK) {
+        *f = w / 6.283185307179586;
+    } else {
+        *U = *f = 0.0;
+    }
+}
+
+static void print_flutter(const aef_model_t *m, const aef_case_flutter_t *cf)
+{
+    double U, f;
+    table_flutter(m, cf, &U, &f);
+    if (U > 0.0) {
+        aef_cli_progress(cmd, "its state space (joints in contact) flutters at %.2f m/s, "
+                              "%.2f Hz (rho %g kg/m^3)",
+                         U, f, cf->rho);
+    } else {
+        aef_cli_progress(cmd, "its state space (joints in contact): no flutter up to %g m/s",
+                         cf->speed_max > 0.0 ? cf->speed_max : 2000.0);
+    }
+}
+
+/* Largest |Q(ik)| of fit rb over k in [k_min, k_max] (9 points) and the
+ * largest |Q''(ik)| in the interpolation's variable s (the Prandtl-Glauert
+ * factor, aefin/rt/schedule.h) by the divided difference of the fits ra,
+ * rb, rc at steps ha (a to b) and hb (b to c) in s:
+ * Q'' = 2 ((Q_c - Q_b) / hb - (Q_b - Q_a) / ha) / (ha + hb). */
+static void second_difference(const aef_rfa_t *ra, const aef_rfa_t *rb, const aef_rfa_t *rc,
+                              double ha, double hb, double k_min, double k_max, double *qmax,
+                              double *d2max)
+{
+    const size_t nn = (size_t)rb->n * rb->n;
+    double complex *q = malloc(3 * nn * sizeof *q);
+    unsigned j;
+    size_t e;
+    *qmax = *d2max = 0.0;
+    for (j = 0; q != NULL && j < 9; ++j) {
+        const double complex p = (double complex)I * (k_min + (k_max - k_min) * j / 8.0);
+        aef_rfa_eval(ra, p, q);
+        aef_rfa_eval(rb, p, q + nn);
+        aef_rfa_eval(rc, p, q + 2 * nn);
+        for (e = 0; e < nn; ++e) {
+            *qmax = fmax(*qmax, cabs(q[nn + e]));
+            *d2max = fmax(*d2max, cabs(2.0 * ((q[2 * nn + e] - q[nn + e]) / hb -
+                                              (q[nn + e] - q[e]) / ha) /
+                                       (ha + hb)));
+        }
+    }
+    free(q);
+}
+
+/* The Prandtl-Glauert factor, the schedule's interpolation variable. */
+static double pg_factor(double mach)
+{
+    return 1.0 / sqrt(1.0 - mach * mach);
+}
+
+/*
+ * A schedule's tables: that they form one (aef_schedule_init: rising
+ * Mach, one fit's shared parts), then per interval the flutter point of
+ * the model interpolated at its midpoint and, with three or more tables,
+ * the bound on the interpolation error of Q, (ds)^2 / 8 max |Q''| in the
+ * interpolation variable s, relative to max |Q|, with Q'' from the second
+ * difference of the three tables nearest the interval.
+ */
+static aef_status_t check_schedule(const aef_model_t *const *models, unsigned n,
+                                   const aef_rfa_t *r, const aef_case_flutter_t *cf)
+{
+    static aef_schedule_t s;
+    static aef_model_mach_t mm;
+    aef_status_t st = aef_schedule_init(&s, models, n);
+    unsigned i;
+    if (st != AEF_OK) {
+        aef_cli_error(cmd, "the tables do not form a schedule: %s (%s)", aef_status_str(st),
+                      st == AEF_ERR_RANGE ? "give the fits in order of rising Mach"
+                                          : "fit them together: aefin rfa with one --gaf per "
+                                            "Mach");
+        return st;
+    }
+    for (i = 0; i + 1 < n; ++i) {
+        const double m0 = models[i]->mach, m1 = models[i + 1]->mach, mid = 0.5 * (m0 + m1);
+        double U, f;
+        st = aef_schedule_interp(&s, mid, &mm);
+        if (st != AEF_OK) {
+            return st;
+        }
+        table_flutter(&mm.model, cf, &U, &f);
+        if (n >= 3) {
+            const unsigned c = i == 0 ? 1 : i + 1 < n - 1 ? i : n - 2; /* the centre */
+            const double ha = pg_factor(models[c]->mach) - pg_factor(models[c - 1]->mach);
+            const double hb = pg_factor(models[c + 1]->mach) - pg_factor(models[c]->mach);
+            const double hs = pg_factor(m1) - pg_factor(m0);
+            double qmax, d2;
+            second_difference(&r[c - 1], &r[c], &r[c + 1], ha, hb, models[c]->k_min,
+                              models[c]->k_max, &qmax, &d2);
+            aef_cli_progress(cmd, "Mach %.4g (between %g and %g): %s%.2f m/s, %.2f Hz; "
+                                  "interpolation error of Q at most ~%.3g %% of its largest",
+                             mid, m0, m1, U > 0.0 ? "flutter " : "no flutter ", U, f,
+                             100.0 * hs * hs / 8.0 * d2 / qmax);
+        } else {
+            aef_cli_progress(cmd, "Mach %.4g (between %g and %g): %s%.2f m/s, %.2f Hz",
+                             mid, m0, m1, U > 0.0 ? "flutter " : "no flutter ", U, f);
+        }
+    }
+    return AEF_OK;
+}
+
 int aef_cmd_tables(int argc, char **argv)
 {
-    const char *case_path = NULL, *modes = "out/modes/fm_basis.bin", *rfa = "out/rfa/rfa.bin";
+    const char *case_path = NULL, *modes = "out/modes/fm_basis.bin";
+    const char *rfa[AEF_MAX_MACH] = {"out/rfa/rfa.bin"};
     const char *lco = NULL, *symbol = "aef_table_fin", *dir = "out/tables", *freeplay = NULL;
     long lco_set = 1;
     int a, rc = 1, actuator = 0;
-    unsigned es = 8;
+    unsigned es = 8, nrfa = 0, nt = 0, i;
     aef_modes_file_t mf;
-    aef_rfa_t r;
-    aef_rfa_meta_t meta;
+    aef_rfa_t r[AEF_MAX_MACH];
+    aef_rfa_meta_t meta[AEF_MAX_MACH];
     aef_case_actuator_t ca;
     aef_case_flutter_t cf;
     aef_fin_table_opts_t o;
-    aef_fin_table_t t;
+    aef_fin_table_t t[AEF_MAX_MACH];
+    const aef_model_t *models[AEF_MAX_MACH];
     aef_sha256_t h;
     unsigned char hash[AEF_INPUT_HASH_LEN];
     double amp[AEF_MAX_LCO_POINTS], spd[AEF_MAX_LCO_POINTS], frq[AEF_MAX_LCO_POINTS];
@@ -139,7 +268,12 @@ int aef_cmd_tables(int argc, char **argv)
         } else if (strcmp(argv[a], "--modes") == 0 && a + 1 < argc) {
             modes = argv[++a];
         } else if (strcmp(argv[a], "--rfa") == 0 && a + 1 < argc) {
-            rfa = argv[++a];
+            if (nrfa == AEF_MAX_MACH) {
+                aef_cli_error(cmd, "--rfa: more than %d fits (the runtime's AEF_MAX_MACH)",
+                              AEF_MAX_MACH);
+                return 2;
+            }
+            rfa[nrfa++] = argv[++a];
         } else if (strcmp(argv[a], "--lco") == 0 && a + 1 < argc) {
             lco = argv[++a];
         } else if (strcmp(argv[a], "--lco-set") == 0 && a + 1 < argc) {
@@ -168,10 +302,13 @@ int aef_cmd_tables(int argc, char **argv)
             case_path = argv[a];
         }
     }
-    if (case_path == NULL || (actuator && freeplay != NULL)) {
+    nrfa = nrfa > 0 ? nrfa : 1;
+    if (case_path == NULL || (actuator && freeplay != NULL) || (nrfa > 1 && lco != NULL)) {
         if (case_path != NULL) {
-            aef_cli_error(cmd, "--freeplay is the root spring's; with --actuator the train's "
-                               "[actuator] freeplay is the joint's");
+            aef_cli_error(cmd, nrfa > 1 ? "--lco: a branch is one Mach number's; give it to a "
+                                          "single table, not a schedule"
+                                        : "--freeplay is the root spring's; with --actuator "
+                                          "the train's [actuator] freeplay is the joint's");
         }
         usage(stderr);
         return 2;
@@ -222,15 +359,15 @@ int aef_cmd_tables(int argc, char **argv)
     if (st == AEF_OK) {
         st = aef_sha256_file(&h, modes);
     }
-    if (st == AEF_OK) {
-        st = aef_sha256_file(&h, rfa);
+    for (i = 0; i < nrfa && st == AEF_OK; ++i) {
+        st = aef_sha256_file(&h, rfa[i]);
     }
     if (st == AEF_OK && lco != NULL) {
         st = aef_sha256_file(&h, lco);
     }
     if (st != AEF_OK) {
-        aef_cli_error(cmd, "cannot read an input (%s, %s, %s%s%s)", case_path, modes, rfa,
-                      lco != NULL ? ", " : "", lco != NULL ? lco : "");
+        aef_cli_error(cmd, "cannot read an input (%s, %s, %s%s%s%s)", case_path, modes, rfa[0],
+                      nrfa > 1 ? ", ..." : "", lco != NULL ? ", " : "", lco != NULL ? lco : "");
         return 1;
     }
     snprintf(opts, sizeof opts, "actuator %d delta %.17g k_theta %.17g lco_set %ld symbol %s%s",
@@ -244,66 +381,73 @@ int aef_cmd_tables(int argc, char **argv)
         aef_cli_error(cmd, "%s: %s (run aefin modes first)", modes, aef_status_str(st));
         return 1;
     }
-    st = aef_rfa_read(rfa, &r, &meta);
-    if (st != AEF_OK) {
-        aef_cli_error(cmd, "%s: %s (run aefin rfa first)", rfa, aef_status_str(st));
-        aef_modes_file_free(&mf);
-        return 1;
+    memset(r, 0, sizeof r);
+    for (i = 0; i < nrfa; ++i) {
+        st = aef_rfa_read(rfa[i], &r[i], &meta[i]);
+        if (st != AEF_OK) {
+            aef_cli_error(cmd, "%s: %s (run aefin rfa first)", rfa[i], aef_status_str(st));
+            goto out;
+        }
+        st = aef_fin_table_build(&mf, &r[i], &meta[i], &o, &t[nt]);
+        if (st != AEF_OK) {
+            aef_cli_error(cmd, "%s: the model table: %s (%u modes, %u lag states; the runtime "
+                               "holds %d and %d)",
+                          rfa[i], aef_status_str(st), mf.nm, r[i].nl, AEF_MAX_MODES,
+                          AEF_MAX_LAGS);
+            goto out;
+        }
+        models[nt] = &t[nt].model;
+        ++nt;
+        aef_cli_progress(cmd, "%u modes, %u extra DOFs, %u lag states, %u joint%s%s, %u LCO "
+                              "points, Mach %g",
+                         t[i].model.nm, t[i].model.na, t[i].model.nl, t[i].model.nj,
+                         t[i].model.nj == 1 ? "" : "s",
+                         t[i].model.nj == 0 ? ""
+                         : actuator         ? " (load-link transmission)"
+                                            : " (root spring)",
+                         t[i].model.n_lco, t[i].model.mach);
+        print_flutter(&t[i].model, &cf);
     }
-    st = aef_fin_table_build(&mf, &r, &meta, &o, &t);
-    if (st != AEF_OK) {
-        aef_cli_error(cmd, "the model table: %s (%u modes, %u lag states; the runtime holds %d "
-                           "and %d)",
-                      aef_status_str(st), mf.nm, r.nl, AEF_MAX_MODES, AEF_MAX_LAGS);
-        goto out;
-    }
-    aef_cli_progress(cmd, "%u modes, %u extra DOFs, %u lag states, %u joint%s%s, %u LCO points, "
-                          "Mach %g",
-                     t.model.nm, t.model.na, t.model.nl, t.model.nj, t.model.nj == 1 ? "" : "s",
-                     t.model.nj == 0 ? ""
-                     : actuator      ? " (load-link transmission)"
-                                     : " (root spring)",
-                     t.model.n_lco, t.model.mach);
     st = aef_mkdirs(dir);
     c_path = aef_cli_join(dir, "model.c");
     h_path = aef_cli_join(dir, "model.h");
-    b_path = aef_cli_join(dir, "model.blob");
-    if (st == AEF_OK) {
-        st = c_path == NULL || h_path == NULL || b_path == NULL
-                 ? AEF_ERR_NOMEM
-                 : aef_table_write_c_as(&t.model, es, symbol, c_path, h_path);
+    b_path = aef_cli_join(dir, nt > 1 ? "schedule.blob" : "model.blob");
+    if (st == AEF_OK && (c_path == NULL || h_path == NULL || b_path == NULL)) {
+        st = AEF_ERR_NOMEM;
+    }
+    if (st == AEF_OK && nt > 1) {
+        st = check_schedule(models, nt, r, &cf);
     }
     if (st == AEF_OK) {
-        st = aef_table_write_blob_as(&t.model, es, b_path);
+        st = nt > 1 ? aef_table_write_c_schedule_as(models, nt, es, symbol, c_path, h_path)
+                    : aef_table_write_c_as(models[0], es, symbol, c_path, h_path);
+    }
+    if (st == AEF_OK) {
+        st = nt > 1 ? aef_table_write_schedule_blob_as(models, nt, es, b_path)
+                    : aef_table_write_blob_as(models[0], es, b_path);
     }
     if (st != AEF_OK) {
         aef_cli_error(cmd, "%s: %s", dir, aef_status_str(st));
-        aef_fin_table_free(&t);
         goto out;
     }
-    {
-        /* the table's own flutter point, for comparison with aefin flutter */
-        double U, w;
-        const double umax = cf.speed_max > 0.0 ? cf.speed_max : 2000.0;
-        const aef_status_t sf = aef_model_flutter(&t.model, cf.rho, umax / 400.0, umax, 400, &U, &w);
-        if (sf == AEF_OK) {
-            aef_cli_progress(cmd, "its state space (joints in contact) flutters at %.2f m/s, "
-                                  "%.2f Hz (rho %g kg/m^3)",
-                             U, w / 6.283185307179586, cf.rho);
-        } else {
-            aef_cli_progress(cmd, "its state space (joints in contact): no flutter up to %g m/s "
-                                  "(%s)",
-                             umax, aef_status_str(sf));
-        }
+    if (nt > 1) {
+        aef_cli_progress(cmd, "wrote %s/model.c, model.h, schedule.blob (%u tables, symbols "
+                              "%s_1 .. %s_%u, %s_schedule)",
+                         dir, nt, symbol, symbol, nt, symbol);
+    } else {
+        aef_cli_progress(cmd, "wrote %s/model.c, model.h, model.blob (symbol %s)", dir, symbol);
     }
-    aef_cli_progress(cmd, "wrote %s/model.c, model.h, model.blob (symbol %s)", dir, symbol);
-    aef_fin_table_free(&t);
     rc = 0;
 out:
+    for (i = 0; i < nt; ++i) {
+        aef_fin_table_free(&t[i]);
+    }
+    for (i = 0; i < nrfa; ++i) {
+        aef_rfa_free(&r[i]);
+    }
     free(c_path);
     free(h_path);
     free(b_path);
-    aef_rfa_free(&r);
     aef_modes_file_free(&mf);
     return rc;
 }

@@ -55,6 +55,26 @@ aef_status_t aef_table_write_c(const aef_model_t *model, const char *symbol,
                                const char *c_path, const char *h_path);
 
 /*
+ * A schedule over Mach (aefin/rt/schedule.h): n tables (1..AEF_MAX_MACH,
+ * AEF_ERR_RANGE otherwise) of rising Mach, each validated as above.
+ * aef_table_write_schedule_blob_as writes their blobs one after another,
+ * each zero-padded to a multiple of 8 bytes (aef_schedule_from_blob);
+ * aef_table_write_c_schedule_as the C source defining `const aef_model_t
+ * <symbol>_1` .. `<symbol>_<n>` (a section bitwise equal to the first
+ * table's, as the structure, D and R of one fit are, points to the first
+ * table's array instead of a copy) and `const aef_model_t *const
+ * <symbol>_schedule[n]`, and a header declaring them with the constant
+ * <symbol>_count = n, for aef_schedule_init(&s, <symbol>_schedule,
+ * <symbol>_count). Whether the tables form a schedule (shared parts, rising
+ * Mach) is aef_schedule_init's check, not the writers'.
+ */
+aef_status_t aef_table_write_schedule_blob_as(const aef_model_t *const *models, unsigned n,
+                                              unsigned es, const char *path);
+aef_status_t aef_table_write_c_schedule_as(const aef_model_t *const *models, unsigned n,
+                                           unsigned es, const char *symbol,
+                                           const char *c_path, const char *h_path);
+
+/*
  * aef_table_read_blob: the blob file at path into a new 8-byte aligned
  * heap buffer (*buf, the caller's to free(); NULL on failure) viewed as
  * *model (aef_model_from_blob: the view points into *buf). AEF_ERR_IO
