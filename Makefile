@@ -209,22 +209,53 @@ $(addsuffix /.stamp,$(FIN_MORE)): %/.stamp: $(FIN_TAB)/.stamp $(AEFIN) data/fin/
 $(addsuffix /model.c,$(FIN_TAB) $(FIN_MORE)): %/model.c: %/.stamp
 $(addsuffix /model.h,$(FIN_TAB) $(FIN_MORE)): %/model.h: %/.stamp
 
+# A schedule over Mach of the root-spring table, for the steps image's
+# change of Mach: the case with [rfa] lags = 4 (the root table's count),
+# GAFs at Mach 0.5 and 0.7 (the case's), one fit over both, the tables
+# (C symbols aef_table_fin_sched_1, _2, aef_table_fin_sched_schedule; and
+# the float ones, aef_table_fin_sched_f32_...).
+FIN_SCHED_FIT := $(GEN_DIR)/fin/sched_fit
+FIN_SCHED := $(GEN_DIR)/fin/sched
+FIN_SCHED_f32 := $(GEN_DIR)/fin/sched_f32
+FIN_OPTS_sched := --freeplay '$(FIN_ROOT_FREEPLAY)' --symbol aef_table_fin_sched
+FIN_OPTS_sched_f32 := --freeplay '$(FIN_ROOT_FREEPLAY)' --real float --symbol aef_table_fin_sched_f32
+$(FIN_SCHED_FIT)/.stamp: $(FIN_TAB)/.stamp $(AEFIN) data/fin/fin.ini
+	@mkdir -p $(@D)
+	@{ cat data/fin/fin.ini; printf '\n[rfa]\nlags = 4\nmax_lags = 4\n'; } > $(@D)/fin.ini
+	@$(AEFIN) --quiet aero $(@D)/fin.ini --modes $(GEN_DIR)/fin/modes/fm_basis.bin \
+	  --mach 0.5,0.7 -o $(@D)/aero
+	@$(AEFIN) --quiet rfa $(@D)/fin.ini --gaf $(@D)/aero/gaf_1.bin --gaf $(@D)/aero/gaf_2.bin \
+	  -o $(@D)/rfa
+	@touch $@
+$(FIN_SCHED)/.stamp $(FIN_SCHED_f32)/.stamp: %/.stamp: $(FIN_SCHED_FIT)/.stamp $(AEFIN)
+	@mkdir -p $(@D)
+	@$(AEFIN) --quiet tables $(FIN_SCHED_FIT)/fin.ini --modes $(GEN_DIR)/fin/modes/fm_basis.bin \
+	  --rfa $(FIN_SCHED_FIT)/rfa/rfa_1.bin --rfa $(FIN_SCHED_FIT)/rfa/rfa_2.bin \
+	  $(FIN_OPTS_$(notdir $*)) -o $*
+	@touch $@
+$(addsuffix /model.c,$(FIN_SCHED) $(FIN_SCHED_f32)): %/model.c: %/.stamp
+$(addsuffix /model.h,$(FIN_SCHED) $(FIN_SCHED_f32)): %/model.h: %/.stamp
+
 # The generated tables' objects, compiled with the runtime's flags (and
 # its real type's).
-GEN_OBJ := $(BUILD)/obj/gen/section_fp.o $(BUILD)/obj/gen/fin_model.o $(BUILD)/obj/gen/fin_root.o
+GEN_OBJ := $(BUILD)/obj/gen/section_fp.o $(BUILD)/obj/gen/fin_model.o $(BUILD)/obj/gen/fin_root.o \
+           $(BUILD)/obj/gen/fin_sched.o
 GEN_OBJ_f32 := $(BUILD)/obj-f32/gen/section_fp_f32.o $(BUILD)/obj-f32/gen/fin_model_f32.o \
-               $(BUILD)/obj-f32/gen/fin_root_f32.o
+               $(BUILD)/obj-f32/gen/fin_root_f32.o $(BUILD)/obj-f32/gen/fin_sched_f32.o
 $(BUILD)/obj/gen/fin_model.o: $(FIN_TAB)/model.c $(FIN_TAB)/.stamp
 $(BUILD)/obj/gen/fin_root.o: $(FIN_ROOT)/model.c $(FIN_ROOT)/.stamp
+$(BUILD)/obj/gen/fin_sched.o: $(FIN_SCHED)/model.c $(FIN_SCHED)/.stamp
 $(BUILD)/obj-f32/gen/fin_model_f32.o: $(FIN_TAB_f32)/model.c $(FIN_TAB_f32)/.stamp
 $(BUILD)/obj-f32/gen/fin_root_f32.o: $(FIN_ROOT_f32)/model.c $(FIN_ROOT_f32)/.stamp
+$(BUILD)/obj-f32/gen/fin_sched_f32.o: $(FIN_SCHED_f32)/model.c $(FIN_SCHED_f32)/.stamp
 $(GEN_OBJ_f32): REAL_FLAGS := $(F32)
 $(GEN_OBJ) $(GEN_OBJ_f32):
 	@mkdir -p $(@D)
 	$(CC) $(RT_WARN) $(REAL_FLAGS) $(ALL_CPPFLAGS) $(CFLAGS) $(SAN_FLAGS) -c $(filter %.c,$^) -o $@
 # What a program including real_tables.h waits for, per real type.
-GEN_STAMPS := $(GEN_DIR)/.stamp $(FIN_TAB)/.stamp $(FIN_ROOT)/.stamp
-GEN_STAMPS_f32 := $(GEN_DIR)/.stamp $(FIN_TAB_f32)/.stamp $(FIN_ROOT_f32)/.stamp
+GEN_STAMPS := $(GEN_DIR)/.stamp $(FIN_TAB)/.stamp $(FIN_ROOT)/.stamp $(FIN_SCHED)/.stamp
+GEN_STAMPS_f32 := $(GEN_DIR)/.stamp $(FIN_TAB_f32)/.stamp $(FIN_ROOT_f32)/.stamp \
+                  $(FIN_SCHED_f32)/.stamp
 
 # The float test's reference: the cases of tests/gen/accuracy.h flown on
 # the double runtime (tests/gen/gen_accuracy_ref.c), measured by the code
@@ -287,7 +318,7 @@ ARM_OBJ_$(1) := $$(patsubst %.c,$(BUILD)/arm/$(1)/obj/%.o,$$(RT_SRC))
 ARM_LIB_$(1) := $(BUILD)/arm/$(1)/libaefin_rt$(3).a
 ARM_STEPS_$(1) := $(BUILD)/arm/$(1)/image_steps.elf
 ARM_TABLES_$(1) := $(BUILD)/arm/$(1)/img/section_fp.o $(BUILD)/arm/$(1)/img/fin_model.o \
-                   $(BUILD)/arm/$(1)/img/fin_root.o
+                   $(BUILD)/arm/$(1)/img/fin_root.o $(BUILD)/arm/$(1)/img/fin_sched.o
 $(BUILD)/arm/$(1)/obj/src/%.o: src/%.c
 	@mkdir -p $$(@D)
 	$$(ARM_CC) $$(RT_WARN) $$(ARM_FLAGS_$(1)) -Iinclude -fcallgraph-info=su $$(DEPFLAGS) -c $$< -o $$@
@@ -297,6 +328,7 @@ $$(ARM_LIB_$(1)): $$(ARM_OBJ_$(1))
 $(BUILD)/arm/$(1)/img/section_fp.o: $(GEN_DIR)/section_fp$(3).c $(GEN_DIR)/.stamp
 $(BUILD)/arm/$(1)/img/fin_model.o: $(FIN_TAB$(3))/model.c $(FIN_TAB$(3))/.stamp
 $(BUILD)/arm/$(1)/img/fin_root.o: $(FIN_ROOT$(3))/model.c $(FIN_ROOT$(3))/.stamp
+$(BUILD)/arm/$(1)/img/fin_sched.o: $(FIN_SCHED$(3))/model.c $(FIN_SCHED$(3))/.stamp
 $$(ARM_TABLES_$(1)):
 	@mkdir -p $$(@D)
 	$$(ARM_CC) $$(RT_WARN) $$(ARM_FLAGS_$(1)) -Iinclude -c $$(filter %.c,$$^) -o $$@
@@ -304,7 +336,7 @@ $(BUILD)/arm/$(1)/img/%.o: tests/embedded/%.c $(GEN_STAMPS$(3))
 	@mkdir -p $$(@D)
 	$$(ARM_CC) $$(ARM_IMG_WARN) $$(ARM_FLAGS_$(1)) -Iinclude -Itests/common -I$(GEN_DIR) -I$(FIN_TAB) $$(DEPFLAGS) -c $$< -o $$@
 $(BUILD)/arm/$(1)/img/image_steps.o: $(STEPS_SETTLED)
-$$(ARM_STEPS_$(1)): $(BUILD)/arm/$(1)/img/boot.o $(BUILD)/arm/$(1)/img/image_steps.o $(BUILD)/arm/$(1)/img/fin_root.o $(BUILD)/arm/$(1)/img/fin_model.o $$(ARM_LIB_$(1)) tests/embedded/mps2.ld
+$$(ARM_STEPS_$(1)): $(BUILD)/arm/$(1)/img/boot.o $(BUILD)/arm/$(1)/img/image_steps.o $(BUILD)/arm/$(1)/img/fin_root.o $(BUILD)/arm/$(1)/img/fin_model.o $(BUILD)/arm/$(1)/img/fin_sched.o $$(ARM_LIB_$(1)) tests/embedded/mps2.ld
 	$$(ARM_CC) $$(ARM_FLAGS_$(1)) --specs=rdimon.specs -nostartfiles -T tests/embedded/mps2.ld -Wl,--gc-sections $$(filter %.o,$$^) $$(ARM_LIB_$(1)) -lm -o $$@
 endef
 # The cross-check image (image.elf, double only: image_main.c is double).
@@ -335,10 +367,10 @@ EMB_TOOLS := $(BUILD)/tests/embedded/compare $(BUILD)/tests/embedded/stack_usage
 $(EMB_HOST): $(BUILD)/obj/tests/embedded/image_main.o $(BUILD)/obj/gen/section_fp.o \
              $(BUILD)/obj/gen/fin_model.o $(RT_LIB)
 $(EMB_STEPS_HOST): $(BUILD)/obj/tests/embedded/image_steps.o $(BUILD)/obj/gen/fin_root.o \
-                   $(BUILD)/obj/gen/fin_model.o $(RT_LIB)
+                   $(BUILD)/obj/gen/fin_model.o $(BUILD)/obj/gen/fin_sched.o $(RT_LIB)
 $(EMB_STEPS_HOST_F32): $(BUILD)/obj-f32/tests/embedded/image_steps.o \
                        $(BUILD)/obj-f32/gen/fin_root_f32.o $(BUILD)/obj-f32/gen/fin_model_f32.o \
-                       $(RT_F32_LIB)
+                       $(BUILD)/obj-f32/gen/fin_sched_f32.o $(RT_F32_LIB)
 $(EMB_HOST) $(EMB_STEPS_HOST) $(EMB_STEPS_HOST_F32):
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(LDFLAGS) $^ -lm -o $@

@@ -43,10 +43,17 @@
  * at once; the largest slice per phase of the preparation (the phase at
  * the slice's start). The test (a "passed, failed" line that run.sh
  * counts): per case, the largest slice is at most 2 x the median step.
+ *
+ * Last, the change of Mach (case root_mach): the root case's table as a
+ * schedule over Mach (aefin/rt/schedule.h; Mach 0.5 and 0.7 of one fit),
+ * flown from the root case's settled state at Mach 0.7, then changed to
+ * Mach 0.5 (and the speed times STEPS_CHANGE) in slices, as above: the
+ * interpolation of the aerodynamics runs inside the slices.
  */
 #include <stdint.h>
 #include <stdio.h>
 
+#include "aefin/rt/schedule.h"
 #include "aefin/rt/sim.h"
 #include "fin/settled.h" /* settle.c: steps_x0_NAME, STEPS_T0_NAME, ... */
 #include "real_tables.h"   /* the fin's tables of the build's real type */
@@ -64,16 +71,29 @@ typedef struct steps_case {
     const double *x0;
     unsigned nx0;
     double t0, amp, freq;
+    /* a schedule over Mach instead of model (NULL: none), flown at mach0
+     * and changed to mach1 */
+    const aef_model_t *const *sched;
+    unsigned nsched;
+    double mach0, mach1;
 } steps_case_t;
 
 #define STEPS_CASE(name, table, U, rho, h, ts)                                             \
     {#name, &AEF_TEST_TABLE(table), U, rho, h, steps_x0_##name,                                            \
      (unsigned)(sizeof steps_x0_##name / sizeof steps_x0_##name[0]), STEPS_T0_##name,      \
-     STEPS_AMP_##name, STEPS_FREQ_##name},
+     STEPS_AMP_##name, STEPS_FREQ_##name, NULL, 0u, 0.0, 0.0},
 static const steps_case_t cases[] = {STEPS_CASES(STEPS_CASE)};
 #undef STEPS_CASE
 
+/* The change of Mach: the root case (cases[0]: its speed, density, step
+ * and settled state) on the schedule of its table over Mach (the
+ * Makefile's FIN_SCHED: Mach 0.5 and 0.7, one fit), flown at Mach 0.7, the
+ * case's, then changed to STEPS_MACH1 and the speed times STEPS_CHANGE. */
+#define STEPS_MACH0 0.7
+#define STEPS_MACH1 0.5
+
 static aef_sim_t sim; /* static storage: no heap */
+static aef_schedule_t sched;
 
 /* The condition change (see above). */
 #define STEPS_CHANGE 1.02      /* the new speed, times the case's (2 %) */
@@ -429,7 +449,14 @@ static aef_status_t fly(const steps_case_t *c, uint32_t empty, uint32_t *med)
     unsigned long slow0, sw0;
     aef_status_t st;
     a = timer_now();
-    st = aef_sim_init(&sim, c->model, c->U, c->rho, c->h);
+    if (c->sched != NULL) { /* the schedule's check and the integrator's init */
+        st = aef_schedule_init(&sched, c->sched, c->nsched);
+        if (st == AEF_OK) {
+            st = aef_sim_init_schedule(&sim, &sched, c->U, c->rho, c->mach0, c->h);
+        }
+    } else {
+        st = aef_sim_init(&sim, c->model, c->U, c->rho, c->h);
+    }
     b = timer_now();
     init = ticks_between(a, b);
     if (st == AEF_OK && aef_sim_active(&sim)->ssm.nx != c->nx0) {
@@ -446,8 +473,9 @@ static aef_status_t fly(const steps_case_t *c, uint32_t empty, uint32_t *med)
         st = aef_sim_set_state(&sim, x0, c->t0);
     }
     printf("# steps %s: nx %u at %g m/s, %g kg/m^3, h %g s, from the host's state after %g s "
-           "(a limit cycle of %.4g half-gaps at %.4g Hz)\n",
-           c->name, aef_sim_active(&sim)->ssm.nx, c->U, c->rho, c->h, c->t0, c->amp, c->freq);
+           "(a limit cycle of %.4g half-gaps at %.4g Hz%s)\n",
+           c->name, aef_sim_active(&sim)->ssm.nx, c->U, c->rho, c->h, c->t0, c->amp, c->freq,
+           c->sched != NULL ? " on the root table; here its schedule over Mach" : "");
     slow0 = sim.slow_steps;
     sw0 = sim.switches;
     for (k = 0; k < STEPS_MEASURED && st == AEF_OK; ++k) {
@@ -477,6 +505,8 @@ static aef_status_t fly(const steps_case_t *c, uint32_t empty, uint32_t *med)
 static aef_status_t change(const steps_case_t *c, uint32_t empty, steps_change_t *ch)
 {
     const double U1 = c->U * STEPS_CHANGE;
+    const double mach0 = (double)aef_sim_active(&sim)->mach;
+    const double mach1 = c->sched != NULL ? c->mach1 : mach0;
     const unsigned long slow0 = sim.slow_steps, sw0 = sim.switches;
     unsigned long k = 0;
     unsigned i;
@@ -488,11 +518,12 @@ static aef_status_t change(const steps_case_t *c, uint32_t empty, steps_change_t
     ch->step_work[0] = aef_sim_step_work(&sim);
     ch->step_work[1] = 0;
     a = timer_now();
-    st = aef_sim_prepare(&sim, U1, c->rho, c->h);
+    st = aef_sim_prepare_mach(&sim, U1, c->rho, mach1, c->h);
     b = timer_now();
     ch->prepare = net_ticks(a, b, empty);
-    printf("# change %s: %g to %g m/s while the loop runs: one step and one slice per tick\n",
-           c->name, c->U, U1);
+    printf("# change %s: %g to %g m/s, Mach %g to %g, while the loop runs: one step and one "
+           "slice per tick\n",
+           c->name, c->U, U1, mach0, mach1);
     while (st == AEF_OK && !done) {
         unsigned long budget, w0;
         int ph0;
@@ -542,7 +573,7 @@ static aef_status_t change(const steps_case_t *c, uint32_t empty, steps_change_t
            sim.switch_overflows);
     if (st == AEF_OK) {
         a = timer_now();
-        st = aef_sim_set_condition(&sim, U1, c->rho, c->h);
+        st = aef_sim_set_condition_mach(&sim, U1, c->rho, mach1, c->h);
         b = timer_now();
         ch->set_condition = net_ticks(a, b, empty);
         ch->work_once = sim.prep.work;
@@ -568,20 +599,28 @@ int main(void)
         return 1;
     }
     empty = empty_ticks();
-    for (i = 0; i < ncases && st == AEF_OK; ++i) {
+    for (i = 0; i <= ncases && st == AEF_OK; ++i) {
         steps_change_t ch;
         uint32_t med = 0u;
-        st = fly(&cases[i], empty, &med);
+        steps_case_t c = cases[i < ncases ? i : 0];
+        if (i == ncases) { /* the change of Mach, on the root case's schedule */
+            c.name = "root_mach";
+            c.sched = AEF_TEST_SCHED;
+            c.nsched = AEF_TEST_SCHED_COUNT;
+            c.mach0 = STEPS_MACH0;
+            c.mach1 = STEPS_MACH1;
+        }
+        st = fly(&c, empty, &med);
         if (st == AEF_OK) {
-            st = change(&cases[i], empty, &ch);
+            st = change(&c, empty, &ch);
         }
         if (st == AEF_OK) {
-            passed += (unsigned)report_change(&cases[i], &ch, med);
+            passed += (unsigned)report_change(&c, &ch, med);
         }
     }
 #ifdef __arm__
     printf("# change: largest slice <= 2 x median step: %u passed, %u failed\n", passed,
-           ncases - passed);
+           ncases + 1u - passed);
 #else
     (void)passed;
 #endif
