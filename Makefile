@@ -383,6 +383,12 @@ $(BUILD)/tests/embedded/%: $(BUILD)/obj/tests/embedded/%.o
 	$(CC) $(CFLAGS) $(LDFLAGS) $< -lm -o $@
 
 EMB_STEPS := $(EMB_STEPS_HOST) $(EMB_STEPS_HOST_F32) $(foreach t,$(ARM_TARGETS),$(ARM_STEPS_$(t)))
+# The same build and tests with clang (its own build folder): both
+# compilers must take the code with the project's warning flags.
+.PHONY: test-clang
+test-clang:
+	$(MAKE) CC=clang BUILD=$(BUILD)/clang test
+
 .PHONY: test-embedded bench-embedded
 test-embedded: deps-check $(EMB_HOST) $(EMB_TOOLS) $(ARM_IMG_m7) $(ARM_IMG_m4f) $(EMB_STEPS)
 	@tests/embedded/run.sh $(BUILD)
@@ -415,13 +421,24 @@ deps-check:
 	  tools/install-deps.sh --check; \
 	  echo "make: run tools/install-deps.sh (as root) to install them" >&2; exit 1; }
 
+# make test and make demo set themselves up: the missing packages are
+# installed first (tools/install-deps.sh says what it runs; as root, or
+# through sudo; without either it prints the one command to run and
+# stops), then the build runs in a second make, so that nothing compiles
+# before the packages are there.
+.PHONY: deps test-run demo-run
+deps:
+	@tools/install-deps.sh --check >/dev/null || tools/install-deps.sh
+
 TEST_ARGS = $(BUILD)/tests/test_cmd_df.args $(BUILD)/tests/test_cmd_modes.args \
             $(BUILD)/tests/test_cmd_aero.args $(BUILD)/tests/test_cmd_actuator.args \
             $(BUILD)/tests/test_cmd_flutter.args $(BUILD)/tests/test_cmd_rfa.args \
             $(BUILD)/tests/test_cmd_sim.args $(BUILD)/tests/test_cmd_run.args \
             $(BUILD)/tests/test_model.args $(BUILD)/tests/test_example_firmware.args \
             $(BUILD)/tests/test_f32_accuracy.args $(BUILD)/tests/test_cmd_mach.args
-test: deps-check all $(TESTS) $(TESTS_F32) $(BUILD)/tests/test_symbols.args $(TEST_ARGS)
+test: deps
+	@$(MAKE) --no-print-directory test-run
+test-run: deps-check all $(TESTS) $(TESTS_F32) $(BUILD)/tests/test_symbols.args $(TEST_ARGS)
 	@MAKE="$(MAKE)" tests/run-tests.sh $(TESTS) $(TESTS_F32) tests/install/run.sh
 
 check: test
@@ -444,7 +461,9 @@ sanitize-run: deps-check $(SAN_TESTS) $(TEST_ARGS)
 
 # The whole analysis of the bundled fin (aefin run: a folder per stage and
 # out/fin/report.md); the summary table is printed at the end.
-demo: deps-check $(AEFIN)
+demo: deps
+	@$(MAKE) --no-print-directory demo-run
+demo-run: deps-check $(AEFIN)
 	$(AEFIN) run data/fin/fin.ini -o out/fin
 
 # Instructions per step of the integrator under callgrind (counted inside

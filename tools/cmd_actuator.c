@@ -384,7 +384,7 @@ int aef_cmd_actuator(int argc, char **argv)
     rec_t recs[MAXT];
     aef_h1_t h[MAXT], avg;
     unsigned nt = 0, t, j;
-    double flo = INFINITY, fhi = 0.0, dur = 0.0, band_lo[MAXT], band_hi[MAXT];
+    double flo = HUGE_VAL, fhi = 0.0, dur = 0.0, band_lo[MAXT], band_hi[MAXT];
     char err[512];
     aef_status_t st;
     int a, rc = 1;

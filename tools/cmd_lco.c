@@ -43,7 +43,7 @@ static void usage(FILE *fp)
 static void report(const char *name, unsigned na, const aef_lco_point_t *pt, double uf)
 {
     unsigned i, found = 0, nst = 0, nun = 0;
-    double umin = INFINITY, umax = -INFINITY;
+    double umin = HUGE_VAL, umax = -HUGE_VAL;
     for (i = 0; i < na; ++i) {
         if (pt[i].status != AEF_OK) {
             continue;

@@ -297,7 +297,10 @@ static aef_status_t write_kept(const char *dir, const aef_gaf_file_t *g, const a
     for (i = 0; i < n && st == AEF_OK; ++i) {
         char sfx[16], *path;
         aef_rfa_meta_t meta;
-        snprintf(sfx, sizeof sfx, n > 1 ? "_%u" : "", i + 1);
+        sfx[0] = '\0';
+        if (n > 1) {
+            snprintf(sfx, sizeof sfx, "_%u", i + 1);
+        }
         meta.mach = g[i].mach;
         meta.b_ref = g[i].b_ref;
         meta.k_min = g[i].k[0];
@@ -345,7 +348,7 @@ int aef_cmd_rfa(int argc, char **argv)
     const double *a2p[AEF_MAX_MACH];
     const double complex *Qp[AEF_MAX_MACH];
     unsigned kind, m, keep_m = 0, ngaf = 0, i;
-    double keep_err = INFINITY, emax, erms, ekmax;
+    double keep_err = HUGE_VAL, emax, erms, ekmax;
     int a, rc = 1, have_keep = 0, plotted;
     aef_status_t st;
     for (a = 1; a < argc; ++a) {

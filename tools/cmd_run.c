@@ -298,7 +298,7 @@ static double sim_speed(const run_t *r, double uf)
         const long ci = aef_csv_column(&t, "integrator"), cm = aef_csv_column(&t, "motion");
         const long cu = aef_csv_column(&t, "U");
         size_t k, q;
-        double d = INFINITY;
+        double d = HUGE_VAL;
         for (k = 0; ci >= 0 && cm >= 0 && cu >= 0 && k < t.nrow; ++k) {
             const double *v = t.v + k * t.ncol;
             int all = 1; /* every run at this speed (up and down) a limit cycle */
@@ -648,7 +648,7 @@ int aef_cmd_run(int argc, char **argv)
         rin.k_theta = r->cf.fin.k_theta;
         rin.freeplay = root_freeplay(r);
         {
-            double uf = NAN, ud;
+            double uf = (double)NAN, ud;
             if (flutter_speeds(r, &uf, &ud) == 0) {
                 rin.sim_speed = sim_speed(r, uf);
             }

@@ -16,7 +16,8 @@ libinih-dev
 libfftw3-dev
 gnuplot-nox
 gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
-binutils"
+binutils
+clang libomp-dev"
 
 if ! command -v dpkg-query >/dev/null 2>&1; then
     echo "install-deps: not a Debian system (no dpkg-query); install by hand:" >&2

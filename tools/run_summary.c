@@ -64,7 +64,7 @@ int aef_run_read_flutter(const char *path, aef_run_flutter_t *fl, char *err, siz
     size_t r;
     unsigned m;
     for (m = 0; m < 4; ++m) {
-        fl->u[m] = fl->f[m] = fl->k[m] = NAN;
+        fl->u[m] = fl->f[m] = fl->k[m] = (double)NAN;
         fl->branch[m] = fl->iterations[m] = fl->status[m] = -1;
     }
     if (aef_csv_read(path, &t, err, err_len) != AEF_OK) {
@@ -176,7 +176,7 @@ static double branch_freq(const tab_t *vg, int b, double u)
             return (1.0 - w) * cell(vg, r - 1, "f") + w * cell(vg, r, "f");
         }
     }
-    return NAN;
+    return (double)NAN;
 }
 
 /* LCO set s of lco.csv: the stable points' speed and frequency ranges */
@@ -190,8 +190,8 @@ static lco_sum_t lco_summary(const tab_t *lc, int set)
     lco_sum_t s;
     size_t r;
     memset(&s, 0, sizeof s);
-    s.umin = s.fmin = s.rmin = INFINITY;
-    s.umax = s.fmax = s.rmax = -INFINITY;
+    s.umin = s.fmin = s.rmin = HUGE_VAL;
+    s.umax = s.fmax = s.rmax = -HUGE_VAL;
     for (r = 0; r < rows(lc); ++r) {
         if ((int)cell(lc, r, "set") != set || cell(lc, r, "status") != 0.0) {
             continue;
@@ -225,14 +225,14 @@ static double df_speed(const tab_t *lc, int set, double a)
             if (a0 <= a && a <= a1 && a1 > a0) {
                 const double w = (a - a0) / (a1 - a0);
                 if (cell(lc, prev, "stable") != 1.0 || cell(lc, r, "stable") != 1.0) {
-                    return NAN;
+                    return (double)NAN;
                 }
                 return (1.0 - w) * cell(lc, prev, "U") + w * cell(lc, r, "U");
             }
         }
         prev = r;
     }
-    return NAN;
+    return (double)NAN;
 }
 
 static int cmp_double(const void *a, const void *b)
@@ -253,7 +253,7 @@ static const char *motion_name(int m)
 static double df_amplitude(const tab_t *lc, int set, double u, double a)
 {
     size_t r, prev = (size_t)-1;
-    double best = NAN;
+    double best = (double)NAN;
     for (r = 0; r < rows(lc); ++r) {
         if ((int)cell(lc, r, "set") != set || cell(lc, r, "status") != 0.0) {
             continue;
@@ -397,7 +397,7 @@ static void summary(out_t *o, const aef_run_summary_in_t *in)
     }
     if (aef_run_read_flutter(p, &fl, err, sizeof err) == 0) {
         const int b = fl.branch[0];
-        double fb = NAN, best = INFINITY;
+        double fb = (double)NAN, best = HUGE_VAL;
         int partner = -1, j;
         put(o, "| linear flutter, K_theta %.4g N m/rad (k-method; p-k) | %.2f m/s, %.2f Hz, "
                "k %.4f; %.2f m/s, %.2f Hz |\n",

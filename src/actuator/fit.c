@@ -207,7 +207,7 @@ aef_status_t aef_actuator_fit(const aef_drive_train_t *start, unsigned mask, con
                               aef_actuator_fit_t *out)
 {
     problem_t pb;
-    double *r, *J, *work, t0[AEF_DT_NPARAM], best[AEF_DT_NPARAM], bestcost = INFINITY;
+    double *r, *J, *work, t0[AEF_DT_NPARAM], best[AEF_DT_NPARAM], bestcost = HUGE_VAL;
     unsigned j, s, nstart;
     aef_status_t st = AEF_OK;
     if (start == NULL || lo == NULL || hi == NULL || f == NULL || K == NULL || coh == NULL ||
@@ -293,7 +293,7 @@ aef_status_t aef_actuator_fit(const aef_drive_train_t *start, unsigned mask, con
             }
         } else {
             for (j = 0; j < pb.n; ++j) {
-                out->rel_se[j] = INFINITY;
+                out->rel_se[j] = HUGE_VAL;
             }
         }
         for (j = 0; j < pb.n; ++j) {

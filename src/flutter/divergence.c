@@ -8,7 +8,7 @@
 aef_status_t aef_divergence(const aef_vg_problem_t *p, double *q_d, double *u_d)
 {
     const unsigned n = p != NULL ? p->n : 0;
-    double *A, *B, *ar, *ai, *be, best = INFINITY;
+    double *A, *B, *ar, *ai, *be, best = HUGE_VAL;
     double complex *Q0;
     unsigned i;
     lapack_int info;

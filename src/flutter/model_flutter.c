@@ -28,7 +28,7 @@ static aef_status_t growth(const aef_model_t *m, double rho, double U, aef_ssm_t
                       1, NULL, 1) != 0) {
         return AEF_ERR_SINGULAR;
     }
-    *g = -INFINITY;
+    *g = -HUGE_VAL;
     *om = 0.0;
     for (i = 0; i < nx; ++i) {
         /* oscillatory, and within the fit's reduced frequencies (10 %

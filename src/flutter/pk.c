@@ -272,7 +272,7 @@ aef_status_t aef_pk_flutter(const aef_vg_problem_t *p, const double *C, unsigned
                             aef_pk_point_t *flutter)
 {
     aef_pk_point_t *pts = out;
-    double bestU = INFINITY;
+    double bestU = HUGE_VAL;
     unsigned md, j, found = 0;
     aef_status_t st;
     if (p == NULL || U == NULL || mode == NULL || flutter == NULL) {

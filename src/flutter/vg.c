@@ -338,7 +338,7 @@ aef_status_t aef_vg_flutter(const aef_vg_problem_t *p, unsigned nk, const double
     const unsigned n = p != NULL ? p->n : 0;
     aef_vg_point_t *pts = out;
     double complex *lam = NULL, *V = NULL, *va = NULL, *vb = NULL, *vs = NULL;
-    double bestU = INFINITY;
+    double bestU = HUGE_VAL;
     unsigned b, j, found = 0;
     roots_ws_t w;
     aef_status_t st;

@@ -432,13 +432,13 @@ static aef_status_t alternate(const fit_t *f, unsigned max_iter, double tol, mod
                               const work_t *w, double *res)
 {
     const unsigned nc = f->nc, nl = f->nl;
-    double prev = INFINITY;
+    double prev = HUGE_VAL;
     unsigned it, c, l;
     aef_status_t st = AEF_OK;
     for (l = 0; l < nl; ++l) {
         r->R[l] = -f->beta[l];
     }
-    *res = INFINITY;
+    *res = HUGE_VAL;
     for (it = 0; it < max_iter && st == AEF_OK; ++it) {
         /* E with D fixed */
         st = half_step(f, 0, r->D, r->E, r->A0, r->A1, r->A2, w->G, w->B);

@@ -81,7 +81,7 @@ aef_status_t aef_lco_extract(const double *y, size_t n, double dt, const aef_ext
                              size_t *n_poincare)
 {
     size_t i0, i, m, nc = 0, cap;
-    double mean = 0.0, ymax = -INFINITY, ymin = INFINITY, big = 0.0;
+    double mean = 0.0, ymax = -HUGE_VAL, ymin = HUGE_VAL, big = 0.0;
     double *tc = NULL, *cmax = NULL, *camp = NULL, se = 0.0;
     unsigned p;
     if (y == NULL || o == NULL || r == NULL) {
@@ -129,7 +129,7 @@ aef_status_t aef_lco_extract(const double *y, size_t n, double dt, const aef_ext
         return AEF_ERR_NOMEM;
     }
     {
-        double hi = -INFINITY, lo = INFINITY;
+        double hi = -HUGE_VAL, lo = HUGE_VAL;
         size_t ncross = 0;
         for (i = i0 + 1; i < n; ++i) {
             hi = fmax(hi, y[i]);
@@ -145,8 +145,8 @@ aef_status_t aef_lco_extract(const double *y, size_t n, double dt, const aef_ext
                     tc[ncross] = t;
                 }
                 ++ncross;
-                hi = -INFINITY;
-                lo = INFINITY;
+                hi = -HUGE_VAL;
+                lo = HUGE_VAL;
             }
         }
     }

@@ -107,7 +107,7 @@ static int lco_bench(const char *dir)
         if (out[i].status == AEF_OK && fine[i].status == AEF_OK) {
             dmax = fmax(dmax, fabs(out[i].U / fine[i].U - 1.0));
         } else if (out[i].status != fine[i].status) {
-            dmax = INFINITY;
+            dmax = HUGE_VAL;
         }
     }
     printf("LCO branch, bundled fin (%u modes, %d k): %d amplitudes with K_theta: %.3f s "

@@ -134,7 +134,7 @@ static int near_branch(double u, double a, double rel_u, double rel_a)
 
 static void test_pipeline(void **state)
 {
-    double uf, ff = 0.0, g_below = NAN, g_above = NAN, umin = INFINITY;
+    double uf, ff = 0.0, g_below = (double)NAN, g_above = (double)NAN, umin = HUGE_VAL;
     char sw[256];
     int b = 0;
     unsigned n, nosc = 0, i;

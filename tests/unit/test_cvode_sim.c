@@ -393,8 +393,8 @@ static void test_bad_condition(void **state)
     } cases[] = {
         {0.5, 0.0, RHO, AEF_ERR_RANGE},       /* U <= 0 mid-run */
         {0.5, 100.0, -1.0, AEF_ERR_RANGE},    /* rho < 0 (the rebuilding path) */
-        {0.5, NAN, RHO, AEF_ERR_NONFINITE},   /* a speed change to NaN */
-        {0.5, 100.0, INFINITY, AEF_ERR_NONFINITE},
+        {0.5, (double)NAN, RHO, AEF_ERR_NONFINITE},   /* a speed change to NaN */
+        {0.5, 100.0, HUGE_VAL, AEF_ERR_NONFINITE},
         {0.0, -5.0, RHO, AEF_ERR_RANGE},      /* bad from the start */
     };
     aef_cvode_opts_t o;

@@ -130,7 +130,7 @@ static void test_checks(void **state)
     assert_int_equal(aef_drive_train_check(&p, why, sizeof why), AEF_ERR_RANGE);
     assert_string_equal(why, "N2 must be > 0");
     p = example();
-    p.JL = NAN;
+    p.JL = (double)NAN;
     assert_int_equal(aef_drive_train_check(&p, why, sizeof why), AEF_ERR_RANGE);
     p = example();
     assert_int_equal(aef_drive_train_stiffness(&p, -1.0, p.k, &K), AEF_ERR_RANGE);

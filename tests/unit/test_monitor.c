@@ -69,11 +69,11 @@ static void test_errors(void **state)
     (void)state;
     assert_int_equal(aef_monitor_init(NULL, 1.0), AEF_ERR_NULL);
     assert_int_equal(aef_monitor_init(&m, 0.0), AEF_ERR_RANGE);
-    assert_int_equal(aef_monitor_init(&m, NAN), AEF_ERR_RANGE);
-    assert_int_equal(aef_monitor_init(&m, INFINITY), AEF_ERR_RANGE);
+    assert_int_equal(aef_monitor_init(&m, (double)NAN), AEF_ERR_RANGE);
+    assert_int_equal(aef_monitor_init(&m, HUGE_VAL), AEF_ERR_RANGE);
     assert_int_equal(aef_monitor_init(&m, 0.1), AEF_OK);
-    assert_int_equal(aef_monitor_update(&m, 0.0, NAN), AEF_ERR_NONFINITE);
-    assert_int_equal(aef_monitor_update(&m, INFINITY, 1.0), AEF_ERR_NONFINITE);
+    assert_int_equal(aef_monitor_update(&m, 0.0, (double)NAN), AEF_ERR_NONFINITE);
+    assert_int_equal(aef_monitor_update(&m, HUGE_VAL, 1.0), AEF_ERR_NONFINITE);
     assert_int_equal(m.started, 0); /* nothing changed */
     assert_int_equal(aef_monitor_update(NULL, 0.0, 0.0), AEF_ERR_NULL);
     assert_int_equal(aef_monitor_amplitude(NULL, NULL, NULL), AEF_ERR_NULL);

@@ -470,7 +470,7 @@ static void test_mach_shared(void **state)
      *   measured 2.6 to 3.7 times) and within 10 times it (a regression
      *   bound: a broken sharing would be off by O(1)). */
     enum { NK = 12, NM = 2, STEPS = 30 };
-    double k[NK], prev = INFINITY;
+    double k[NK], prev = HUGE_VAL;
     double complex Q[NM][NK * 9], Q2[NK * 9];
     const double complex *tabs[NM] = {Q[0], Q[1]}, *scaled[NM] = {Q[0], Q2};
     const double beta[2] = {0.2, 0.9};
