@@ -119,13 +119,13 @@ const aef_sim_bank_t *aef_sim_active(const aef_sim_t *sim)
     return sim != NULL ? BANK(sim) : NULL;
 }
 
-/* Init on model (checked), or on sched's tables when sched is not NULL. */
+/* Init of a cleared sim on model (checked), or on sched's tables when
+ * sched is not NULL. */
 static aef_status_t init(aef_sim_t *sim, const aef_model_t *model,
                          const aef_schedule_t *sched, aef_real_t U, aef_real_t rho,
                          aef_real_t mach, aef_real_t h)
 {
     aef_status_t st;
-    memset(sim, 0, sizeof *sim);
     sim->model = model;
     sim->sched = sched;
     sim->active = spare_bank(sim); /* so that the first goes to bank 0 */
@@ -248,6 +248,41 @@ void aef_sim_forcing(const aef_sim_t *sim, const aef_real_t *u, const int *regio
         s7 = AEF_MAC(s7, (c)[7], (xk)); \
     } while (0)
 
+#define ACC4(c, xk)                     \
+    do {                                \
+        s0 = AEF_MAC(s0, (c)[0], (xk)); \
+        s1 = AEF_MAC(s1, (c)[1], (xk)); \
+        s2 = AEF_MAC(s2, (c)[2], (xk)); \
+        s3 = AEF_MAC(s3, (c)[3], (xk)); \
+    } while (0)
+
+/* The last block of P when it holds r <= 4 rows: its first 4 rows of
+ * each column only (the rest are padding), summed as the full blocks are
+ * (the same operations in the same order, so the same bits). Returns the
+ * sum of the r outputs. */
+static aef_real_t tail4(const aef_real_t *c, unsigned r, unsigned nx, unsigned nv,
+                        const aef_real_t *x, const aef_real_t *v, aef_real_t *y)
+{
+    aef_real_t s0 = AEF_R(0.0), s1 = AEF_R(0.0), s2 = AEF_R(0.0), s3 = AEF_R(0.0);
+    aef_real_t total = AEF_R(0.0);
+    unsigned k;
+    for (k = 0; k < nx; ++k, c += AEF_SIM_BLOCK) {
+        ACC4(c, x[k]);
+    }
+    for (k = 0; k < nv; ++k, c += AEF_SIM_BLOCK) {
+        ACC4(c, v[k]);
+    }
+    {
+        const aef_real_t sum[AEF_SIM_BLOCK / 2] = {s0, s1, s2, s3};
+        for (k = 0; k < r; ++k) {
+            y[k] = sum[k];
+            total += sum[k];
+        }
+    }
+    return total;
+}
+#undef ACC4
+
 /*
  * y = P [x; v] in the blocked layout of sim.h: per block of 8
  * rows, the row sums accumulated in column order (x then v; the same order
@@ -264,6 +299,10 @@ aef_real_t aef_sim_matvec(const aef_real_t *a, unsigned rows, unsigned nx, unsig
         const aef_real_t *c = a + (size_t)i * cols;
         aef_real_t s0 = AEF_R(0.0), s1 = AEF_R(0.0), s2 = AEF_R(0.0), s3 = AEF_R(0.0);
         aef_real_t s4 = AEF_R(0.0), s5 = AEF_R(0.0), s6 = AEF_R(0.0), s7 = AEF_R(0.0);
+        if (rows - i <= AEF_SIM_BLOCK / 2) { /* a last block of at most 4 rows */
+            total += tail4(c, rows - i, nx, nv, x, v, y + i);
+            break;
+        }
         for (k = 0; k + 4 <= nx; k += 4, c += 4 * AEF_SIM_BLOCK) {
             const aef_real_t x0 = x[k], x1 = x[k + 1], x2 = x[k + 2], x3 = x[k + 3];
             ACC8(c, x0);
