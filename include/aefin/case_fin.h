@@ -36,6 +36,18 @@
  * Unknown sections or keys, a key given twice, a malformed value, a value
  * out of range, or a missing required key are errors.
  *
+ * Plausibility: values a fin can have and double precision can model.
+ * Lengths (chords, span, y_fold, thicknesses, the shaft's length and
+ * radius) 1e-6 to 1e3 m, and the chords, the span above and below the fold
+ * and the thicknesses within a factor 1000 of each other (beyond, the
+ * shells' aspect ratios make K ill-conditioned); moduli E and G 1e5 to
+ * 1e13 Pa (soft rubber to beyond diamond; outside, K spans more than
+ * double precision holds); densities above 0 (a part without mass makes M
+ * singular) up to 1e5 kg/m^3; the hinge and root
+ * springs above 0 (k_theta: 0 allowed) up to 1e12 N m/rad (stiffer is a
+ * clamp that swamps the structure in double precision). [modes] fm_count
+ * at least count (Table 2 compares the two bases mode by mode).
+ *
  * Errors are reported in *err as "FILE:LINE: [section] key: reason" (or
  * "FILE: [section] key: missing (unit)").
  */

@@ -10,6 +10,30 @@
 /* The line (1-based) of `key` in `[section]` of the file, 0 if absent. */
 int aef_ini_line_of(const char *path, const char *section, const char *key);
 
+/* The longest line (characters, without its newline) the INI library
+ * reads whole (its INI_MAX_LINE, 200, with the NUL and the newline). */
+#define AEF_INI_MAX_LINE 198
+
+/* A handler as inih's: 1 to go on, 0 for an error (its message the
+ * reader's own). */
+typedef int (*aef_ini_handler_t)(void *user, const char *section, const char *name,
+                                 const char *value);
+
+/*
+ * aef_ini_parse: inih's ini_parse with what it does not check, for every
+ * case reader. The file is read first: not readable (a folder, say)
+ * returns -1; a NUL byte in it (a value cut short where it stands, or a
+ * binary file) or a line longer than AEF_INI_MAX_LINE (which the library
+ * would split into two) returns that line's number with the reason in
+ * msg (msg_len bytes). Then inih parses it; after the first line the
+ * handler refuses, later lines are not given to it, so that the line
+ * number returned and the message the handler wrote are the same
+ * line's. Returns 0, the first bad line's number, or -1, as ini_parse;
+ * pass the result to aef_ini_outcome.
+ */
+int aef_ini_parse(const char *path, aef_ini_handler_t handler, void *user, char *msg,
+                  size_t msg_len);
+
 /*
  * The outcome of inih's ini_parse (rc) as a status and a message in err:
  * rc < 0 "FILE: cannot read the file" (AEF_ERR_IO), rc > 0

@@ -198,7 +198,7 @@ aef_status_t aef_case_actuator_load(const char *path, aef_case_actuator_t *out, 
             c->dir_len = sizeof c->dir; /* a relative record cannot fit: parse_records says so */
         }
     }
-    rc = ini_parse(path, handler, c);
+    rc = aef_ini_parse(path, handler, c, c->msg, sizeof c->msg);
     st = aef_ini_outcome(path, rc, c->msg, err, err_len);
     if (st != AEF_OK) {
         free(c);

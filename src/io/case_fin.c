@@ -21,7 +21,31 @@ typedef struct raw {
     double mach, b_ref, nchord, nspan_lower, nspan_upper;
 } raw_t;
 
-typedef enum { POSITIVE, NONNEG, ANY, POISSON, COUNT, MACH } rule_t;
+typedef enum {
+    POSITIVE, NONNEG, ANY, POISSON, COUNT, MACH, SIZE, MODULUS, DENSITY, SPRING, ROOT_SPRING
+} rule_t;
+
+/* The plausible ranges (case_fin.h, "Plausibility"): SI values, the lower
+ * bound exclusive when open, and why. */
+static const struct plausible {
+    rule_t rule;
+    double lo, hi;
+    int open;
+    const char *unit, *why;
+} plausible[] = {
+    {SIZE, 1e-6, 1e3, 0, "m", "a micrometre to a kilometre"},
+    {MODULUS, 1e5, 1e13, 0, "Pa",
+     "soft rubber to beyond diamond: outside, the stiffness matrix spans more than "
+     "double precision holds"},
+    {DENSITY, 0.0, 1e5, 1, "kg/m^3",
+     "every part has mass (0 makes the mass matrix singular), up to beyond osmium"},
+    {SPRING, 0.0, 1e12, 1, "N m/rad",
+     "beyond 1e12 a spring is a clamp whose stiffness swamps the structure's in double "
+     "precision: model it as fixed"},
+    {ROOT_SPRING, 0.0, 1e12, 0, "N m/rad",
+     "0 leaves the root free; beyond 1e12 the spring is a clamp whose stiffness swamps the "
+     "structure's in double precision"},
+};
 
 typedef struct key {
     const char *section, *name;
@@ -34,29 +58,29 @@ typedef struct key {
 #define K(s, n, kind, field, req, rule) {s, n, kind, offsetof(raw_t, field), req, rule}
 static const case_key_t keys[] = {
     K("planform", "root_le_x", AEF_UNIT_LENGTH, root_le_x, 1, ANY),
-    K("planform", "root_chord", AEF_UNIT_LENGTH, root_chord, 1, POSITIVE),
+    K("planform", "root_chord", AEF_UNIT_LENGTH, root_chord, 1, SIZE),
     K("planform", "fold_le_x", AEF_UNIT_LENGTH, fold_le_x, 1, ANY),
-    K("planform", "fold_chord", AEF_UNIT_LENGTH, fold_chord, 1, POSITIVE),
+    K("planform", "fold_chord", AEF_UNIT_LENGTH, fold_chord, 1, SIZE),
     K("planform", "tip_le_x", AEF_UNIT_LENGTH, tip_le_x, 1, ANY),
-    K("planform", "tip_chord", AEF_UNIT_LENGTH, tip_chord, 1, POSITIVE),
-    K("planform", "y_fold", AEF_UNIT_LENGTH, y_fold, 1, POSITIVE),
-    K("planform", "span", AEF_UNIT_LENGTH, span, 1, POSITIVE),
-    K("lower", "thickness", AEF_UNIT_LENGTH, lt, 1, POSITIVE),
-    K("lower", "E", AEF_UNIT_PRESSURE, lE, 1, POSITIVE),
+    K("planform", "tip_chord", AEF_UNIT_LENGTH, tip_chord, 1, SIZE),
+    K("planform", "y_fold", AEF_UNIT_LENGTH, y_fold, 1, SIZE),
+    K("planform", "span", AEF_UNIT_LENGTH, span, 1, SIZE),
+    K("lower", "thickness", AEF_UNIT_LENGTH, lt, 1, SIZE),
+    K("lower", "E", AEF_UNIT_PRESSURE, lE, 1, MODULUS),
     K("lower", "nu", AEF_UNIT_NONE, lnu, 1, POISSON),
-    K("lower", "rho", AEF_UNIT_DENSITY, lrho, 1, NONNEG),
-    K("upper", "thickness", AEF_UNIT_LENGTH, ut, 1, POSITIVE),
-    K("upper", "E", AEF_UNIT_PRESSURE, uE, 1, POSITIVE),
+    K("lower", "rho", AEF_UNIT_DENSITY, lrho, 1, DENSITY),
+    K("upper", "thickness", AEF_UNIT_LENGTH, ut, 1, SIZE),
+    K("upper", "E", AEF_UNIT_PRESSURE, uE, 1, MODULUS),
     K("upper", "nu", AEF_UNIT_NONE, unu, 1, POISSON),
-    K("upper", "rho", AEF_UNIT_DENSITY, urho, 1, NONNEG),
-    K("hinge", "stiffness", AEF_UNIT_ROT_STIFF, hinge, 1, POSITIVE),
+    K("upper", "rho", AEF_UNIT_DENSITY, urho, 1, DENSITY),
+    K("hinge", "stiffness", AEF_UNIT_ROT_STIFF, hinge, 1, SPRING),
     K("shaft", "x", AEF_UNIT_LENGTH, sx, 1, ANY),
-    K("shaft", "length", AEF_UNIT_LENGTH, slen, 1, POSITIVE),
-    K("shaft", "radius", AEF_UNIT_LENGTH, sr, 1, POSITIVE),
-    K("shaft", "E", AEF_UNIT_PRESSURE, sE, 1, POSITIVE),
-    K("shaft", "G", AEF_UNIT_PRESSURE, sG, 1, POSITIVE),
-    K("shaft", "rho", AEF_UNIT_DENSITY, srho, 1, NONNEG),
-    K("root", "k_theta", AEF_UNIT_ROT_STIFF, kt, 1, NONNEG),
+    K("shaft", "length", AEF_UNIT_LENGTH, slen, 1, SIZE),
+    K("shaft", "radius", AEF_UNIT_LENGTH, sr, 1, SIZE),
+    K("shaft", "E", AEF_UNIT_PRESSURE, sE, 1, MODULUS),
+    K("shaft", "G", AEF_UNIT_PRESSURE, sG, 1, MODULUS),
+    K("shaft", "rho", AEF_UNIT_DENSITY, srho, 1, DENSITY),
+    K("root", "k_theta", AEF_UNIT_ROT_STIFF, kt, 1, ROOT_SPRING),
     K("root", "fm_inertia", AEF_UNIT_INERTIA, fm, 0, POSITIVE),
     K("mesh", "n_front", AEF_UNIT_NONE, n_front, 0, COUNT),
     K("mesh", "n_rear", AEF_UNIT_NONE, n_rear, 0, COUNT),
@@ -195,6 +219,19 @@ static int handler(void *user, const char *section, const char *name,
         snprintf(c->msg, sizeof c->msg, "[%s] %s: %s", section, name, why);
         return 0;
     }
+    {
+        size_t q;
+        for (q = 0; q < sizeof plausible / sizeof plausible[0]; ++q) {
+            const struct plausible *pl = &plausible[q];
+            if (pl->rule == keys[i].rule &&
+                !((pl->open ? v > pl->lo : v >= pl->lo) && v <= pl->hi)) {
+                snprintf(c->msg, sizeof c->msg, "[%s] %s: %g %s is outside %s%g, %g] %s (%s)",
+                         section, name, v, pl->unit, pl->open ? "(" : "[", pl->lo, pl->hi,
+                         pl->unit, pl->why);
+                return 0;
+            }
+        }
+    }
     switch (keys[i].rule) {
     case POSITIVE:
         if (!(v > 0.0)) {
@@ -229,6 +266,11 @@ static int handler(void *user, const char *section, const char *name,
             return 0;
         }
         break;
+    case SIZE: /* checked against the plausible ranges above */
+    case MODULUS:
+    case DENSITY:
+    case SPRING:
+    case ROOT_SPRING:
     case ANY:
         break;
     }
@@ -267,6 +309,21 @@ static aef_status_t combo_error(const char *path, const char *section,
     return AEF_ERR_PARSE;
 }
 
+/* Are the fin's lengths (chords, span, thicknesses) within a factor 1000
+ * of each other? */
+static int ratio_ok(const aef_fin_params_t *p)
+{
+    const double l[7] = {p->root_chord, p->fold_chord, p->tip_chord, p->span,
+                         p->span - p->y_fold, p->t_lower, p->t_upper};
+    double lo = l[0], hi = l[0];
+    unsigned i;
+    for (i = 1; i < 7; ++i) {
+        lo = l[i] < lo ? l[i] : lo;
+        hi = l[i] > hi ? l[i] : hi;
+    }
+    return hi <= 1e3 * lo;
+}
+
 aef_status_t aef_case_fin_load(const char *path, aef_case_fin_t *out, char *err,
                                size_t err_len)
 {
@@ -284,7 +341,7 @@ aef_status_t aef_case_fin_load(const char *path, aef_case_fin_t *out, char *err,
         return AEF_ERR_NOMEM;
     }
     c->scheme = c->fit = c->symmetry = -2;
-    rc = ini_parse(path, handler, c);
+    rc = aef_ini_parse(path, handler, c, c->msg, sizeof c->msg);
     st = aef_ini_outcome(path, rc, c->msg, err, err_len);
     if (st != AEF_OK) {
         free(c);
@@ -364,6 +421,17 @@ aef_status_t aef_case_fin_load(const char *path, aef_case_fin_t *out, char *err,
     } else if (!(p->x_pitch > p->fold_le_x && p->x_pitch < p->fold_le_x + p->fold_chord)) {
         st = combo_error(path, "shaft", "x", "pitch axis outside the fold chord", err,
                          err_len);
+    } else if (out->n_fm_modes < out->n_modes) {
+        st = combo_error(path, "modes", "fm_count",
+                         "must be at least [modes] count: Table 2 compares the fictitious-mass "
+                         "basis with the direct model mode by mode",
+                         err, err_len);
+    } else if (!ratio_ok(p)) {
+        st = combo_error(path, "planform", "tip_chord",
+                         "the chords, the span and the thicknesses must lie within a factor "
+                         "1000 of each other: beyond, the shell elements' aspect ratios make "
+                         "the stiffness matrix ill-conditioned",
+                         err, err_len);
     } else if (p->n_front + p->n_rear > 63) {
         st = combo_error(path, "mesh", "n_rear", "n_front + n_rear must be <= 63", err,
                          err_len);

@@ -58,7 +58,7 @@ aef_status_t aef_case_flutter_load(const char *path, aef_case_flutter_t *o, char
         return AEF_ERR_NULL;
     }
     memset(&c, 0, sizeof c);
-    rc = ini_parse(path, handler, &c);
+    rc = aef_ini_parse(path, handler, &c, c.msg, sizeof c.msg);
     st = aef_ini_outcome(path, rc, c.msg, err, err_len);
     if (st != AEF_OK) {
         return st;

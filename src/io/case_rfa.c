@@ -64,7 +64,7 @@ aef_status_t aef_case_rfa_load(const char *path, aef_case_rfa_t *o, char *err, s
     }
     memset(&c, 0, sizeof c);
     c.kind = 1;
-    st = aef_ini_outcome(path, ini_parse(path, handler, &c), c.msg, err, err_len);
+    st = aef_ini_outcome(path, aef_ini_parse(path, handler, &c, c.msg, sizeof c.msg), c.msg, err, err_len);
     if (st != AEF_OK) {
         return st;
     }

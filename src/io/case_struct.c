@@ -154,6 +154,21 @@ static double num(reader_t *r, const char *section, const char *key,
     return v;
 }
 
+/* A whole number in [lo, hi] (the key's default dflt when not given):
+ * counts must not be cut (2.5 read as 2) nor wrap (-5 as 4294967291). */
+static unsigned whole(reader_t *r, const char *section, const char *key, int required,
+                      double dflt, double lo, double hi)
+{
+    const double v = num(r, section, key, AEF_UNIT_NONE, required, dflt, 1);
+    if (!r->failed && !(v >= lo && v <= hi && v == floor(v))) {
+        char why[64];
+        snprintf(why, sizeof why, "must be a whole number %.0f..%.0f", lo, hi);
+        fail_at(r, section, key, why);
+        return (unsigned)lo;
+    }
+    return r->failed ? (unsigned)lo : (unsigned)v;
+}
+
 /* The centre-of-mass offset cg (global vector, m) of a beam from a to b in
  * the element's local y, z axes (aefin/fem_element.h); 0 0 where the axes
  * are undefined (the element then reports the bad `up`). */
@@ -488,6 +503,7 @@ aef_status_t aef_case_struct_load(const char *path, aef_case_struct_t *c,
                                   aef_fem_t *fem, char *err, size_t err_len)
 {
     file_t f = {NULL, 0, 0, 0};
+    char pre[160] = "";
     reader_t r;
     pool_t p = {NULL, 0, 0, 0.0};
     aef_status_t st = AEF_OK;
@@ -497,10 +513,10 @@ aef_status_t aef_case_struct_load(const char *path, aef_case_struct_t *c,
         return AEF_ERR_NULL;
     }
     memset(fem, 0, sizeof *fem);
-    rc = ini_parse(path, collect, &f);
+    rc = aef_ini_parse(path, collect, &f, pre, sizeof pre);
     {
-        const aef_status_t pst =
-            aef_ini_outcome(path, rc, f.bad ? "key given twice in its section" : "", err, err_len);
+        const aef_status_t pst = aef_ini_outcome(
+            path, rc, pre[0] ? pre : f.bad ? "key given twice in its section" : "", err, err_len);
         if (pst != AEF_OK) {
             free(f.e);
             return pst;
@@ -524,7 +540,7 @@ aef_status_t aef_case_struct_load(const char *path, aef_case_struct_t *c,
             snprintf(c->name, sizeof c->name, "%.63s", nm);
         }
     }
-    c->n_modes = (unsigned)num(&r, "modes", "count", AEF_UNIT_NONE, 0, 6.0, 1);
+    c->n_modes = whole(&r, "modes", "count", 0, 6.0, 1.0, 1000.0);
     /* the model's size sets the node-merging tolerance */
     {
         double lo = HUGE_VAL, hi = -HUGE_VAL;

@@ -106,7 +106,7 @@ aef_status_t aef_case_wing_load(const char *path, aef_case_wing_t *w, char *err,
     }
     memset(&c, 0, sizeof c);
     c.method = c.scheme = c.symmetry = -2;
-    st = aef_ini_outcome(path, ini_parse(path, handler, &c), c.msg, err, err_len);
+    st = aef_ini_outcome(path, aef_ini_parse(path, handler, &c, c.msg, sizeof c.msg), c.msg, err, err_len);
     if (st != AEF_OK) {
         return st;
     }

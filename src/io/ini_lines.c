@@ -1,8 +1,77 @@
 /* aefin offline: line numbers of INI keys (aefin/ini_lines.h). */
 #include "aefin/ini_lines.h"
 
+#include <ini.h>
 #include <stdio.h>
 #include <string.h>
+
+/* The file's bytes: -1 when it cannot be read; else 0, or the number of
+ * the first line with a NUL byte or longer than AEF_INI_MAX_LINE, with
+ * the reason in msg. */
+static int prescan(const char *path, char *msg, size_t msg_len)
+{
+    FILE *fp = fopen(path, "rb");
+    int c, line = 1;
+    long col = 0;
+    if (fp == NULL) {
+        return -1;
+    }
+    while ((c = getc(fp)) != EOF) {
+        if (c == '\n') {
+            ++line;
+            col = 0;
+            continue;
+        }
+        if (c == '\0') {
+            snprintf(msg, msg_len, "a NUL byte at character %ld (not a text file?)", col + 1);
+            fclose(fp);
+            return line;
+        }
+        if (++col > AEF_INI_MAX_LINE && c != '\r') {
+            snprintf(msg, msg_len, "the line is longer than %d characters", AEF_INI_MAX_LINE);
+            fclose(fp);
+            return line;
+        }
+    }
+    c = ferror(fp);
+    fclose(fp);
+    return c ? -1 : 0;
+}
+
+typedef struct first_error {
+    aef_ini_handler_t handler;
+    void *user;
+    int failed;
+} first_error_t;
+
+/* The reader's handler until it first refuses a line. */
+static int until_first_error(void *u, const char *section, const char *name,
+                             const char *value)
+{
+    first_error_t *f = u;
+    if (f->failed) {
+        return 1;
+    }
+    if (!f->handler(f->user, section, name, value)) {
+        f->failed = 1;
+        return 0;
+    }
+    return 1;
+}
+
+int aef_ini_parse(const char *path, aef_ini_handler_t handler, void *user, char *msg,
+                  size_t msg_len)
+{
+    first_error_t f;
+    const int rc = prescan(path, msg, msg_len);
+    if (rc != 0) {
+        return rc;
+    }
+    f.handler = handler;
+    f.user = user;
+    f.failed = 0;
+    return ini_parse(path, until_first_error, &f);
+}
 
 int aef_ini_line_of(const char *path, const char *section, const char *key)
 {

@@ -61,7 +61,7 @@ static void test_errors_name_file_line_key(void **state)
 {
     (void)state;
     expect_error("thickness = 5.4 mm", "thickness = -5.4 mm",
-                 ":19: [lower] thickness: must be > 0");
+                 ":19: [lower] thickness: -0.0054 m is outside [1e-06, 1000] m");
     expect_error("thickness = 5.4 mm", "thickness = 5.4 inch",
                  ":19: [lower] thickness: unknown unit 'inch' (use m cm mm)");
     expect_error("thickness = 5.4 mm", "thickness = lots",
@@ -76,6 +76,78 @@ static void test_errors_name_file_line_key(void **state)
     expect_error("radius = 7.3 mm", NULL, ": [shaft] radius: missing (m)");
     expect_error(NULL, "[wing]\nspan = 1", "[wing] span: unknown section");
     expect_error(NULL, "[lower]\nE = 1 GPa", "[lower] E: given twice");
+}
+
+/* Values no fin has, or double precision cannot model, are refused with
+ * the range and its reason (case_fin.h, "Plausibility"). */
+static void test_implausible_values(void **state)
+{
+    (void)state;
+    expect_error("E   = 200 GPa", "E = 1e-300 Pa",
+                 ":20: [lower] E: 1e-300 Pa is outside [100000, 1e+13] Pa");
+    expect_error("k_theta    = 4.9e6 N*mm/rad", "k_theta = 1e300",
+                 ":42: [root] k_theta: 1e+300 N m/rad is outside [0, 1e+12] N m/rad");
+    expect_error("tip_chord  = 54 mm", "tip_chord = 1e-9 mm",
+                 ":14: [planform] tip_chord: 1e-12 m is outside [1e-06, 1000] m");
+    expect_error("tip_chord  = 54 mm", "tip_chord = 0.01 mm",
+                 "[planform] tip_chord: the chords, the span and the thicknesses must lie "
+                 "within a factor 1000");
+    expect_error("rho = 7850 kg/m^3", "rho = 1e9 kg/m^3", "[lower] rho: 1e+09 kg/m^3 is outside");
+    expect_error("stiffness = 56 N*m/rad", "stiffness = 0", "[hinge] stiffness: 0 N m/rad is "
+                                                            "outside (0, 1e+12]");
+    expect_error("fm_count = 8", "fm_count = 1",
+                 ":54: [modes] fm_count: must be at least [modes] count");
+}
+
+/* What the INI library does not check: a NUL byte cuts a value where it
+ * stands (5.4<NUL> mm would be 5.4 m), a line longer than it reads is
+ * split in two, and with two bad lines the line and the text must be the
+ * same line's. */
+static void test_malformed_files(void **state)
+{
+    aef_case_fin_t c;
+    char err[512], big[400];
+    FILE *fp;
+    (void)state;
+    /* the two edits' first wins: line 19, its own text */
+    {
+        static const aef_test_edit_t two[2] = {{"thickness = 5.4 mm", "thickness = -5.4 mm"},
+                                               {"thickness = 2.0 mm", "thickness = zz"}};
+        aef_test_case_edit(two, 2, path);
+        assert_int_equal(aef_case_fin_load(path, &c, err, sizeof err), AEF_ERR_PARSE);
+        assert_non_null(strstr(err, ":19: [lower] thickness:"));
+        unlink(path);
+    }
+    /* a NUL byte inside a value */
+    snprintf(path, sizeof path, "/tmp/aef_nul_XXXXXX");
+    {
+        const int fd = mkstemp(path);
+        assert_true(fd >= 0);
+        close(fd);
+    }
+    fp = fopen(path, "wb");
+    assert_non_null(fp);
+    fputs("[planform]\nroot_chord = 200", fp);
+    fputc('\0', fp);
+    fputs(" mm\n", fp);
+    fclose(fp);
+    assert_int_equal(aef_case_fin_load(path, &c, err, sizeof err), AEF_ERR_PARSE);
+    assert_non_null(strstr(err, ":2: a NUL byte at character 17"));
+    /* a line longer than the library reads */
+    memset(big, 'x', sizeof big - 1);
+    big[sizeof big - 1] = '\0';
+    fp = fopen(path, "w");
+    assert_non_null(fp);
+    fprintf(fp, "[case]\nname = %s\n", big);
+    fclose(fp);
+    assert_int_equal(aef_case_fin_load(path, &c, err, sizeof err), AEF_ERR_PARSE);
+    assert_non_null(strstr(err, ":2: the line is longer than 198 characters"));
+    unlink(path);
+    /* a folder, and a binary */
+    assert_int_equal(aef_case_fin_load("tests", &c, err, sizeof err), AEF_ERR_IO);
+    assert_non_null(strstr(err, "tests: cannot read the file"));
+    assert_int_equal(aef_case_fin_load("/bin/sh", &c, err, sizeof err), AEF_ERR_PARSE);
+    assert_non_null(strstr(err, "a NUL byte"));
 }
 
 static void test_aero_section(void **state)
@@ -139,6 +211,8 @@ int main(void)
         cmocka_unit_test(test_bundled_case_is_the_default_fin),
         cmocka_unit_test(test_errors_name_file_line_key),
         cmocka_unit_test(test_units),
+        cmocka_unit_test(test_implausible_values),
+        cmocka_unit_test(test_malformed_files),
         cmocka_unit_test(test_aero_section),
     };
     return cmocka_run_group_tests_name("case_fin", tests, NULL, NULL);

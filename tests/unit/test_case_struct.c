@@ -103,6 +103,11 @@ static void test_errors(void **state)
     expect_error("[beam.b]\nfrom = 0 0 0 inch\n", ":2: [beam.b] from: unknown unit 'inch'");
     expect_error("[wings]\nspan = 1\n", ":2: [wings] span: unknown section");
     expect_error("[modes]\ncount = 3\n", "no plate or beam");
+    /* a count is a whole number: not cut (2.5 as 2), not wrapped (-5) */
+    snprintf(text, sizeof text, "%s[modes]\ncount = 2.5\n", beam);
+    expect_error(text, ":13: [modes] count: must be a whole number 1..1000");
+    snprintf(text, sizeof text, "%s[modes]\ncount = -5\n", beam);
+    expect_error(text, ":13: [modes] count: must be > 0");
     expect_error("[plate.p]\ncorners = 0 0 0 1 0 0 1 1 0 0 1 0\ndivisions = 2 2\n"
                  "thickness = 1 mm\n", "[plate.p] material: missing");
 }
