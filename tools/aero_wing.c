@@ -146,10 +146,11 @@ int aef_aero_wing(const char *cmd, const aef_case_wing_t *w, const char *modes_p
     unsigned *idx = NULL, nn, nm, i, m;
     double *y = NULL, *z = NULL, *dz = NULL, *tw = NULL;
     double complex *Q = NULL;
-    aef_status_t st = aef_modes_read(modes_path, &mf);
+    char why[160] = "";
+    aef_status_t st = aef_modes_read(modes_path, &mf, why, sizeof why);
     int rc = 1;
     if (st != AEF_OK) {
-        aef_cli_error(cmd, "%s: %s (run aefin modes first)", modes_path, aef_status_str(st));
+        aef_cli_file_error(cmd, modes_path, st, why, "modes");
         return 1;
     }
     nm = mf.nm;

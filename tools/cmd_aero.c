@@ -151,9 +151,10 @@ static int spline_modes(const char *path, const aef_aero_panel_t *panels,
     aef_modes_file_t mf;
     double *w;
     unsigned i, j;
-    aef_status_t st = aef_modes_read(path, &mf);
+    char why[160] = "";
+    aef_status_t st = aef_modes_read(path, &mf, why, sizeof why);
     if (st != AEF_OK) {
-        aef_cli_error(cmd, "%s: %s (run aefin modes first)", path, aef_status_str(st));
+        aef_cli_file_error(cmd, path, st, why, "modes");
         return 1;
     }
     *nm = mf.nm;

@@ -232,10 +232,11 @@ static int read_tables(const char *const *paths, unsigned n, aef_gaf_file_t *g)
 {
     unsigned i, q;
     for (i = 0; i < n; ++i) {
-        const aef_status_t st = aef_gaf_read(paths[i], &g[i]);
+        char why[160] = "";
+        const aef_status_t st = aef_gaf_read(paths[i], &g[i], why, sizeof why);
         int bad = 0;
         if (st != AEF_OK) {
-            aef_cli_error(cmd, "%s: %s (run aefin aero first)", paths[i], aef_status_str(st));
+            aef_cli_file_error(cmd, paths[i], st, why, "aero");
             bad = 1;
         } else if (i > 0 && (g[i].nm != g[0].nm || g[i].nk != g[0].nk ||
                              g[i].b_ref != g[0].b_ref)) {

@@ -256,7 +256,7 @@ int aef_cmd_tables(int argc, char **argv)
     aef_sha256_t h;
     unsigned char hash[AEF_INPUT_HASH_LEN];
     double amp[AEF_MAX_LCO_POINTS], spd[AEF_MAX_LCO_POINTS], frq[AEF_MAX_LCO_POINTS];
-    char err[512], opts[160], *c_path = NULL, *h_path = NULL, *b_path = NULL;
+    char err[512], opts[160], why[160] = "", *c_path = NULL, *h_path = NULL, *b_path = NULL;
     int have_act;
     aef_status_t st;
     for (a = 1; a < argc; ++a) {
@@ -327,7 +327,6 @@ int aef_cmd_tables(int argc, char **argv)
     o.actuator = actuator ? &ca.train : NULL;
     o.delta = have_act ? ca.train.delta : 0.0;
     if (freeplay != NULL) {
-        char why[160];
         if (aef_unit_parse(freeplay, AEF_UNIT_ANGLE, &o.delta, why, sizeof why) != AEF_OK ||
             !(o.delta >= 0.0)) {
             aef_cli_error(cmd, "--freeplay: %s", o.delta < 0.0 ? "must be >= 0" : why);
@@ -376,16 +375,16 @@ int aef_cmd_tables(int argc, char **argv)
     aef_sha256_final(&h, hash);
     o.input_hash = hash;
     o.tool_version = AEF_VERSION_STRING;
-    st = aef_modes_read(modes, &mf);
+    st = aef_modes_read(modes, &mf, why, sizeof why);
     if (st != AEF_OK) {
-        aef_cli_error(cmd, "%s: %s (run aefin modes first)", modes, aef_status_str(st));
+        aef_cli_file_error(cmd, modes, st, why, "modes");
         return 1;
     }
     memset(r, 0, sizeof r);
     for (i = 0; i < nrfa; ++i) {
-        st = aef_rfa_read(rfa[i], &r[i], &meta[i]);
+        st = aef_rfa_read(rfa[i], &r[i], &meta[i], why, sizeof why);
         if (st != AEF_OK) {
-            aef_cli_error(cmd, "%s: %s (run aefin rfa first)", rfa[i], aef_status_str(st));
+            aef_cli_file_error(cmd, rfa[i], st, why, "rfa");
             goto out;
         }
         st = aef_fin_table_build(&mf, &r[i], &meta[i], &o, &t[nt]);

@@ -101,9 +101,10 @@ static int load_modes(const char *cmd, const char *path, aef_flutter_setup_t *s)
 {
     aef_modes_file_t mf;
     unsigned i;
-    const aef_status_t st = aef_modes_read(path, &mf);
+    char why[160] = "";
+    const aef_status_t st = aef_modes_read(path, &mf, why, sizeof why);
     if (st != AEF_OK) {
-        aef_cli_error(cmd, "%s: %s (run aefin modes first)", path, aef_status_str(st));
+        aef_cli_file_error(cmd, path, st, why, "modes");
         return 1;
     }
     if (mf.nm > 32 || (mf.root_dof == AEF_MODES_NO_ROOT && s->k_theta > 0.0)) {
@@ -208,10 +209,13 @@ int aef_flutter_setup(const char *cmd, int argc, char **argv, const char *defaul
                           : load_modes(cmd, modes, s)) {
         return 1;
     }
-    st = aef_gaf_read(gaf, &s->gaf);
-    if (st != AEF_OK) {
-        aef_cli_error(cmd, "%s: %s (run aefin aero first)", gaf, aef_status_str(st));
-        return 1;
+    {
+        char why[160] = "";
+        st = aef_gaf_read(gaf, &s->gaf, why, sizeof why);
+        if (st != AEF_OK) {
+            aef_cli_file_error(cmd, gaf, st, why, "aero");
+            return 1;
+        }
     }
     if (s->gaf.nm != s->n || s->gaf.nk < 2) {
         aef_cli_error(cmd, "%s: %u modes and %u reduced frequencies; the structure has %u modes",

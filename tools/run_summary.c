@@ -476,7 +476,7 @@ static void summary(out_t *o, const aef_run_summary_in_t *in)
         aef_rfa_t fit;
         aef_rfa_meta_t meta;
         snprintf(rp, sizeof rp, "%s/rfa/rfa.bin", d);
-        if (aef_rfa_read(rp, &fit, &meta) == AEF_OK) {
+        if (aef_rfa_read(rp, &fit, &meta, NULL, 0) == AEF_OK) {
             size_t r;
             for (r = 0; r < rows(&re); ++r) { /* the kept fit: its row of the sweep */
                 if (cell(&re, r, "err_max") == fit.err_max &&

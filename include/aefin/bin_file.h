@@ -28,6 +28,15 @@ aef_status_t aef_bin_write(const char *path, const void *const *part, const size
 aef_status_t aef_bin_load(const char *path, const char magic[8], unsigned version,
                           size_t min_size, unsigned char **buf, size_t *size);
 
+/* aef_bin_why: a checked file whose contents make no sense: the reason
+ * (printf format) into why (why_len bytes; nothing when why is NULL), and
+ * AEF_ERR_RANGE, for the readers' returns. */
+aef_status_t aef_bin_why(char *why, size_t why_len, const char *fmt, ...)
+#ifdef __GNUC__
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
 /* AEF_OK when the trailing CRC matches, else AEF_ERR_CRC (size >= 4). */
 aef_status_t aef_bin_crc_check(const unsigned char *buf, size_t size);
 

@@ -18,6 +18,7 @@
 #define AEFIN_GAF_FILE_H
 
 #include <complex.h>
+#include <stddef.h>
 
 #include "aefin/rt/status.h"
 
@@ -34,8 +35,10 @@ aef_status_t aef_gaf_write(const char *bin_path, const char *csv_path, const aef
 
 /* Read and check gaf.bin: AEF_ERR_IO, AEF_ERR_MAGIC, AEF_ERR_VERSION,
  * AEF_ERR_BYTEORDER, AEF_ERR_TRUNCATED (size against the dimensions),
- * AEF_ERR_CRC, AEF_ERR_NONFINITE, AEF_ERR_NOMEM. */
-aef_status_t aef_gaf_read(const char *path, aef_gaf_file_t *g);
+ * AEF_ERR_CRC, AEF_ERR_NONFINITE, AEF_ERR_NOMEM, then what the numbers
+ * mean: AEF_ERR_RANGE with "FIELD: reason" in why (why_len bytes, or
+ * NULL) for 0 <= mach < 1, b_ref > 0, k >= 0 rising strictly. */
+aef_status_t aef_gaf_read(const char *path, aef_gaf_file_t *g, char *why, size_t why_len);
 
 void aef_gaf_file_free(aef_gaf_file_t *g);
 

@@ -21,6 +21,7 @@
 #ifndef AEFIN_MODES_FILE_H
 #define AEFIN_MODES_FILE_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #include "aefin/rt/status.h"
@@ -41,9 +42,12 @@ aef_status_t aef_modes_write(const char *path, const aef_modes_file_t *m);
  * Read and check a modes file: magic (AEF_ERR_MAGIC), version
  * (AEF_ERR_VERSION), byte order (AEF_ERR_BYTEORDER), size against the
  * dimensions (AEF_ERR_TRUNCATED), CRC (AEF_ERR_CRC), finiteness
- * (AEF_ERR_NONFINITE); AEF_ERR_IO, AEF_ERR_NOMEM.
+ * (AEF_ERR_NONFINITE), then what the numbers mean (AEF_ERR_RANGE, with
+ * "FIELD: reason" in why): reserved 0, fm_inertia >= 0, root_dof a DOF of
+ * the nodes (or AEF_MODES_NO_ROOT), every frequency >= 0 and generalized
+ * mass > 0; AEF_ERR_IO, AEF_ERR_NOMEM. why: why_len bytes, or NULL.
  */
-aef_status_t aef_modes_read(const char *path, aef_modes_file_t *m);
+aef_status_t aef_modes_read(const char *path, aef_modes_file_t *m, char *why, size_t why_len);
 
 void aef_modes_file_free(aef_modes_file_t *m);
 

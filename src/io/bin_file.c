@@ -1,6 +1,8 @@
 /* aefin offline: checked binary files (aefin/bin_file.h). */
 #include "aefin/bin_file.h"
 
+#include <stdarg.h>
+
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -77,4 +79,15 @@ aef_status_t aef_bin_crc_check(const unsigned char *buf, size_t size)
     uint32_t crc;
     memcpy(&crc, buf + size - 4, 4);
     return crc == aef_crc32(0, buf, size - 4) ? AEF_OK : AEF_ERR_CRC;
+}
+
+aef_status_t aef_bin_why(char *why, size_t why_len, const char *fmt, ...)
+{
+    if (why != NULL && why_len > 0) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(why, why_len, fmt, ap);
+        va_end(ap);
+    }
+    return AEF_ERR_RANGE;
 }

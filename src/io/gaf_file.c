@@ -92,7 +92,27 @@ void aef_gaf_file_free(aef_gaf_file_t *g)
     }
 }
 
-aef_status_t aef_gaf_read(const char *path, aef_gaf_file_t *g)
+/* The meaning of a read GAF table (gaf_file.h). */
+static aef_status_t check_meaning(const aef_gaf_file_t *g, char *why, size_t why_len)
+{
+    unsigned q;
+    if (!(g->mach >= 0.0 && g->mach < 1.0)) {
+        return aef_bin_why(why, why_len, "mach: %g, not in [0, 1)", g->mach);
+    }
+    if (!(g->b_ref > 0.0)) {
+        return aef_bin_why(why, why_len, "b_ref: %g m, not > 0", g->b_ref);
+    }
+    for (q = 0; q < g->nk; ++q) {
+        if (!(g->k[q] >= 0.0) || (q > 0 && !(g->k[q] > g->k[q - 1]))) {
+            return aef_bin_why(why, why_len, "k[%u]: %g, the reduced frequencies must be >= 0 "
+                                             "and rise",
+                               q, g->k[q]);
+        }
+    }
+    return AEF_OK;
+}
+
+aef_status_t aef_gaf_read(const char *path, aef_gaf_file_t *g, char *why, size_t why_len)
 {
     unsigned char *buf;
     size_t size, nq, i;
@@ -136,6 +156,9 @@ aef_status_t aef_gaf_read(const char *path, aef_gaf_file_t *g)
             for (i = 0; i < nq / 2 && st == AEF_OK; ++i) {
                 st = isfinite(creal(g->Q[i])) && isfinite(cimag(g->Q[i])) ? AEF_OK
                                                                           : AEF_ERR_NONFINITE;
+            }
+            if (st == AEF_OK) {
+                st = check_meaning(g, why, why_len);
             }
         }
     }

@@ -86,7 +86,34 @@ void aef_modes_file_free(aef_modes_file_t *m)
     }
 }
 
-aef_status_t aef_modes_read(const char *path, aef_modes_file_t *m)
+/* The meaning of a read modes file (modes_file.h, "Contents"). */
+static aef_status_t check_meaning(const aef_modes_file_t *m, uint32_t reserved, char *why,
+                                  size_t why_len)
+{
+    unsigned i;
+    if (reserved != 0) {
+        return aef_bin_why(why, why_len, "reserved word: %lu, not 0", (unsigned long)reserved);
+    }
+    if (!(m->fm_inertia >= 0.0)) {
+        return aef_bin_why(why, why_len, "fm_inertia: %g kg m^2, negative", m->fm_inertia);
+    }
+    if (m->root_dof != AEF_MODES_NO_ROOT && m->root_dof >= 6u * m->nnode) {
+        return aef_bin_why(why, why_len, "root_dof: %u, beyond the %u DOFs of its %u nodes",
+                           m->root_dof, 6u * m->nnode, m->nnode);
+    }
+    for (i = 0; i < m->nm; ++i) {
+        if (!(m->freq[i] >= 0.0)) {
+            return aef_bin_why(why, why_len, "freq[%u]: %g Hz, negative", i, m->freq[i]);
+        }
+        if (!(m->Mg[(size_t)i * m->nm + i] > 0.0)) {
+            return aef_bin_why(why, why_len, "Mg[%u][%u]: %g, a generalized mass not > 0", i,
+                               i, m->Mg[(size_t)i * m->nm + i]);
+        }
+    }
+    return AEF_OK;
+}
+
+aef_status_t aef_modes_read(const char *path, aef_modes_file_t *m, char *why, size_t why_len)
 {
     unsigned char *buf;
     size_t size;
@@ -133,6 +160,9 @@ aef_status_t aef_modes_read(const char *path, aef_modes_file_t *m)
         }
         if (!isfinite(m->fm_inertia)) {
             st = AEF_ERR_NONFINITE;
+        }
+        if (st == AEF_OK) {
+            st = check_meaning(m, u[5], why, why_len);
         }
     }
     free(buf);

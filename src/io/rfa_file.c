@@ -19,11 +19,12 @@ static size_t ndata(size_t n, size_t nl)
 aef_status_t aef_rfa_write(const char *path, const aef_rfa_t *r, const aef_rfa_meta_t *m)
 {
     unsigned char head[HEADER];
-    const void *part[2];
-    size_t len[2];
+    const void *part[7];
+    size_t len[7];
     uint32_t u[4];
     double d[7];
-    if (path == NULL || r == NULL || m == NULL || r->A0 == NULL) {
+    if (path == NULL || r == NULL || m == NULL || r->A0 == NULL || r->A1 == NULL ||
+        r->A2 == NULL || r->D == NULL || r->E == NULL || r->R == NULL) {
         return AEF_ERR_NULL;
     }
     if (r->n == 0 || r->nl == 0 || r->n > 4096 || r->nl > 4096) {
@@ -45,12 +46,48 @@ aef_status_t aef_rfa_write(const char *path, const aef_rfa_t *r, const aef_rfa_m
     memcpy(head + 24, d, sizeof d);
     part[0] = head;
     len[0] = HEADER;
-    part[1] = r->A0; /* A0..R are one block (aefin/rfa.h's layout) */
-    len[1] = ndata(r->n, r->nl) * sizeof(double);
-    return aef_bin_write(path, part, len, 2);
+    { /* each array on its own: the caller's need not be one block */
+        const size_t nn = (size_t)r->n * r->n, nd = (size_t)r->n * r->nl;
+        const double *arr[6] = {r->A0, r->A1, r->A2, r->D, r->E, r->R};
+        const size_t cnt[6] = {nn, nn, nn, nd, nd, r->nl};
+        unsigned i;
+        for (i = 0; i < 6; ++i) {
+            part[i + 1] = arr[i];
+            len[i + 1] = cnt[i] * sizeof(double);
+        }
+    }
+    return aef_bin_write(path, part, len, 7);
 }
 
-aef_status_t aef_rfa_read(const char *path, aef_rfa_t *r, aef_rfa_meta_t *m)
+/* The meaning of a read fit (rfa_file.h). */
+static aef_status_t check_meaning(const aef_rfa_t *r, const aef_rfa_meta_t *m, char *why,
+                                  size_t why_len)
+{
+    unsigned l;
+    if (!(m->mach >= 0.0 && m->mach < 1.0)) {
+        return aef_bin_why(why, why_len, "mach: %g, not in [0, 1)", m->mach);
+    }
+    if (!(m->b_ref > 0.0)) {
+        return aef_bin_why(why, why_len, "b_ref: %g m, not > 0", m->b_ref);
+    }
+    if (!(m->k_min >= 0.0 && m->k_max >= m->k_min)) {
+        return aef_bin_why(why, why_len, "k_min, k_max: %g, %g, not 0 <= k_min <= k_max",
+                           m->k_min, m->k_max);
+    }
+    for (l = 0; l < r->nl; ++l) {
+        if (!(r->R[l] < 0.0)) {
+            return aef_bin_why(why, why_len, "R[%u]: %g, a lag root not < 0 (unstable lag)", l,
+                               r->R[l]);
+        }
+    }
+    if (!(r->err_max >= 0.0 && r->err_rms >= 0.0 && r->err_kmax >= 0.0)) {
+        return aef_bin_why(why, why_len, "the fit's errors: negative");
+    }
+    return AEF_OK;
+}
+
+aef_status_t aef_rfa_read(const char *path, aef_rfa_t *r, aef_rfa_meta_t *m, char *why,
+                          size_t why_len)
 {
     unsigned char *buf;
     size_t size, nd = 0, i;
@@ -99,6 +136,9 @@ aef_status_t aef_rfa_read(const char *path, aef_rfa_t *r, aef_rfa_meta_t *m)
             }
             for (i = 0; i < nd && st == AEF_OK; ++i) {
                 st = isfinite(r->A0[i]) ? AEF_OK : AEF_ERR_NONFINITE;
+            }
+            if (st == AEF_OK) {
+                st = check_meaning(r, m, why, why_len);
             }
         }
     }

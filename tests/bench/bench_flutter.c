@@ -52,7 +52,7 @@ static int lco_bench(const char *dir)
     unsigned i, j, br, n, found[2] = {0, 0}, iters[2] = {0, 0};
     snprintf(mp, sizeof mp, "%s/modes/fm_basis.bin", dir);
     snprintf(gp, sizeof gp, "%s/aero/gaf.bin", dir);
-    if (aef_modes_read(mp, &mf) != AEF_OK || aef_gaf_read(gp, &g) != AEF_OK ||
+    if (aef_modes_read(mp, &mf, NULL, 0) != AEF_OK || aef_gaf_read(gp, &g, NULL, 0) != AEF_OK ||
         aef_case_actuator_load("data/fin/fin.ini", &ca, err, sizeof err) != AEF_OK ||
         mf.nm > 32 || g.nm != mf.nm || aef_gaf_interp_init(&gi, g.nk, g.nm, g.k, g.Q) != AEF_OK) {
         fprintf(stderr, "bench_flutter: cannot load the bundled fin from %s\n", dir);

@@ -50,7 +50,7 @@ static void test_bundled_case(void **state)
         assert_int_equal(access(path, R_OK), 0);
     }
     snprintf(path, sizeof path, "%s/aero/gaf.bin", dir);
-    assert_int_equal(aef_gaf_read(path, &g), AEF_OK);
+    assert_int_equal(aef_gaf_read(path, &g, NULL, 0), AEF_OK);
     assert_int_equal(g.nk, 11);
     assert_int_equal(g.nm, 8);
     assert_true(g.mach == 0.7 && g.k[0] == 0.0);
@@ -76,7 +76,7 @@ static void test_bundled_case(void **state)
         double ks[300], us[150];
         unsigned a2, b2, br, md;
         snprintf(path, sizeof path, "%s/modes/fm_basis.bin", dir);
-        assert_int_equal(aef_modes_read(path, &mf), AEF_OK);
+        assert_int_equal(aef_modes_read(path, &mf, NULL, 0), AEF_OK);
         assert_int_equal(mf.nm, 8);
         for (a2 = 0; a2 < 8; ++a2) {
             for (b2 = 0; b2 < 8; ++b2) {

@@ -124,7 +124,7 @@ static void test_flutter(void **state)
         char sp[96], rp[96];
         unsigned a, b;
         snprintf(path, sizeof path, "%s/modes/fm_basis.bin", dir);
-        assert_int_equal(aef_modes_read(path, &mf), AEF_OK);
+        assert_int_equal(aef_modes_read(path, &mf, NULL, 0), AEF_OK);
         snprintf(sp, sizeof sp, "%s/structure.csv", dir);
         snprintf(rp, sizeof rp, "%s/root.csv", dir);
         fp = fopen(sp, "w");

@@ -282,7 +282,7 @@ static void test_file_round_trip(void **state)
         Q[i] = 0.1 * i - CI * (1.0 / (i + 3.0));
     }
     assert_int_equal(aef_gaf_write(bin, NULL, &g), AEF_OK);
-    assert_int_equal(aef_gaf_read(bin, &r), AEF_OK);
+    assert_int_equal(aef_gaf_read(bin, &r, NULL, 0), AEF_OK);
     assert_int_equal(r.nk, 3);
     assert_int_equal(r.nm, 2);
     assert_true(r.mach == 0.7 && r.b_ref == 0.1);
@@ -300,11 +300,35 @@ static void test_file_round_trip(void **state)
     fseek(fp, 60, SEEK_SET);
     fwrite(&byte, 1, 1, fp);
     fclose(fp);
-    assert_int_equal(aef_gaf_read(bin, &r), AEF_ERR_CRC);
+    assert_int_equal(aef_gaf_read(bin, &r, NULL, 0), AEF_ERR_CRC);
     assert_int_equal(truncate(bin, size - 8), 0);
-    assert_int_equal(aef_gaf_read(bin, &r), AEF_ERR_TRUNCATED);
+    assert_int_equal(aef_gaf_read(bin, &r, NULL, 0), AEF_ERR_TRUNCATED);
+    /* a valid CRC over impossible contents: refused, the field named */
+    {
+        static const struct {
+            double mach, b_ref, k1;
+            const char *want;
+        } bad[4] = {{1.5, 0.1, 0.1, "mach: 1.5, not in [0, 1)"},
+                    {-0.5, 0.1, 0.1, "mach: -0.5"},
+                    {0.7, 0.0, 0.1, "b_ref: 0 m, not > 0"},
+                    {0.7, 0.1, 0.0, "k[1]: 0, the reduced frequencies must be >= 0 and rise"}};
+        char why[160];
+        for (i = 0; i < 4; ++i) {
+            aef_gaf_file_t b = g;
+            double kb[3] = {0.0, 0.1, 0.5};
+            kb[1] = bad[i].k1;
+            b.k = kb;
+            b.mach = bad[i].mach;
+            b.b_ref = bad[i].b_ref;
+            assert_int_equal(aef_gaf_write(bin, NULL, &b), AEF_OK);
+            why[0] = '\0';
+            assert_int_equal(aef_gaf_read(bin, &r, why, sizeof why), AEF_ERR_RANGE);
+            assert_non_null(strstr(why, bad[i].want));
+            assert_null(r.k);
+        }
+    }
     unlink(bin);
-    assert_int_equal(aef_gaf_read(bin, &r), AEF_ERR_IO);
+    assert_int_equal(aef_gaf_read(bin, &r, NULL, 0), AEF_ERR_IO);
 }
 
 int main(void)

@@ -8,6 +8,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "aefin/rt/model.h"
 #include "aefin/modes_file.h"
 
 static double xyz[6] = {0, 0, 0, 1, 0.5, -0.25};
@@ -69,7 +70,7 @@ static void test_round_trip_and_damage(void **state)
     close(fd);
     sample(&m);
     assert_int_equal(aef_modes_write(p, &m), AEF_OK);
-    assert_int_equal(aef_modes_read(p, &r), AEF_OK);
+    assert_int_equal(aef_modes_read(p, &r, NULL, 0), AEF_OK);
     assert_int_equal(r.nnode, 2);
     assert_int_equal(r.nm, 2);
     assert_int_equal(r.root_dof, 10);
@@ -82,22 +83,68 @@ static void test_round_trip_and_damage(void **state)
     aef_modes_file_free(&r);
     n = file_size(p);
     patch(p, 100, 0x10); /* a data bit */
-    assert_int_equal(aef_modes_read(p, &r), AEF_ERR_CRC);
+    assert_int_equal(aef_modes_read(p, &r, NULL, 0), AEF_ERR_CRC);
     patch(p, 100, 0x10);
     patch(p, 0, 0x01);
-    assert_int_equal(aef_modes_read(p, &r), AEF_ERR_MAGIC);
+    assert_int_equal(aef_modes_read(p, &r, NULL, 0), AEF_ERR_MAGIC);
     patch(p, 0, 0x01);
     patch(p, 8, 0x02);
-    assert_int_equal(aef_modes_read(p, &r), AEF_ERR_VERSION);
+    assert_int_equal(aef_modes_read(p, &r, NULL, 0), AEF_ERR_VERSION);
     patch(p, 8, 0x02);
     patch(p, 16, 0x01); /* nnode */
-    assert_int_equal(aef_modes_read(p, &r), AEF_ERR_TRUNCATED);
+    assert_int_equal(aef_modes_read(p, &r, NULL, 0), AEF_ERR_TRUNCATED);
     patch(p, 16, 0x01);
     assert_int_equal(truncate(p, n - 1), 0);
-    assert_int_equal(aef_modes_read(p, &r), AEF_ERR_TRUNCATED);
+    assert_int_equal(aef_modes_read(p, &r, NULL, 0), AEF_ERR_TRUNCATED);
     assert_null(r.shape);
     unlink(p);
-    assert_int_equal(aef_modes_read("/nonexistent/x.bin", &r), AEF_ERR_IO);
+    assert_int_equal(aef_modes_read("/nonexistent/x.bin", &r, NULL, 0), AEF_ERR_IO);
+    /* valid CRCs over impossible contents: refused, the field named */
+    {
+        char why[160];
+        double f0 = freq[0], m00 = mg[0];
+        sample(&m);
+        m.fm_inertia = -1.0;
+        assert_int_equal(aef_modes_write(p, &m), AEF_OK);
+        assert_int_equal(aef_modes_read(p, &r, why, sizeof why), AEF_ERR_RANGE);
+        assert_non_null(strstr(why, "fm_inertia: -1 kg m^2, negative"));
+        sample(&m);
+        m.root_dof = 12;
+        assert_int_equal(aef_modes_write(p, &m), AEF_OK);
+        assert_int_equal(aef_modes_read(p, &r, why, sizeof why), AEF_ERR_RANGE);
+        assert_non_null(strstr(why, "root_dof: 12, beyond the 12 DOFs of its 2 nodes"));
+        sample(&m);
+        freq[0] = -3.0;
+        assert_int_equal(aef_modes_write(p, &m), AEF_OK);
+        freq[0] = f0;
+        assert_int_equal(aef_modes_read(p, &r, why, sizeof why), AEF_ERR_RANGE);
+        assert_non_null(strstr(why, "freq[0]: -3 Hz, negative"));
+        mg[0] = 0.0;
+        assert_int_equal(aef_modes_write(p, &m), AEF_OK);
+        mg[0] = m00;
+        assert_int_equal(aef_modes_read(p, &r, why, sizeof why), AEF_ERR_RANGE);
+        assert_non_null(strstr(why, "Mg[0][0]: 0, a generalized mass not > 0"));
+        /* the reserved word, with the CRC made to match again */
+        assert_int_equal(aef_modes_write(p, &m), AEF_OK);
+        patch(p, 28, 0x01);
+        {
+            FILE *fp = fopen(p, "r+b");
+            const long size = file_size(p);
+            unsigned char *b = malloc((size_t)size);
+            uint32_t crc;
+            assert_non_null(fp);
+            assert_non_null(b);
+            assert_int_equal(fread(b, 1, (size_t)size, fp), (size_t)size);
+            crc = aef_crc32(0, b, (size_t)size - 4);
+            fseek(fp, size - 4, SEEK_SET);
+            fwrite(&crc, sizeof crc, 1, fp);
+            fclose(fp);
+            free(b);
+        }
+        assert_int_equal(aef_modes_read(p, &r, why, sizeof why), AEF_ERR_RANGE);
+        assert_non_null(strstr(why, "reserved word: 1, not 0"));
+        unlink(p);
+    }
     m.nm = 0;
     assert_int_equal(aef_modes_write(p, &m), AEF_ERR_RANGE);
 }

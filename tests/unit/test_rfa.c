@@ -15,6 +15,8 @@
 #include <string.h>
 
 #include "aefin/rfa.h"
+#include <unistd.h>
+#include "aefin/rfa_file.h"
 #include "aefin/strip.h"
 
 #define CI ((double complex)I)
@@ -584,10 +586,68 @@ static void test_mach_bad_input(void **state)
     assert_true(out[0].A0 == NULL);
 }
 
+/* rfa.bin: a valid CRC over impossible contents is refused, the field
+ * named (aefin/rfa_file.h). */
+static void test_file_meaning(void **state)
+{
+    static const struct {
+        double mach, b_ref, k_min, k_max, R;
+        const char *want;
+    } bad[5] = {{2.0, 0.1, 0.0, 2.0, -1.0, "mach: 2, not in [0, 1)"},
+                {0.7, -1.0, 0.0, 2.0, -1.0, "b_ref: -1 m, not > 0"},
+                {0.7, 0.1, 2.0, 1.0, -1.0, "k_min, k_max: 2, 1"},
+                {0.7, 0.1, 0.0, 2.0, 0.0, "R[0]: 0, a lag root not < 0"},
+                {0.7, 0.1, 0.0, 2.0, 0.5, "R[0]: 0.5"}};
+    /* A0, A1, A2, D, E, R of one mode and one lag */
+    double blk[6] = {1.0, 0.5, 0.1, 1.0, 0.2, -1.0}, et = 0.0;
+    char path[] = "/tmp/aef_rfa_XXXXXX", why[160];
+    aef_rfa_t r, back;
+    aef_rfa_meta_t m, mb;
+    unsigned i;
+    const int fd = mkstemp(path);
+    (void)state;
+    assert_true(fd >= 0);
+    close(fd);
+    memset(&r, 0, sizeof r);
+    r.n = 1;
+    r.nl = 1;
+    r.A0 = &blk[0];
+    r.A1 = &blk[1];
+    r.A2 = &blk[2];
+    r.D = &blk[3];
+    r.E = &blk[4];
+    r.R = &blk[5];
+    r.err_term = &et;
+    for (i = 0; i < 5; ++i) {
+        m.mach = bad[i].mach;
+        m.b_ref = bad[i].b_ref;
+        m.k_min = bad[i].k_min;
+        m.k_max = bad[i].k_max;
+        blk[5] = bad[i].R;
+        assert_int_equal(aef_rfa_write(path, &r, &m), AEF_OK);
+        why[0] = '\0';
+        assert_int_equal(aef_rfa_read(path, &back, &mb, why, sizeof why), AEF_ERR_RANGE);
+        if (strstr(why, bad[i].want) == NULL) {
+            print_error("got '%s', wanted '%s'\n", why, bad[i].want);
+            fail();
+        }
+    }
+    blk[5] = -1.0;
+    m.mach = 0.7;
+    m.b_ref = 0.1;
+    m.k_min = 0.0;
+    m.k_max = 2.0;
+    assert_int_equal(aef_rfa_write(path, &r, &m), AEF_OK);
+    assert_int_equal(aef_rfa_read(path, &back, &mb, why, sizeof why), AEF_OK);
+    aef_rfa_free(&back);
+    unlink(path);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_theodorsen_jones),
+        cmocka_unit_test(test_file_meaning),
         cmocka_unit_test(test_exact_models),
         cmocka_unit_test(test_constraints),
         cmocka_unit_test(test_mach_exact),

@@ -28,13 +28,14 @@ extern "C" {
     X(AEF_ERR_IO,       -8,  "input/output error")                           \
     X(AEF_ERR_NOMEM,    -9,  "out of memory")                                \
     X(AEF_ERR_PARSE,   -10,  "malformed input")                            \
-    X(AEF_ERR_MAGIC,   -11,  "not an aefin model table (bad magic)")        \
-    X(AEF_ERR_VERSION, -12,  "unsupported table format version: regenerate " \
-                             "the table with this aefin")                   \
-    X(AEF_ERR_BYTEORDER, -13, "table written with another byte order")      \
-    X(AEF_ERR_TRUNCATED, -14, "table length does not match its header")     \
-    X(AEF_ERR_LAYOUT,  -15,  "table section offsets or sizes inconsistent") \
-    X(AEF_ERR_CRC,     -16,  "table CRC-32 mismatch")                       \
+    X(AEF_ERR_MAGIC,   -11,  "not the expected kind of aefin file or table " \
+                             "(bad magic)")                                 \
+    X(AEF_ERR_VERSION, -12,  "unsupported format version: regenerate it "   \
+                             "with this aefin")                             \
+    X(AEF_ERR_BYTEORDER, -13, "written with another byte order")            \
+    X(AEF_ERR_TRUNCATED, -14, "length does not match its header (cut short?)") \
+    X(AEF_ERR_LAYOUT,  -15,  "section offsets, sizes or padding inconsistent") \
+    X(AEF_ERR_CRC,     -16,  "CRC-32 mismatch: the contents are corrupt")   \
     X(AEF_ERR_ALIGN,   -17,  "table not aligned to 8 bytes")                \
     X(AEF_ERR_ASYMMETRIC, -18, "matrix that must be symmetric is not")      \
     X(AEF_ERR_NOT_PD,  -19,  "matrix that must be positive definite is not") \
