@@ -1,6 +1,7 @@
 /* Helpers shared by the `aefin` subcommands (see cli.h). */
 #include "cli.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -34,13 +35,31 @@ void aef_cli_error(const char *cmd, const char *fmt, ...)
     fputc('\n', stderr);
 }
 
+/* Is text an option ("-o", "--time") rather than a value ("-5", "-.5")? */
+static int is_option(const char *text)
+{
+    return text[0] == '-' && text[1] != '\0' && !isdigit((unsigned char)text[1]) &&
+           text[1] != '.';
+}
+
+/* "NAME: missing value" (before the option that followed it). */
+static void missing(const char *cmd, const char *name, const char *text)
+{
+    if (text != NULL) {
+        aef_cli_error(cmd, "%s: missing value (the next argument is the option '%s')", name,
+                      text);
+    } else {
+        aef_cli_error(cmd, "%s: missing value", name);
+    }
+}
+
 int aef_cli_double(const char *cmd, const char *name, const char *text,
                    double lo, double hi, double *value)
 {
     char *end;
     double v;
-    if (text == NULL) {
-        aef_cli_error(cmd, "%s: missing value", name);
+    if (text == NULL || is_option(text)) {
+        missing(cmd, name, text);
         return 1;
     }
     errno = 0;
@@ -61,8 +80,17 @@ int aef_cli_list(const char *cmd, const char *name, const char *text, double lo,
                  double hi, unsigned max, double *out, unsigned *n)
 {
     char buf[1024], *tok, *save = NULL;
-    snprintf(buf, sizeof buf, "%s", text);
     *n = 0;
+    if (text == NULL || is_option(text)) {
+        missing(cmd, name, text);
+        return 1;
+    }
+    if (strlen(text) >= sizeof buf) {
+        aef_cli_error(cmd, "%s: a list longer than %u characters", name,
+                      (unsigned)sizeof buf - 1);
+        return 1;
+    }
+    snprintf(buf, sizeof buf, "%s", text);
     for (tok = strtok_r(buf, ",", &save); tok != NULL; tok = strtok_r(NULL, ",", &save)) {
         if (*n == max) {
             aef_cli_error(cmd, "%s: more than %u values", name, max);
@@ -80,13 +108,28 @@ int aef_cli_list(const char *cmd, const char *name, const char *text, double lo,
     return 0;
 }
 
+void aef_cli_file_error(const char *cmd, const char *path, aef_status_t st, const char *why,
+                        const char *maker)
+{
+    if (st == AEF_ERR_IO) {
+        aef_cli_error(cmd, "%s: cannot read it (run aefin %s first)", path, maker);
+    } else if (st == AEF_ERR_RANGE && why != NULL && why[0] != '\0') {
+        aef_cli_error(cmd, "%s: %s (impossible contents: not a file aefin %s wrote, or "
+                           "changed since)",
+                      path, why, maker);
+    } else {
+        aef_cli_error(cmd, "%s: %s (regenerate it with aefin %s)", path, aef_status_str(st),
+                      maker);
+    }
+}
+
 int aef_cli_int(const char *cmd, const char *name, const char *text, long lo,
                 long hi, long *value)
 {
     char *end;
     long v;
-    if (text == NULL) {
-        aef_cli_error(cmd, "%s: missing value", name);
+    if (text == NULL || is_option(text)) {
+        missing(cmd, name, text);
         return 1;
     }
     errno = 0;

@@ -44,6 +44,17 @@ int aef_cli_int(const char *cmd, const char *name, const char *text, long lo,
 int aef_cli_list(const char *cmd, const char *name, const char *text, double lo,
                  double hi, unsigned max, double *out, unsigned *n);
 
+/*
+ * aef_cli_file_error: why a checked file (modes, GAFs, fit) could not be
+ * used, naming it: "PATH: cannot read it (run aefin MAKER first)" when it
+ * is missing or unreadable; "PATH: FIELD: reason (impossible contents: ...)"
+ * for what its numbers mean (status AEF_ERR_RANGE, why from the reader);
+ * else "PATH: STATUS (regenerate it with aefin MAKER)". maker: the command
+ * that writes such a file ("modes", "aero", "rfa").
+ */
+void aef_cli_file_error(const char *cmd, const char *path, aef_status_t st, const char *why,
+                        const char *maker);
+
 /* aef_cli_now: seconds on a monotonic clock (for the stage and run times
  * the commands print). */
 double aef_cli_now(void);

@@ -444,8 +444,12 @@ int aef_cmd_actuator(int argc, char **argv)
         unsigned np = 0;
         if (measured != NULL) {
             snprintf(list, sizeof list, "%s", measured);
-            for (tok = strtok_r(list, ",", &save); tok != NULL && np < MAXT;
+            for (tok = strtok_r(list, ",", &save); tok != NULL;
                  tok = strtok_r(NULL, ",", &save)) {
+                if (np == MAXT) {
+                    aef_cli_error(cmd, "--measured: more than %d records", MAXT);
+                    return 2;
+                }
                 paths[np++] = tok;
             }
         } else {

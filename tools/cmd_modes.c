@@ -343,6 +343,11 @@ int aef_cmd_modes(int argc, char **argv)
         return 1;
     }
     nm = cs.n_fm_modes;
+    /* every exit from here frees them all (their free functions take zeroed ones) */
+    memset(&base, 0, sizeof base);
+    memset(&direct, 0, sizeof direct);
+    memset(&md, 0, sizeof md);
+    memset(&fm, 0, sizeof fm);
     /* 1. the fictitious-mass basis: no root spring, I_F on the root pitch */
     aef_cli_progress(cmd, "step 1/4: fictitious-mass basis, %u modes", nm);
     {
@@ -354,9 +359,16 @@ int aef_cmd_modes(int argc, char **argv)
     if (st == AEF_OK) {
         st = aef_fm_build(&base, info.root_pitch_dof, cs.fin.fm_inertia, nm, &fm);
     }
+    if (st == AEF_ERR_RANGE && base.ndof > 0 && nm > base.ndof) {
+        aef_cli_error(cmd, "%s:%d: [modes] fm_count: %u modes asked of a model with %u DOFs "
+                           "(refine [mesh] or ask fewer)",
+                      case_path, aef_ini_line_of(case_path, "modes", "fm_count"), nm,
+                      base.ndof);
+        goto out_md;
+    }
     if (st != AEF_OK) {
         aef_cli_error(cmd, "%s: fictitious-mass basis: %s", case_path, aef_status_str(st));
-        return 1;
+        goto out_md;
     }
     /* 2. the direct model at the case's K_theta */
     aef_cli_progress(cmd, "step 2/4: direct model, %u modes", cs.n_modes);
@@ -368,9 +380,16 @@ int aef_cmd_modes(int argc, char **argv)
     if (st == AEF_OK) {
         st = aef_fem_modes(&direct, cs.n_modes, &md);
     }
+    if (st == AEF_ERR_RANGE && direct.ndof > 0 && cs.n_modes > direct.ndof) {
+        aef_cli_error(cmd, "%s:%d: [modes] count: %u modes asked of a model with %u DOFs "
+                           "(refine [mesh] or ask fewer)",
+                      case_path, aef_ini_line_of(case_path, "modes", "count"), cs.n_modes,
+                      direct.ndof);
+        goto out_md;
+    }
     if (st != AEF_OK) {
         aef_cli_error(cmd, "%s: direct model: %s", case_path, aef_status_str(st));
-        goto out_fm;
+        goto out_md;
     }
     /* 3. files */
     aef_cli_progress(cmd, "step 3/4: writing %s", dir);
@@ -533,7 +552,6 @@ int aef_cmd_modes(int argc, char **argv)
 out_md:
     aef_fem_modes_free(&md);
     aef_fem_free(&direct);
-out_fm:
     aef_fm_free(&fm);
     aef_fem_free(&base);
     return rc;

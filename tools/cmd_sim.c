@@ -235,7 +235,7 @@ int aef_cmd_sim(int argc, char **argv)
     double U = 0.0, rho = 1.225, T = 10.0, dt = 1e-3, A = 2.0, transient = 0.5, impulse = 0.0;
     double mode_a = 0.0;
     long mode_k = 0;
-    int a, rc = 1, by_pitch = 0, run[2] = {1, 0}, bdf = 0;
+    int a, rc = 1, by_pitch = 0, run[2] = {1, 0}, bdf = 0, reported = 0;
     void *blob = NULL;
     aef_model_t m;
     static aef_sim_t sim;
@@ -357,6 +357,7 @@ int aef_cmd_sim(int argc, char **argv)
     for (k = 0; k < 2 && st == AEF_OK; ++k) {
         aef_extract_opts_t eo;
         aef_extract_t ex;
+        double t_div = -1.0; /* when the runtime diverged; < 0: it did not */
         double *sig;
         unsigned j;
         unsigned long steps = 0;
@@ -381,7 +382,7 @@ int aef_cmd_sim(int argc, char **argv)
                 rec_add(&rec[0], sim.x);
             }
             if (st == AEF_DIVERGED) {
-                aef_cli_progress(cmd, "runtime: diverged at t = %g s", sim.t);
+                t_div = sim.t;
                 st = AEF_OK;
             }
             steps = sim.steps;
@@ -399,7 +400,15 @@ int aef_cmd_sim(int argc, char **argv)
             steps = (unsigned long)cs.steps;
         }
         if (st != AEF_OK) {
-            aef_cli_error(cmd, "%s: %s", k == 0 ? "runtime" : "CVODE", aef_status_str(st));
+            if (k == 0 && st == AEF_ERR_RANGE && sim.ready == 0) {
+                aef_cli_error(cmd, "runtime: the step %g s is too long for the integrator's "
+                                   "grid at %g m/s (aefin/rt/sim.h, aef_sim_init): give a "
+                                   "shorter --dt",
+                              dt, U);
+            } else {
+                aef_cli_error(cmd, "%s: %s", k == 0 ? "runtime" : "CVODE", aef_status_str(st));
+            }
+            reported = 1;
             break;
         }
         sig = malloc(rec[k].ns * sizeof *sig);
@@ -412,13 +421,28 @@ int aef_cmd_sim(int argc, char **argv)
         }
         aef_extract_opts_default(&eo);
         eo.transient = transient;
+        memset(&ex, 0, sizeof ex);
         {
             const size_t cap = rec[k].ns / 2 + 1;
             double *pc = malloc(cap * sizeof *pc);
             size_t npc = 0;
             st = pc == NULL ? AEF_ERR_NOMEM
                             : aef_lco_extract(sig, rec[k].ns, dt, &eo, &ex, pc, cap, &npc);
-            if (st == AEF_ERR_NONFINITE) {
+            if (st != AEF_ERR_NOMEM && (t_div >= 0.0 || st == AEF_ERR_NONFINITE)) {
+                /* diverged: that is the answer, whatever the record's
+                 * classification (it may be too short, or not finite) */
+                memset(&ex, 0, sizeof ex);
+                ex.motion = AEF_MOTION_DIVERGING;
+                npc = 0;
+                st = AEF_OK;
+                aef_cli_progress(cmd, "%s: diverged%s%.6g s (its state past the bound); the "
+                                      "time history up to it is kept",
+                                 k == 0 ? "runtime" : "CVODE", t_div >= 0.0 ? " at t = " : " by t = ",
+                                 t_div >= 0.0 ? t_div : (double)(rec[k].ns - 1) * dt);
+            } else if (st == AEF_ERR_RANGE) { /* too short a record to classify */
+                memset(&ex, 0, sizeof ex);
+                ex.motion = AEF_MOTION_UNSETTLED;
+                npc = 0;
                 st = AEF_OK;
             }
             if (st == AEF_OK) {
@@ -428,11 +452,18 @@ int aef_cmd_sim(int argc, char **argv)
             free(pc);
         }
         free(sig);
-        aef_cli_progress(cmd, "%s: %s%s amplitude %.6g, bias %.3g, %.6g Hz, %u cycles (%lu steps)",
-                         k == 0 ? "runtime" : "CVODE", aef_motion_name(ex.motion),
-                         ex.motion == AEF_MOTION_LCO ? ex.period_count == 1 ? "," : " (period n),"
-                                                     : ";",
-                         ex.amplitude, ex.bias, ex.frequency, ex.cycles, steps);
+        if (ex.motion == AEF_MOTION_DIVERGING && ex.cycles == 0) {
+            aef_cli_progress(cmd, "%s: %s (%lu steps)", k == 0 ? "runtime" : "CVODE",
+                             aef_motion_name(ex.motion), steps);
+        } else {
+            aef_cli_progress(cmd,
+                             "%s: %s%s amplitude %.6g, bias %.3g, %.6g Hz, %u cycles (%lu steps)",
+                             k == 0 ? "runtime" : "CVODE", aef_motion_name(ex.motion),
+                             ex.motion == AEF_MOTION_LCO
+                                 ? ex.period_count == 1 ? "," : " (period n),"
+                                 : ";",
+                             ex.amplitude, ex.bias, ex.frequency, ex.cycles, steps);
+        }
         sum[nsum][0] = k + 1.0;
         sum[nsum][1] = ex.motion;
         sum[nsum][2] = ex.period_count;
@@ -467,7 +498,7 @@ int aef_cmd_sim(int argc, char **argv)
         aef_cli_progress(cmd, "wrote %s/%s%ssummary.csv (and the Poincare samples)", dir,
                          run[0] ? "runtime.csv, " : "", run[1] ? "cvode.csv, " : "");
         rc = 0;
-    } else if (st != AEF_OK) {
+    } else if (!reported) {
         aef_cli_error(cmd, "%s: %s", dir, aef_status_str(st));
     }
     free(rec[0].v);

@@ -123,27 +123,24 @@ int aef_cmd_sweep(int argc, char **argv)
         } else if (strcmp(o, "--bdf") == 0) {
             bdf = 1;
         } else if (strcmp(o, "--speeds") == 0 && a + 1 < argc) {
-            if (sscanf(argv[++a], "%lf,%lf,%u", &u0, &u1, &nu) != 3 || !(u0 > 0.0) ||
-                !(u1 > u0) || nu < 2 || nu > 10000) {
-                aef_cli_error(cmd, "--speeds: want U0,U1,N with 0 < U0 < U1 and 2 <= N");
+            double sp[3];
+            unsigned ns;
+            if (aef_cli_list(cmd, "--speeds", argv[++a], 0.0, 1e9, 3, sp, &ns) != 0) {
                 return 2;
             }
+            if (ns != 3 || !(sp[0] > 0.0) || !(sp[1] > sp[0]) || sp[2] != floor(sp[2]) ||
+                sp[2] < 2.0 || sp[2] > 10000.0) {
+                aef_cli_error(cmd, "--speeds: want U0,U1,N with 0 < U0 < U1 and N a whole "
+                                   "number 2..10000");
+                return 2;
+            }
+            u0 = sp[0];
+            u1 = sp[1];
+            nu = (unsigned)sp[2];
         } else if (strcmp(o, "--amplitudes") == 0 && a + 1 < argc) {
-            const char *q = argv[++a];
-            na = 0;
-            while (*q != '\0' && na < MAX_AMPS) {
-                char *end;
-                amps[na] = strtod(q, &end);
-                if (end == q || !isfinite(amps[na])) {
-                    aef_cli_error(cmd, "--amplitudes: want numbers, comma separated");
-                    return 2;
-                }
-                ++na;
-                q = *end == ',' ? end + 1 : end;
-                if (*end != ',' && *end != '\0') {
-                    aef_cli_error(cmd, "--amplitudes: unexpected '%c'", *end);
-                    return 2;
-                }
+            if (aef_cli_list(cmd, "--amplitudes", argv[++a], 1e-9, 1e6, MAX_AMPS, amps, &na) !=
+                0) {
+                return 2;
             }
         } else if (a + 1 < argc && (strcmp(o, "--density") == 0 || strcmp(o, "--time") == 0 ||
                                     strcmp(o, "--dt") == 0)) {

@@ -98,7 +98,13 @@ aef_status_t aef_fem_rigid_link(aef_fem_t *fem, unsigned master, unsigned slave,
  * as a flat shell's drilling rotation, are dropped), by LAPACK dsygvx.
  * AEF_ERR_RANGE when count exceeds the free DOFs; AEF_ERR_NOT_PD when the
  * free DOFs' mass matrix is not positive definite (a DOF with stiffness but
- * no mass); AEF_ERR_NOMEM.
+ * no mass); AEF_ERR_SINGULAR when an eigenvalue comes out not finite or
+ * negative beyond the rigid-body floor (1e-8 of the largest stiffness over
+ * the largest mass): K and M are semi-definite, so such a value is
+ * roundoff swamping a model whose scales span more than double precision
+ * holds (a modulus of 1e-300 Pa, a spring of 1e300 N m/rad), and its modes
+ * mean nothing; AEF_ERR_NOMEM. A negative eigenvalue within the floor is
+ * a rigid mode's roundoff: its omega is 0 exactly (never negative).
  */
 aef_status_t aef_fem_modes(const aef_fem_t *fem, unsigned count,
                            aef_fem_modes_t *modes);

@@ -151,8 +151,15 @@ aef_status_t aef_fm_frequencies(const aef_fm_basis_t *fm, double k_theta,
     if (info != 0) {
         return AEF_ERR_NOCONV;
     }
-    for (i = 0; i < nm; ++i) {
-        freq[i] = (freq[i] >= 0.0 ? sqrt(freq[i]) : -sqrt(-freq[i])) / (2.0 * pi);
+    {
+        /* a rigid mode (no root spring) within 1e-8 of the largest
+         * eigenvalue is 0 Hz; a negative one beyond that stays negative,
+         * to show that the basis is broken */
+        const double floor_ = 1e-8 * fabs(freq[nm - 1]);
+        for (i = 0; i < nm; ++i) {
+            const double l = fabs(freq[i]) <= floor_ ? 0.0 : freq[i];
+            freq[i] = (l >= 0.0 ? sqrt(l) : -sqrt(-l)) / (2.0 * pi);
+        }
     }
     return AEF_OK;
 }

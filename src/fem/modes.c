@@ -298,14 +298,25 @@ aef_status_t aef_fem_modes_with(const aef_fem_t *f, unsigned count,
         aef_fem_modes_free(md);
         goto out;
     }
+    for (j = 0; j < count; ++j) { /* K and M are semi-definite: beyond */
+        if (!isfinite(w[j]) || w[j] < -1e-8 * kmax / mmax) { /* the rigid floor */
+            aef_fem_modes_free(md); /* a negative one is roundoff swamping */
+            st = AEF_ERR_SINGULAR;  /* the model's scales */
+            goto out;
+        }
+    }
     for (j = 0; j < count; ++j) {
         double l = w[j];
-        md->omega[j] = l >= 0.0 ? sqrt(l) : -sqrt(-l);
-        md->freq[j] = md->omega[j] / (2.0 * pi);
-        /* rigid-body floor: 1e-8 of the model's stiffness-to-mass scale */
+        /* rigid-body floor: 1e-8 of the model's stiffness-to-mass scale
+         * (a count: a thin plate's bending can lie below it and is kept);
+         * a negative eigenvalue, within the floor (beyond it was refused
+         * above), is roundoff of a rigid mode: 0 Hz */
         if (fabs(l) < 1e-8 * kmax / mmax) {
             ++md->nrigid;
         }
+        l = l > 0.0 ? l : 0.0;
+        md->omega[j] = sqrt(l);
+        md->freq[j] = md->omega[j] / (2.0 * pi);
         for (i = 0; i < nf; ++i) {
             md->shape[(size_t)j * f->ndof + perm[i]] =
                 col_major ? z[i + (size_t)j * nf] : z[(size_t)i * count + j];

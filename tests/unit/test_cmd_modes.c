@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "aefin/modes_file.h"
+#include "case_variant.h"
 
 static const char *aefin;
 static char dir[64];
@@ -63,7 +64,7 @@ static void test_bundled_case(void **state)
     {
         aef_modes_file_t mf;
         snprintf(path, sizeof path, "%s/fm_basis.bin", dir);
-        assert_int_equal(aef_modes_read(path, &mf), AEF_OK);
+        assert_int_equal(aef_modes_read(path, &mf, NULL, 0), AEF_OK);
         assert_int_equal(mf.nm, 8);
         aef_assert_close(mf.fm_inertia, 1.0, 1e-15, 0.0);
         assert_true(mf.root_dof < 6 * mf.nnode);
@@ -116,12 +117,23 @@ static void test_broken_case(void **state)
     fclose(fp);
     snprintf(args, sizeof args, "modes %s -o /tmp/aef_never_written", bad);
     assert_int_equal(run(args, out, sizeof out), 1);
-    assert_non_null(strstr(out, ":2: [planform] root_chord: must be > 0"));
+    assert_non_null(strstr(out, ":2: [planform] root_chord: -0.001 m is outside [1e-06, 1000] m"));
     assert_int_equal(access("/tmp/aef_never_written", F_OK), -1);
     unlink(bad);
     assert_int_equal(run("modes", out, sizeof out), 2);
     assert_int_equal(run("modes /nonexistent.ini", out, sizeof out), 1);
     assert_non_null(strstr(out, "cannot read"));
+    /* more modes than the model has DOFs: named, with the key's line (and
+     * the FE models freed on the way out: make sanitize's leak check) */
+    {
+        static const aef_test_edit_t e[2] = {{"count    = 6 ", "count = 1000"},
+                                             {"fm_count = 8 ", "fm_count = 1000"}};
+        aef_test_case_edit(e, 2, bad);
+        snprintf(args, sizeof args, "modes %s -o %s/many", bad, dir);
+        assert_int_equal(run(args, out, sizeof out), 1);
+        assert_non_null(strstr(out, ":54: [modes] fm_count: 1000 modes asked of a model with"));
+        unlink(bad);
+    }
 }
 
 int main(int argc, char **argv)

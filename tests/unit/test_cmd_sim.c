@@ -676,6 +676,36 @@ static void test_errors(void **state)
     assert_non_null(strstr(out, "a blob of aefin tables?"));
     snprintf(args, sizeof args, "sim %s --speed 100 --integrator euler", blob);
     assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 2);
+    /* a divergence is reported as such, its time history kept */
+    {
+        char sum[300];
+        snprintf(args, sizeof args, "sim %s --speed 2000 --time 2 -o %s/div", blob, dir);
+        assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 0);
+        assert_non_null(strstr(out, "runtime: diverged at t = "));
+        snprintf(sum, sizeof sum, "%s/div/summary.csv", dir);
+        assert_true(aef_test_csv_cell(sum, "motion", 0) == AEF_MOTION_DIVERGING);
+        snprintf(sum, sizeof sum, "%s/div/runtime.csv", dir);
+        assert_int_equal(access(sum, R_OK), 0);
+    }
+    /* a step too long for the integrator's grid: named, not "out of range" */
+    snprintf(args, sizeof args, "sim %s --speed 100 --dt 10 -o %s/long", blob, dir);
+    assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 1);
+    assert_non_null(strstr(out, "too long for the integrator's grid"));
+    /* an option where a value belongs is named as such */
+    snprintf(args, sizeof args, "sim %s --speed -o %s/x", blob, dir);
+    assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 2);
+    assert_non_null(strstr(out, "--speed: missing value (the next argument is the option '-o')"));
+    /* a list longer than its limit, or with a bad item, is an error naming it */
+    snprintf(args, sizeof args, "sweep %s --speeds 100,200,3 --amplitudes 1,2,3,4,5,6,7,8,9",
+             blob);
+    assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 2);
+    assert_non_null(strstr(out, "--amplitudes: more than 8 values"));
+    snprintf(args, sizeof args, "sweep %s --speeds 100,200,3x", blob);
+    assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 2);
+    assert_non_null(strstr(out, "--speeds: '3x' is not a finite number"));
+    snprintf(args, sizeof args, "sweep %s --speeds 100,200,2.5", blob);
+    assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 2);
+    assert_non_null(strstr(out, "N a whole number 2..10000"));
 }
 
 static int setup(void **state)
