@@ -5,30 +5,40 @@
 #include "aefin/rt/version.h"
 #include "cli.h"
 #include "commands.h"
+#include "out_dir.h"
 
 typedef struct subcommand {
     const char *name;
     int (*run)(int argc, char **argv);
     const char *summary;
+    const char *out; /* its default output folder (out_dir.h), or NULL: none */
 } subcommand_t;
 
 static const subcommand_t subcommands[] = {
     {"df", aef_cmd_df,
-     "freeplay describing-function curves (CSV, and PNG with gnuplot)"},
+     "freeplay describing-function curves (CSV, and PNG with gnuplot)", "out/df"},
     {"modes", aef_cmd_modes,
-     "structural modes of a fin case, direct and fictitious-mass basis"},
+     "structural modes of a fin case, direct and fictitious-mass basis", "out/modes"},
     {"aero", aef_cmd_aero,
-     "unsteady aerodynamics (DLM/DHM) and generalized aerodynamic forces"},
+     "unsteady aerodynamics (DLM/DHM) and generalized aerodynamic forces", "out/aero"},
     {"actuator", aef_cmd_actuator,
-     "actuator dynamic stiffness from sine-sweep tests, drive-train identification"},
+     "actuator dynamic stiffness from sine-sweep tests, drive-train identification",
+     "out/actuator"},
     {"flutter", aef_cmd_flutter,
-     "linear flutter: v-g, p-k, iterative v-g with the actuator, root-stiffness sweep"},
-    {"lco", aef_cmd_lco, "limit cycles with root freeplay: branches from describing functions"},
-    {"rfa", aef_cmd_rfa, "rational-function approximation of GAFs: Roger, minimum-state"},
-    {"tables", aef_cmd_tables, "the runtime's model table (C source and blob) of the fin"},
-    {"sim", aef_cmd_sim, "a time response of a model table (runtime, CVODE) and its LCO"},
-    {"sweep", aef_cmd_sweep, "airspeed sweeps up and down in the time domain: bifurcation diagram"},
-    {"run", aef_cmd_run, "the whole analysis of a fin case, stage by stage, and its report"},
+     "linear flutter: v-g, p-k, iterative v-g with the actuator, root-stiffness sweep",
+     "out/flutter"},
+    {"lco", aef_cmd_lco, "limit cycles with root freeplay: branches from describing functions",
+     "out/lco"},
+    {"rfa", aef_cmd_rfa, "rational-function approximation of GAFs: Roger, minimum-state",
+     "out/rfa"},
+    {"tables", aef_cmd_tables, "the runtime's model table (C source and blob) of the fin",
+     "out/tables"},
+    {"sim", aef_cmd_sim, "a time response of a model table (runtime, CVODE) and its LCO",
+     "out/sim"},
+    {"sweep", aef_cmd_sweep, "airspeed sweeps up and down in the time domain: bifurcation diagram",
+     "out/sweep"},
+    {"run", aef_cmd_run, "the whole analysis of a fin case, stage by stage, and its report",
+     NULL},
 };
 
 static void usage(FILE *fp)
@@ -73,7 +83,11 @@ int main(int argc, char **argv)
     }
     for (c = 0; c < sizeof subcommands / sizeof subcommands[0]; ++c) {
         if (strcmp(argv[i], subcommands[c].name) == 0) {
-            return subcommands[c].run(argc - i, argv + i);
+            /* every command's output folder whole or untouched */
+            return subcommands[c].out != NULL
+                       ? aef_out_dir_run(subcommands[c].name, subcommands[c].out,
+                                         subcommands[c].run, argc - i, argv + i)
+                       : subcommands[c].run(argc - i, argv + i);
         }
     }
     fprintf(stderr, "aefin: unknown command '%s'\n", argv[i]);

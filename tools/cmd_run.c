@@ -500,6 +500,16 @@ static int run_stage(run_t *r, unsigned i, int force, aef_run_times_t *times)
         goto done;
     }
     aef_run_inputs_hex(&in, hex);
+    {
+        /* what a killed run left: its partial folder, or the folder a
+         * commit had put aside (run_stage.h) */
+        char *old = aef_run_aside(out);
+        if (old != NULL) {
+            (void)aef_run_rmtree(old);
+            free(old);
+        }
+        (void)aef_run_rmtree(partial);
+    }
     if (!force && aef_run_unchanged(out, hex)) {
         times->state[i] = AEF_RUN_KEPT;
         times->seconds[i] = aef_run_seconds(out);

@@ -146,40 +146,151 @@ void aef_run_inputs_hex(aef_run_inputs_t *in, char hex[65])
     }
 }
 
+/* The SHA-256 of a file's bytes as 64 hex digits; AEF_ERR_IO. */
+static aef_status_t file_hex(const char *path, char hex[65])
+{
+    aef_sha256_t h;
+    unsigned char d[32];
+    unsigned i;
+    aef_sha256_init(&h);
+    if (aef_sha256_file(&h, path) != AEF_OK) {
+        return AEF_ERR_IO;
+    }
+    aef_sha256_final(&h, d);
+    for (i = 0; i < 32; ++i) {
+        snprintf(hex + 2 * i, 3, "%02x", d[i]);
+    }
+    return AEF_OK;
+}
+
+/* rel/name, or name when rel is empty, in a new heap string. */
+static char *rel_join(const char *rel, const char *name)
+{
+    return rel[0] != '\0' ? aef_cli_join(rel, name) : aef_cli_join(".", name);
+}
+
+/* "output HEX NAME" for every file under root/rel (recursive; NAME
+ * relative to root, as ./a or ./sub/b; root's .inputs and the temporary
+ * file it is being written to left out), to fp. */
+static aef_status_t manifest(FILE *fp, const char *root, const char *rel)
+{
+    char *dir = aef_cli_join(root, rel[0] != '\0' ? rel : ".");
+    DIR *d = dir != NULL ? opendir(dir) : NULL;
+    struct dirent *e;
+    aef_status_t st = d != NULL ? AEF_OK : AEF_ERR_IO;
+    while (st == AEF_OK && (e = readdir(d)) != NULL) {
+        char *name, *path;
+        struct stat sb;
+        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0 ||
+            (rel[0] == '\0' && strncmp(e->d_name, ".inputs", 7) == 0)) { /* and its temp */
+            continue;
+        }
+        name = rel_join(rel, e->d_name);
+        path = name != NULL ? aef_cli_join(root, name) : NULL;
+        if (path == NULL) {
+            st = AEF_ERR_NOMEM;
+        } else if (lstat(path, &sb) != 0) {
+            st = AEF_ERR_IO;
+        } else if (S_ISDIR(sb.st_mode)) {
+            st = manifest(fp, root, name);
+        } else {
+            char hex[65];
+            st = file_hex(path, hex);
+            if (st == AEF_OK) {
+                fprintf(fp, "output %s %s\n", hex, name);
+            }
+        }
+        free(name);
+        free(path);
+    }
+    if (d != NULL) {
+        closedir(d);
+    }
+    free(dir);
+    return st;
+}
+
 int aef_run_unchanged(const char *stage_dir, const char hex[65])
 {
-    char *p = aef_cli_join(stage_dir, ".inputs"), line[80];
+    char *p = aef_cli_join(stage_dir, ".inputs"), line[4096];
     FILE *fp = p != NULL ? fopen(p, "r") : NULL;
-    int same = 0;
+    int same = 0, outputs = 0;
     if (fp != NULL) {
         same = fgets(line, sizeof line, fp) != NULL && strncmp(line, hex, 64) == 0 &&
                (line[64] == '\n' || line[64] == '\0');
+        /* and every file the stage wrote is there, with its bytes */
+        while (same && fgets(line, sizeof line, fp) != NULL) {
+            char want[65], got[65], *path;
+            size_t n = strlen(line);
+            if (strncmp(line, "output ", 7) != 0) {
+                continue;
+            }
+            if (n < 7 + 64 + 2 || line[7 + 64] != ' ') {
+                same = 0;
+                break;
+            }
+            if (line[n - 1] == '\n') {
+                line[n - 1] = '\0';
+            }
+            memcpy(want, line + 7, 64);
+            want[64] = '\0';
+            path = aef_cli_join(stage_dir, line + 7 + 65);
+            same = path != NULL && file_hex(path, got) == AEF_OK && strcmp(got, want) == 0;
+            free(path);
+            ++outputs;
+        }
         fclose(fp);
     }
     free(p);
-    return same;
+    return same && outputs > 0; /* a record without outputs: an older aefin's */
 }
 
 aef_status_t aef_run_commit(const char *partial, const char *stage_dir, const char hex[65],
                             const char *list, double seconds)
 {
     aef_afile_t f;
-    char *p;
-    aef_status_t st = aef_run_rmtree(stage_dir);
-    if (st != AEF_OK || rename(partial, stage_dir) != 0) {
-        return AEF_ERR_IO;
-    }
-    p = aef_cli_join(stage_dir, ".inputs");
-    if (p == NULL) {
-        return AEF_ERR_NOMEM;
-    }
-    st = aef_afile_open(&f, p);
+    char *p = aef_cli_join(partial, ".inputs"), *old = NULL;
+    aef_status_t st = p != NULL ? aef_afile_open(&f, p) : AEF_ERR_NOMEM;
+    free(p);
+    /* the record, with every output's checksum, in the new folder first */
     if (st == AEF_OK) {
         fprintf(f.fp, "%s\n%sseconds: %.3f\n", hex, list != NULL ? list : "", seconds);
-        st = aef_afile_commit(&f);
+        st = manifest(f.fp, partial, "");
+        if (st == AEF_OK) {
+            st = aef_afile_commit(&f);
+        } else {
+            aef_afile_abort(&f);
+        }
     }
-    free(p);
+    /* then the swap: the old folder aside, the new one in, the old gone;
+     * a kill between the renames leaves no stage folder (it reruns), never
+     * a partial one */
+    if (st == AEF_OK) {
+        old = aef_run_aside(stage_dir);
+        st = old != NULL ? aef_run_rmtree(old) : AEF_ERR_NOMEM;
+    }
+    if (st == AEF_OK && access(stage_dir, F_OK) == 0 && rename(stage_dir, old) != 0) {
+        st = AEF_ERR_IO;
+    }
+    if (st == AEF_OK && rename(partial, stage_dir) != 0) {
+        st = AEF_ERR_IO;
+    }
+    if (st == AEF_OK) {
+        st = aef_run_rmtree(old);
+    }
+    free(old);
     return st;
+}
+
+char *aef_run_aside(const char *stage_dir)
+{
+    const size_t n = strlen(stage_dir);
+    char *old = malloc(n + 5);
+    if (old != NULL) {
+        memcpy(old, stage_dir, n);
+        memcpy(old + n, ".old", 5);
+    }
+    return old;
 }
 
 double aef_run_seconds(const char *stage_dir)

@@ -4,7 +4,7 @@
  * all, and its standard output kept in a log.
  *
  * A stage writes into DIR/NAME.partial; on success that folder replaces
- * DIR/NAME (aef_run_commit), on failure it is removed (aef_run_discard).
+ * DIR/NAME (aef_run_commit), on failure it is removed.
  * DIR/NAME/.inputs holds the SHA-256 of what the stage read (the case's
  * sections it uses, its arguments, the upstream files), then those inputs
  * one per line for a reader.
@@ -54,14 +54,23 @@ aef_status_t aef_run_inputs_file(aef_run_inputs_t *in, const char *path, char *w
 /* The hash as 64 hex digits and a NUL. */
 void aef_run_inputs_hex(aef_run_inputs_t *in, char hex[65]);
 
-/* 1 when DIR/NAME/.inputs starts with hex (the stage is up to date). */
+/* 1 when DIR/NAME/.inputs starts with hex and every file it lists is
+ * there with its recorded SHA-256 (the stage is up to date and whole); 0
+ * otherwise, also for a record that lists no output (an older aefin's). */
 int aef_run_unchanged(const char *stage_dir, const char hex[65]);
 
-/* partial (DIR/NAME.partial) replaces stage_dir, then stage_dir/.inputs
- * is written: hex, then list, then "seconds: S" (the stage's time, not
- * hashed). AEF_ERR_IO. */
+/* partial (DIR/NAME.partial) gets .inputs: hex, then list, then "seconds:
+ * S" (the stage's time, not hashed), then "output SHA256 NAME" for every
+ * file in it; then it replaces stage_dir, crash-safe: stage_dir is renamed
+ * to stage_dir.old (aef_run_aside), partial to stage_dir, and
+ * stage_dir.old removed. A kill at any moment leaves stage_dir whole (old
+ * or new) or absent, never partly deleted. AEF_ERR_IO, AEF_ERR_NOMEM. */
 aef_status_t aef_run_commit(const char *partial, const char *stage_dir, const char hex[65],
                             const char *list, double seconds);
+
+/* "STAGE_DIR.old" in a new heap string (NULL: no memory): where a
+ * commit puts the folder it replaces. */
+char *aef_run_aside(const char *stage_dir);
 
 /* The seconds stage_dir/.inputs records, or -1. */
 double aef_run_seconds(const char *stage_dir);

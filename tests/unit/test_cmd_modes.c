@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -136,12 +137,55 @@ static void test_broken_case(void **state)
     }
 }
 
+/* A command's output folder: written whole into DIR.partial and moved in
+ * on success (other files of DIR stay), untouched on failure. */
+static void test_output_folder(void **state)
+{
+    char out[4096], args[512], path[160], bad[] = "/tmp/aef_bad_case_XXXXXX";
+    FILE *fp;
+    int fd;
+    (void)state;
+    snprintf(path, sizeof path, "%s/notes.txt", dir);
+    fp = fopen(path, "w"); /* the user's own file in the folder */
+    assert_non_null(fp);
+    fputs("mine\n", fp);
+    fclose(fp);
+    snprintf(args, sizeof args, "--quiet modes data/fin/fin.ini -o %s", dir);
+    assert_int_equal(run(args, out, sizeof out), 0);
+    assert_int_equal(access(path, R_OK), 0);
+    snprintf(path, sizeof path, "%s.partial", dir);
+    assert_int_equal(access(path, F_OK), -1);
+    /* a failing run: nothing of it, the folder as it was */
+    fd = mkstemp(bad);
+    assert_true(fd >= 0);
+    close(fd);
+    {
+        static const aef_test_edit_t e[1] = {{"thickness = 5.4 mm", "thickness = 5.4"}};
+        aef_test_case_edit(e, 1, bad);
+    }
+    snprintf(path, sizeof path, "%s/fm_basis.bin", dir);
+    {
+        struct stat before, after;
+        assert_int_equal(stat(path, &before), 0);
+        snprintf(args, sizeof args, "modes %s -o %s", bad, dir);
+        assert_int_equal(run(args, out, sizeof out), 1);
+        assert_non_null(strstr(out, "[planform] tip_chord: the chords, the span and the "
+                                    "thicknesses must lie within a factor 1000"));
+        assert_int_equal(stat(path, &after), 0);
+        assert_true(after.st_mtime == before.st_mtime && after.st_ino == before.st_ino);
+    }
+    snprintf(path, sizeof path, "%s.partial", dir);
+    assert_int_equal(access(path, F_OK), -1);
+    unlink(bad);
+}
+
 int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_bundled_case),
         cmocka_unit_test(test_structure_case),
         cmocka_unit_test(test_broken_case),
+        cmocka_unit_test(test_output_folder),
     };
     if (argc != 2) {
         fprintf(stderr, "usage: %s PATH-TO-AEFIN\n", argv[0]);

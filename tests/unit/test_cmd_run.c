@@ -17,9 +17,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <signal.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
+#include "aefin/modes_file.h"
 #include "aefin/rt/sim.h"
 #include "aefin/table.h"
 #include "case_variant.h"
@@ -259,6 +263,90 @@ static void test_unchanged_and_changed(void **state)
     assert_null(strstr(text, "report:"));
 }
 
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* aefin run --only STAGE --force started, killed (SIGKILL) after us
+ * microseconds, reaped; its output to /dev/null. */
+static void run_killed(const char *stage, unsigned long us)
+{
+    pid_t pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        char *argv[9];
+        int k = 0;
+        if (freopen("/dev/null", "w", stdout) == NULL || freopen("/dev/null", "w", stderr) == NULL) {
+            _exit(127);
+        }
+        argv[k++] = (char *)(size_t)aefin;
+        argv[k++] = (char *)(size_t)"run";
+        argv[k++] = case_path;
+        argv[k++] = (char *)(size_t)"-o";
+        argv[k++] = out;
+        argv[k++] = (char *)(size_t)"--only";
+        argv[k++] = (char *)(size_t)stage;
+        argv[k++] = (char *)(size_t)"--force";
+        argv[k] = NULL;
+        execv(aefin, argv);
+        _exit(127);
+    }
+    {
+        struct timespec ts;
+        ts.tv_sec = (time_t)(us / 1000000ul);
+        ts.tv_nsec = (long)(us % 1000000ul) * 1000l;
+        nanosleep(&ts, NULL);
+    }
+    kill(pid, SIGKILL);
+    assert_int_equal(waitpid(pid, NULL, 0), pid);
+}
+
+/* A kept stage must be whole: a file of it deleted makes it rerun, and a
+ * kill at any moment of a stage's run or commit leaves the next run
+ * correct (the stage's folder whole, old or new, or rerun). The modes
+ * stage: the first, writing a dozen files and a plot. */
+static void test_kills_and_missing_files(void **state)
+{
+    double t0, took;
+    unsigned k, reran = 0, midway = 0;
+    (void)state;
+    assert_int_equal(unlink(path_of("modes/fm_basis.bin")), 0);
+    assert_int_equal(run(""), 0);
+    assert_non_null(strstr(text, "modes: done in"));
+    assert_true(exists("modes/fm_basis.bin"));
+    /* the tables stage's time, to spread the kills over it */
+    t0 = now();
+    assert_int_equal(run("--only modes --force"), 0);
+    took = now() - t0;
+    for (k = 0; k < 30; ++k) {
+        /* kill moments spread over 1.2 times the stage's run, in a fixed
+         * order (deterministic, not random: the same moments every run) */
+        const unsigned long us = (unsigned long)(1.2e6 * took * ((k * 7u) % 30u) / 30.0);
+        run_killed("modes", us);
+        midway += exists("modes.partial");
+        assert_int_equal(run("--only modes"), 0);
+        reran += strstr(text, "modes: done in") != NULL;
+        {
+            /* the stage's own output reads back whole */
+            aef_modes_file_t mf;
+            assert_int_equal(aef_modes_read(path_of("modes/fm_basis.bin"), &mf, NULL, 0),
+                             AEF_OK);
+            aef_modes_file_free(&mf);
+        }
+        assert_false(exists("modes.partial"));
+        assert_false(exists("modes.old"));
+    }
+    print_message("30 kills of aefin run --only modes (%.3f s a run), %u of them while the "
+                  "stage was writing: the next run reran it %u times, kept it whole %u "
+                  "times\n",
+                  took, midway, reran, 30 - reran);
+    /* the kills must have hit the stage while it wrote, not only before or after */
+    assert_true(midway >= 5);
+}
+
 static void test_failure(void **state)
 {
     FILE *fp;
@@ -294,6 +382,7 @@ int main(int argc, char **argv)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_pipeline),
         cmocka_unit_test(test_unchanged_and_changed),
+        cmocka_unit_test(test_kills_and_missing_files),
         cmocka_unit_test(test_failure),
     };
     if (argc != 2) {
