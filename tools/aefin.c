@@ -45,9 +45,11 @@ static void usage(FILE *fp)
 {
     size_t i;
     fprintf(fp,
-            "usage: aefin [--quiet] <command> [options]\n"
-            "       aefin --version | --help\n\n"
-            "commands:\n");
+            "usage: aefin [--quiet] [--max-memory GB] <command> [options]\n"
+            "       aefin --version | --help\n"
+            "--max-memory GB: the memory a command may plan to use (default %g GiB): a\n"
+            "case whose model or mesh needs more is refused before anything is allocated\n\n"
+            "commands:\n", AEF_CLI_MAX_MEMORY_GB);
     for (i = 0; i < sizeof subcommands / sizeof subcommands[0]; ++i) {
         fprintf(fp, "  %-10s %s\n", subcommands[i].name,
                 subcommands[i].summary);
@@ -71,6 +73,16 @@ int main(int argc, char **argv)
         if (strcmp(argv[i], "--quiet") == 0 || strcmp(argv[i], "-q") == 0) {
             aef_cli_quiet = 1;
             ++i;
+            continue;
+        }
+        if (strcmp(argv[i], "--max-memory") == 0) {
+            double gb;
+            if (aef_cli_double("aefin", "--max-memory", i + 1 < argc ? argv[i + 1] : NULL,
+                               0.001, 1e6, &gb) != 0) {
+                return 2;
+            }
+            aef_cli_max_memory = gb * 1073741824.0;
+            i += 2;
             continue;
         }
         fprintf(stderr, "aefin: unknown option '%s'\n", argv[i]);

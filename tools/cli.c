@@ -11,6 +11,18 @@
 #include <time.h>
 
 int aef_cli_quiet = 0;
+double aef_cli_max_memory = AEF_CLI_MAX_MEMORY_GB * 1073741824.0;
+
+int aef_cli_budget(const char *cmd, const char *what, double bytes)
+{
+    if (!(bytes > aef_cli_max_memory)) {
+        return 0;
+    }
+    aef_cli_error(cmd, "%s: needs about %.3g GiB, above the limit of %.3g GiB (aefin "
+                       "--max-memory GB raises it)",
+                  what, bytes / 1073741824.0, aef_cli_max_memory / 1073741824.0);
+    return 1;
+}
 
 void aef_cli_progress(const char *cmd, const char *fmt, ...)
 {

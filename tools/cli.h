@@ -10,6 +10,20 @@
 /* Set by --quiet: silences aef_cli_progress. */
 extern int aef_cli_quiet;
 
+/* The memory a command may plan to use, bytes: AEF_CLI_MAX_MEMORY_GB
+ * GiB, or what `aefin --max-memory GB` sets. */
+#define AEF_CLI_MAX_MEMORY_GB 4.0
+extern double aef_cli_max_memory;
+
+/*
+ * aef_cli_budget: 0 when a command's estimate of its memory, bytes, is
+ * within aef_cli_max_memory; else 1, with "WHAT: needs about X GiB, above
+ * the limit of Y GiB (aefin --max-memory GB raises it)" printed. what
+ * names the key that drives it (e.g. "CASE:LINE: [mesh] n_upper 1000:
+ * 66000 DOFs, dense K and M"). Estimates are made before allocating.
+ */
+int aef_cli_budget(const char *cmd, const char *what, double bytes);
+
 /* "aefin <cmd>: ..." on stderr unless quiet. */
 void aef_cli_progress(const char *cmd, const char *fmt, ...)
 #ifdef __GNUC__

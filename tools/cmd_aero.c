@@ -41,6 +41,7 @@
 #include "aefin/fin_panels.h"
 #include "aefin/gaf.h"
 #include "aefin/gaf_file.h"
+#include "aefin/ini_lines.h"
 #include "aefin/modes_file.h"
 #include "aefin/plot.h"
 #include "aefin/rt/config.h"
@@ -445,10 +446,32 @@ int aef_cmd_aero(int argc, char **argv)
         cs.aero.dlm.b_ref = b;
         cs.aero.dlm.symmetry = sym;
     }
+    {
+        /* the boxes' matrices before anything is made: the complex
+         * influence matrix of a reduced frequency and its factors, 2 nb^2,
+         * plus the kernel batch's --mem */
+        const double nb = (double)cs.aero.nchord * (cs.aero.nspan_lower + cs.aero.nspan_upper);
+        static const char *const keys[3] = {"nchord", "nspan_lower", "nspan_upper"};
+        const unsigned cnt[3] = {cs.aero.nchord, cs.aero.nspan_lower, cs.aero.nspan_upper};
+        char what[320];
+        const unsigned b = cnt[0] >= cnt[1] && cnt[0] >= cnt[2] ? 0u : cnt[1] >= cnt[2] ? 1u : 2u;
+        snprintf(what, sizeof what, "%s:%d: [aero] %s %u: %.0f boxes (complex influence "
+                                    "matrices)",
+                 case_path, aef_ini_line_of(case_path, "aero", keys[b]), keys[b], cnt[b], nb);
+        if (aef_cli_budget(cmd, what, 32.0 * nb * nb + mem_mb * 1048576.0)) {
+            return 1;
+        }
+    }
     aef_fin_panels(&cs.fin, cs.aero.nchord, cs.aero.nspan_lower, cs.aero.nspan_upper, panels);
     st = aef_aero_mesh_build(panels, 2, &mesh);
     if (st != AEF_OK) {
-        aef_cli_error(cmd, "aerodynamic mesh: %s", aef_status_str(st));
+        if (st == AEF_ERR_RANGE) {
+            aef_cli_error(cmd, "aerodynamic mesh: %s (a panel without area, or more than %u "
+                               "boxes: [aero] nchord, nspan_lower, nspan_upper)",
+                          aef_status_str(st), AEF_AERO_MAX_BOXES);
+        } else {
+            aef_cli_error(cmd, "aerodynamic mesh: %s", aef_status_str(st));
+        }
         return 1;
     }
     if (box_modes != NULL ? load_box_modes(box_modes, &mesh, 1e-9 * cs.fin.root_chord, &nm, &hd,

@@ -342,6 +342,25 @@ int aef_cmd_modes(int argc, char **argv)
         aef_cli_error(cmd, "%s: cannot create directory", dir);
         return 1;
     }
+    {
+        /* the model's size before it is built: dense K and M, and the
+         * eigensolver's copies of them, 4 (6 nodes)^2 doubles */
+        const aef_fin_params_t *q = &cs.fin;
+        const double nx = q->n_front + q->n_rear + 1.0;
+        const double ndof = 6.0 * (nx * (q->n_lower + 1.0) + nx * (q->n_upper + 1.0) + q->n_shaft);
+        static const char *const keys[5] = {"n_front", "n_rear", "n_lower", "n_upper", "n_shaft"};
+        const unsigned cnt[5] = {q->n_front, q->n_rear, q->n_lower, q->n_upper, q->n_shaft};
+        char what[320];
+        unsigned b = 0, j;
+        for (j = 1; j < 5; ++j) {
+            b = cnt[j] > cnt[b] ? j : b;
+        }
+        snprintf(what, sizeof what, "%s:%d: [mesh] %s %u: a model of %.0f DOFs (dense K and M)",
+                 case_path, aef_ini_line_of(case_path, "mesh", keys[b]), keys[b], cnt[b], ndof);
+        if (aef_cli_budget(cmd, what, 32.0 * ndof * ndof)) {
+            return 1;
+        }
+    }
     nm = cs.n_fm_modes;
     /* every exit from here frees them all (their free functions take zeroed ones) */
     memset(&base, 0, sizeof base);

@@ -7,7 +7,9 @@
  *              atmosphere.h; not both); speed_min, speed_max (velocity;
  *              the p-k speeds and the plots' range; default 0: from the
  *              k-method's flutter point, 0.3 to 1.5 times it),
- *              speed_count (p-k speeds, default 200), k_count (k-method
+ *              speed_count (p-k speeds, default 200, at most 20000: each
+ *              solves every mode's p-k; a finer sweep takes a narrower
+ *              speed range), k_count (k-method
  *              reduced frequencies over the GAF table, geometric, default
  *              150: they only bracket the crossings, which root finding on
  *              the interpolated GAFs then locates),

@@ -69,7 +69,9 @@ aef_status_t aef_case_flutter_load(const char *path, aef_case_flutter_t *o, char
                  path, aef_ini_line_of(path, "flutter", "altitude"));
         return AEF_ERR_PARSE;
     }
-    if (aef_ini_whole(path, keys, c.v, K_NU, 2, 100000, err, err_len) ||
+    /* speeds: each solves the p-k of every mode; past 20000 a sweep takes
+     * minutes and writes tens of MB (a finer sweep: a narrower range) */
+    if (aef_ini_whole(path, keys, c.v, K_NU, 2, 20000, err, err_len) ||
         aef_ini_whole(path, keys, c.v, K_NK, 10, 100000, err, err_len) ||
         aef_ini_whole(path, keys, c.v, K_ITER, 1, 63, err, err_len) ||
         aef_ini_whole(path, keys, c.v, K_SWN, 2, 10000, err, err_len) ||

@@ -5,6 +5,7 @@
  * Argument (test_cmd_aero.args): the built aefin.
  */
 #include "aef_test.h"
+#include "case_variant.h"
 
 #include <complex.h>
 #include <math.h>
@@ -190,6 +191,28 @@ static void test_errors(void **state)
                                   out, sizeof out),
                      1);
     assert_non_null(strstr(out, "run aefin modes first"));
+    /* a mesh past the memory limit is refused before anything is made,
+     * naming the key; --max-memory raises the limit */
+    {
+        char path[64], args[256];
+        const aef_test_edit_t e[1] = {{NULL, "[aero]\nnchord = 1000\nnspan_upper = 1000"}};
+        strcpy(path, "/tmp/aef_big_aero_XXXXXX");
+        {
+            const int fd = mkstemp(path);
+            assert_true(fd >= 0);
+            close(fd);
+        }
+        aef_test_case_edit(e, 1, path);
+        snprintf(args, sizeof args, "aero %s --modes /nonexistent/m.bin -o /tmp/aef_never", path);
+        assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 1);
+        assert_non_null(strstr(out, "[aero] nchord 1000: 1003000 boxes"));
+        assert_non_null(strstr(out, "above the limit of 4 GiB (aefin --max-memory GB raises it)"));
+        snprintf(args, sizeof args, "--max-memory 1e5 aero %s --modes /nonexistent/m.bin", path);
+        assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 1);
+        assert_null(strstr(out, "above the limit")); /* past the check */
+        assert_non_null(strstr(out, "more than 1000000 boxes"));
+        unlink(path);
+    }
 }
 
 int main(int argc, char **argv)

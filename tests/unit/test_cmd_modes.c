@@ -135,6 +135,16 @@ static void test_broken_case(void **state)
         assert_non_null(strstr(out, ":54: [modes] fm_count: 1000 modes asked of a model with"));
         unlink(bad);
     }
+    /* a mesh whose model would not fit the memory limit: refused first */
+    {
+        static const aef_test_edit_t e[1] = {{"n_upper = 8 ", "n_upper = 1000"}};
+        aef_test_case_edit(e, 1, bad);
+        snprintf(args, sizeof args, "modes %s -o %s/big", bad, dir);
+        assert_int_equal(run(args, out, sizeof out), 1);
+        assert_non_null(strstr(out, ":49: [mesh] n_upper 1000: a model of 66420 DOFs"));
+        assert_non_null(strstr(out, "needs about 131 GiB, above the limit of 4 GiB"));
+        unlink(bad);
+    }
 }
 
 /* A command's output folder: written whole into DIR.partial and moved in
