@@ -88,7 +88,7 @@ OPENMP    ?= -fopenmp
 LIB_LIBS  := -linih -llapacke -lsundials_cvode -lsundials_nvecserial -lfftw3 -lm $(OPENMP)
 TEST_LIBS := -lcmocka $(LIB_LIBS)
 
-.PHONY: all test check demo bench sanitize embedded install uninstall clean \
+.PHONY: all test check demo bench sanitize embedded install uninstall clean fuzz \
         deps-check test-install
 .DELETE_ON_ERROR:
 .SECONDARY:
@@ -412,7 +412,7 @@ $(BUILD)/tests/test_symbols.args: $(RT_OBJ) $(RT_F32_OBJ) $(ARM_LIBS) $(BUILD)/o
 	   for o in $(RT_OBJ) $(RT_F32_OBJ); do echo "$(NM) $$o"; done; \
 	   for o in $(foreach t,$(ARM_TARGETS),$(ARM_OBJ_$(t))); do echo "$(ARM_NM) $$o"; done; } > $@
 
-$(BUILD)/tests/test_cmd_df.args $(BUILD)/tests/test_cmd_modes.args $(BUILD)/tests/test_cmd_aero.args $(BUILD)/tests/test_cmd_actuator.args $(BUILD)/tests/test_cmd_flutter.args $(BUILD)/tests/test_cmd_rfa.args $(BUILD)/tests/test_cmd_run.args $(BUILD)/tests/test_cmd_mach.args: $(AEFIN)
+$(BUILD)/tests/test_cmd_df.args $(BUILD)/tests/test_cmd_modes.args $(BUILD)/tests/test_cmd_aero.args $(BUILD)/tests/test_cmd_actuator.args $(BUILD)/tests/test_cmd_flutter.args $(BUILD)/tests/test_cmd_rfa.args $(BUILD)/tests/test_cmd_run.args $(BUILD)/tests/test_cmd_mach.args $(BUILD)/tests/test_bad_inputs.args: $(AEFIN)
 	@mkdir -p $(@D)
 	@echo "$(AEFIN)" > $@
 
@@ -435,7 +435,8 @@ TEST_ARGS = $(BUILD)/tests/test_cmd_df.args $(BUILD)/tests/test_cmd_modes.args \
             $(BUILD)/tests/test_cmd_flutter.args $(BUILD)/tests/test_cmd_rfa.args \
             $(BUILD)/tests/test_cmd_sim.args $(BUILD)/tests/test_cmd_run.args \
             $(BUILD)/tests/test_model.args $(BUILD)/tests/test_example_firmware.args \
-            $(BUILD)/tests/test_f32_accuracy.args $(BUILD)/tests/test_cmd_mach.args
+            $(BUILD)/tests/test_f32_accuracy.args $(BUILD)/tests/test_cmd_mach.args \
+            $(BUILD)/tests/test_bad_inputs.args
 test: deps
 	@$(MAKE) --no-print-directory test-run
 test-run: deps-check all $(TESTS) $(TESTS_F32) $(BUILD)/tests/test_symbols.args $(TEST_ARGS)
@@ -458,6 +459,28 @@ sanitize-run: deps-check $(SAN_TESTS) $(TEST_ARGS)
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	 tests/run-tests.sh $(SAN_TESTS)
+
+# ---- fuzzing: a libFuzzer harness per reader (tests/fuzz/fuzz_reader.c,
+# clang, ASan and UBSan), each run FUZZ_SECONDS from a seed corpus
+# (tests/fuzz/run.sh); the build's files seed the binary readers.
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS := blob schedule gaf rfa modes case_fin case_struct case_wing case_actuator \
+                case_flutter case_rfa case_run
+FUZZ_FLAGS := -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+.PHONY: fuzz fuzz-run
+fuzz: deps $(GEN_STAMPS) $(FIN_SCHED)/.stamp
+	@$(MAKE) --no-print-directory CC=clang BUILD=$(BUILD)/fuzz SAN_FLAGS="$(FUZZ_FLAGS)" \
+	  CFLAGS="-O1 -g" GEN_SEEDS=$(GEN_DIR) fuzz-run
+FUZZ_BINS := $(foreach t,$(FUZZ_TARGETS),$(BUILD)/fuzz_bin/fuzz_$(t))
+define fuzz_bin
+$(BUILD)/fuzz_bin/fuzz_$(1): tests/fuzz/fuzz_reader.c $(LIB) $(RT_LIB)
+	@mkdir -p $$(@D)
+	$$(CC) $$(TEST_WARN) $$(POSIX) $$(ALL_CPPFLAGS) $$(CFLAGS) -fsanitize=fuzzer,address,undefined \
+	  -fno-sanitize-recover=all -DAEF_FUZZ_TARGET=$(2) $$< $$(LIB) $$(RT_LIB) $$(LIB_LIBS) -o $$@
+endef
+$(foreach i,$(shell seq 1 $(words $(FUZZ_TARGETS))),$(eval $(call fuzz_bin,$(word $(i),$(FUZZ_TARGETS)),$(shell expr $(i) - 1))))
+fuzz-run: $(FUZZ_BINS)
+	@tests/fuzz/run.sh $(BUILD)/fuzz_bin $(GEN_SEEDS) $(BUILD)/work $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
 # The whole analysis of the bundled fin (aefin run: a folder per stage and
 # out/fin/report.md); the summary table is printed at the end.

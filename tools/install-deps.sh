@@ -17,7 +17,7 @@ libfftw3-dev
 gnuplot-nox
 gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
 binutils
-clang libomp-dev"
+clang libomp-dev libclang-rt-14-dev"
 
 if ! command -v dpkg-query >/dev/null 2>&1; then
     echo "install-deps: not a Debian system (no dpkg-query); install by hand:" >&2
