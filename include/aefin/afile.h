@@ -49,4 +49,12 @@ void aef_afile_abort(aef_afile_t *file);
  */
 aef_status_t aef_mkdirs(const char *dir);
 
+/*
+ * aef_file_read_regular: open path for reading in binary when it is a
+ * regular file, into *fp, and its size in bytes into *size. AEF_ERR_IO
+ * when it cannot be opened or is not a regular file (a folder, a device:
+ * reading them gives a size that means nothing). The caller fcloses *fp.
+ */
+aef_status_t aef_file_read_regular(const char *path, FILE **fp, size_t *size);
+
 #endif /* AEFIN_AFILE_H */

@@ -141,3 +141,19 @@ aef_status_t aef_mkdirs(const char *dir)
     free(s);
     return status;
 }
+
+aef_status_t aef_file_read_regular(const char *path, FILE **fp, size_t *size)
+{
+    struct stat sb;
+    *fp = path != NULL ? fopen(path, "rb") : NULL;
+    if (*fp == NULL) {
+        return AEF_ERR_IO;
+    }
+    if (fstat(fileno(*fp), &sb) != 0 || !S_ISREG(sb.st_mode) || sb.st_size < 0) {
+        fclose(*fp);
+        *fp = NULL;
+        return AEF_ERR_IO;
+    }
+    *size = (size_t)sb.st_size;
+    return AEF_OK;
+}

@@ -33,25 +33,20 @@ aef_status_t aef_bin_load(const char *path, const char magic[8], unsigned versio
                           size_t min_size, unsigned char **buf, size_t *size)
 {
     FILE *fp;
-    long n;
+    size_t n;
     uint32_t u[2];
-    aef_status_t st = AEF_OK;
+    aef_status_t st = aef_file_read_regular(path, &fp, &n);
     *buf = NULL;
     *size = 0;
-    fp = fopen(path, "rb");
-    if (fp == NULL) {
-        return AEF_ERR_IO;
+    if (st != AEF_OK) {
+        return st;
     }
-    if (fseek(fp, 0, SEEK_END) != 0 || (n = ftell(fp)) < 0 || fseek(fp, 0, SEEK_SET) != 0) {
-        fclose(fp);
-        return AEF_ERR_IO;
-    }
-    *buf = malloc(n > 0 ? (size_t)n : 1);
+    *buf = malloc(n > 0 ? n : 1);
     if (*buf == NULL) {
         fclose(fp);
         return AEF_ERR_NOMEM;
     }
-    if (fread(*buf, 1, (size_t)n, fp) != (size_t)n) {
+    if (fread(*buf, 1, n, fp) != n) {
         st = AEF_ERR_IO;
     }
     fclose(fp);

@@ -329,6 +329,8 @@ static void test_file_round_trip(void **state)
     }
     unlink(bin);
     assert_int_equal(aef_gaf_read(bin, &r, NULL, 0), AEF_ERR_IO);
+    /* a folder is not a file (its size means nothing): not "out of memory" */
+    assert_int_equal(aef_gaf_read("tests", &r, NULL, 0), AEF_ERR_IO);
 }
 
 int main(void)

@@ -214,6 +214,13 @@ static void test_blob(void **state)
         assert_int_equal(aef_schedule_from_blob(&s2, sw, total), AEF_ERR_RANGE);
         free(sw);
     }
+    {
+        /* a folder given as a blob file: an input error, not "out of memory" */
+        void *fb;
+        aef_model_t fm;
+        assert_int_equal(aef_table_read_blob("tests", &fb, &fm), AEF_ERR_IO);
+        assert_null(fb);
+    }
     buf[100] ^= 1; /* the first table's CRC no longer matches */
     assert_int_equal(aef_schedule_from_blob(&s2, buf, total), AEF_ERR_CRC);
     free(buf);
