@@ -194,9 +194,15 @@ static int run_struct_case(const char *case_path, const char *dir)
     aef_status_t st;
     unsigned k, i;
     int rc = 1;
-    st = aef_case_struct_load(case_path, &cs, &f, err, sizeof err);
+    err[0] = '\0';
+    st = aef_case_struct_load(case_path, &cs, &f, aef_cli_max_memory, err, sizeof err);
     if (st != AEF_OK) {
-        fprintf(stderr, "%s\n", err);
+        if (err[0] == '\0') {
+            aef_cli_error(cmd, "%s: %s", case_path, aef_status_str(st));
+        } else {
+            fprintf(stderr, "%s%s\n", err,
+                    st == AEF_ERR_NOMEM ? " (aefin --max-memory GB raises it)" : "");
+        }
         return 1;
     }
     if (aef_mkdirs(dir) != AEF_OK) {

@@ -37,6 +37,11 @@ aef_status_t aef_bin_why(char *why, size_t why_len, const char *fmt, ...)
 #endif
     ;
 
+/* aef_bin_finite: AEF_OK when the n doubles of v are all finite, else
+ * AEF_ERR_NONFINITE: the writers refuse what their readers would (a file
+ * of NaNs is garbage however well checked). */
+aef_status_t aef_bin_finite(const double *v, size_t n);
+
 /* AEF_OK when the trailing CRC matches, else AEF_ERR_CRC (size >= 4). */
 aef_status_t aef_bin_crc_check(const unsigned char *buf, size_t size);
 

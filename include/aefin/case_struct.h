@@ -46,8 +46,13 @@ typedef struct aef_case_struct {
 } aef_case_struct_t;
 
 /* Read path and build *fem (the caller's to aef_fem_free on success).
- * AEF_ERR_IO, AEF_ERR_PARSE (message in err), AEF_ERR_NOMEM. */
+ * max_bytes: the memory the model may take (its dense K and M and an
+ * eigensolver's copies, 32 (6 nodes)^2 bytes, estimated from the nodes
+ * before anything is allocated); 0: no limit. AEF_ERR_IO, AEF_ERR_PARSE
+ * (message in err), AEF_ERR_NOMEM (also past max_bytes, with the nodes
+ * and the estimate in err). */
 aef_status_t aef_case_struct_load(const char *path, aef_case_struct_t *c,
-                                  aef_fem_t *fem, char *err, size_t err_len);
+                                  aef_fem_t *fem, double max_bytes, char *err,
+                                  size_t err_len);
 
 #endif /* AEFIN_CASE_STRUCT_H */

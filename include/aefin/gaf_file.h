@@ -30,7 +30,8 @@ typedef struct aef_gaf_file {
 } aef_gaf_file_t;
 
 /* Write both forms (either path may be NULL). AEF_ERR_NULL, AEF_ERR_RANGE
- * (nk or nm 0 or above 2^16), AEF_ERR_IO. */
+ * (nk or nm 0 or above 2^16), AEF_ERR_NONFINITE (a number not finite:
+ * nothing written), AEF_ERR_IO. */
 aef_status_t aef_gaf_write(const char *bin_path, const char *csv_path, const aef_gaf_file_t *g);
 
 /* Read and check gaf.bin: AEF_ERR_IO, AEF_ERR_MAGIC, AEF_ERR_VERSION,

@@ -35,7 +35,8 @@ typedef struct aef_modes_file {
 } aef_modes_file_t;
 
 /* Write (atomically) the arrays of m, which the caller owns. AEF_ERR_IO,
- * AEF_ERR_NULL, AEF_ERR_RANGE (nm or nnode 0, or above 2^20). */
+ * AEF_ERR_NULL, AEF_ERR_RANGE (nm or nnode 0, or above 2^20),
+ * AEF_ERR_NONFINITE (a number not finite: nothing written). */
 aef_status_t aef_modes_write(const char *path, const aef_modes_file_t *m);
 
 /*

@@ -23,7 +23,8 @@ typedef struct aef_rfa_meta {
     double mach, b_ref, k_min, k_max;
 } aef_rfa_meta_t;
 
-/* AEF_ERR_NULL, AEF_ERR_RANGE (n or nl 0 or above 4096), AEF_ERR_IO. */
+/* AEF_ERR_NULL, AEF_ERR_RANGE (n or nl 0 or above 4096),
+ * AEF_ERR_NONFINITE (a number not finite: nothing written), AEF_ERR_IO. */
 aef_status_t aef_rfa_write(const char *path, const aef_rfa_t *r, const aef_rfa_meta_t *m);
 
 /* AEF_ERR_IO, AEF_ERR_MAGIC, AEF_ERR_VERSION, AEF_ERR_BYTEORDER,

@@ -1,6 +1,7 @@
 /* aefin offline: checked binary files (aefin/bin_file.h). */
 #include "aefin/bin_file.h"
 
+#include <math.h>
 #include <stdarg.h>
 
 #include <stdint.h>
@@ -85,4 +86,15 @@ aef_status_t aef_bin_why(char *why, size_t why_len, const char *fmt, ...)
         va_end(ap);
     }
     return AEF_ERR_RANGE;
+}
+
+aef_status_t aef_bin_finite(const double *v, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        if (!isfinite(v[i])) {
+            return AEF_ERR_NONFINITE;
+        }
+    }
+    return AEF_OK;
 }

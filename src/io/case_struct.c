@@ -500,7 +500,8 @@ static aef_status_t build(reader_t *r, pool_t *p, aef_fem_t *fem, int pass)
 }
 
 aef_status_t aef_case_struct_load(const char *path, aef_case_struct_t *c,
-                                  aef_fem_t *fem, char *err, size_t err_len)
+                                  aef_fem_t *fem, double max_bytes, char *err,
+                                  size_t err_len)
 {
     file_t f = {NULL, 0, 0, 0};
     char pre[160] = "";
@@ -565,6 +566,15 @@ aef_status_t aef_case_struct_load(const char *path, aef_case_struct_t *c,
     if (st == AEF_OK && !r.failed && p.n == 0) {
         snprintf(err, err_len, "%s: no plate or beam: nothing to analyse", path);
         r.failed = 1;
+    }
+    if (st == AEF_OK && !r.failed && max_bytes > 0.0 &&
+        32.0 * (6.0 * (double)p.n) * (6.0 * (double)p.n) > max_bytes) {
+        snprintf(err, err_len, "%s: %lu nodes (%lu DOFs, dense K and M): needs about %.3g GiB, "
+                               "above the limit of %.3g GiB",
+                 path, (unsigned long)p.n, 6ul * (unsigned long)p.n,
+                 32.0 * 36.0 * (double)p.n * (double)p.n / 1073741824.0,
+                 max_bytes / 1073741824.0);
+        st = AEF_ERR_NOMEM;
     }
     if (st == AEF_OK && !r.failed) {
         st = aef_fem_create(fem, p.n);

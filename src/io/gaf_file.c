@@ -74,6 +74,13 @@ aef_status_t aef_gaf_write(const char *bin_path, const char *csv_path, const aef
     if (g->nk == 0 || g->nm == 0 || g->nk > 65536u || g->nm > 65536u) {
         return AEF_ERR_RANGE;
     }
+    /* what the reader refuses is not written */
+    if (aef_bin_finite(&g->mach, 1) != AEF_OK || aef_bin_finite(&g->b_ref, 1) != AEF_OK ||
+        aef_bin_finite(g->k, g->nk) != AEF_OK ||
+        aef_bin_finite((const double *)(const void *)g->Q,
+                       2 * (size_t)g->nk * g->nm * g->nm) != AEF_OK) {
+        return AEF_ERR_NONFINITE;
+    }
     if (bin_path != NULL) {
         st = write_bin(bin_path, g);
     }

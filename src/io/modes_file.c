@@ -55,6 +55,14 @@ aef_status_t aef_modes_write(const char *path, const aef_modes_file_t *m)
             return AEF_ERR_NULL;
         }
     }
+    for (i = 0; i < 6; ++i) { /* what the reader refuses is not written */
+        if (aef_bin_finite(*ptr[i], len[i]) != AEF_OK) {
+            return AEF_ERR_NONFINITE;
+        }
+    }
+    if (aef_bin_finite(&m->fm_inertia, 1) != AEF_OK) {
+        return AEF_ERR_NONFINITE;
+    }
     memcpy(head, "AEFMODES", 8);
     u[0] = 1u;
     u[1] = 0x01020304u;

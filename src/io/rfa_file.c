@@ -30,6 +30,17 @@ aef_status_t aef_rfa_write(const char *path, const aef_rfa_t *r, const aef_rfa_m
     if (r->n == 0 || r->nl == 0 || r->n > 4096 || r->nl > 4096) {
         return AEF_ERR_RANGE;
     }
+    { /* what the reader refuses is not written */
+        const size_t nn = (size_t)r->n * r->n, nd = (size_t)r->n * r->nl;
+        const double meta[7] = {m->mach, m->b_ref, m->k_min, m->k_max,
+                                r->err_max, r->err_rms, r->err_kmax};
+        if (aef_bin_finite(meta, 7) != AEF_OK || aef_bin_finite(r->A0, nn) != AEF_OK ||
+            aef_bin_finite(r->A1, nn) != AEF_OK || aef_bin_finite(r->A2, nn) != AEF_OK ||
+            aef_bin_finite(r->D, nd) != AEF_OK || aef_bin_finite(r->E, nd) != AEF_OK ||
+            aef_bin_finite(r->R, r->nl) != AEF_OK) {
+            return AEF_ERR_NONFINITE;
+        }
+    }
     u[0] = 1u;
     u[1] = 0x01020304u;
     u[2] = r->n;

@@ -107,7 +107,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 #elif AEF_FUZZ_TARGET == 6
     aef_case_struct_t c;
     aef_fem_t f;
-    if (aef_case_struct_load(as_file(data, size), &c, &f, err, sizeof err) == AEF_OK) {
+    if (aef_case_struct_load(as_file(data, size), &c, &f, 1073741824.0, err, sizeof err) == AEF_OK) {
         aef_fem_free(&f);
     }
 #elif AEF_FUZZ_TARGET == 7

@@ -26,7 +26,7 @@ static void test_cantilever_beam_case(void **state)
     char err[512];
     unsigned i;
     (void)state;
-    assert_int_equal(aef_case_struct_load("data/validation/cantilever_beam.ini", &c, &f, err,
+    assert_int_equal(aef_case_struct_load("data/validation/cantilever_beam.ini", &c, &f, 0.0, err,
                                           sizeof err),
                      AEF_OK);
     assert_int_equal(f.nnode, 21);
@@ -52,7 +52,7 @@ static void test_cantilever_plate_case(void **state)
     char err[512];
     unsigned i;
     (void)state;
-    assert_int_equal(aef_case_struct_load("data/validation/cantilever_plate.ini", &c, &f, err,
+    assert_int_equal(aef_case_struct_load("data/validation/cantilever_plate.ini", &c, &f, 0.0, err,
                                           sizeof err),
                      AEF_OK);
     assert_int_equal(f.nnode, 17 * 17);
@@ -78,7 +78,7 @@ static void expect_error(const char *text, const char *want)
     fp = fdopen(fd, "w");
     fputs(text, fp);
     fclose(fp);
-    assert_int_equal(aef_case_struct_load(path, &c, &f, err, sizeof err), AEF_ERR_PARSE);
+    assert_int_equal(aef_case_struct_load(path, &c, &f, 0.0, err, sizeof err), AEF_ERR_PARSE);
     if (strstr(err, want) == NULL) {
         print_error("got '%s', wanted '%s'\n", err, want);
         fail();
@@ -103,6 +103,25 @@ static void test_errors(void **state)
     expect_error("[beam.b]\nfrom = 0 0 0 inch\n", ":2: [beam.b] from: unknown unit 'inch'");
     expect_error("[wings]\nspan = 1\n", ":2: [wings] span: unknown section");
     expect_error("[modes]\ncount = 3\n", "no plate or beam");
+    /* a model past the memory limit: refused before it is allocated */
+    {
+        char path[] = "/tmp/aef_struct_big_XXXXXX", err[512];
+        aef_case_struct_t c;
+        aef_fem_t f;
+        FILE *fp;
+        const int fd = mkstemp(path);
+        assert_true(fd >= 0);
+        fp = fdopen(fd, "w");
+        fputs("[material.al]\nE = 71 GPa\nnu = 0.33\nrho = 2810\n[plate.p]\n"
+              "corners = 0 0 0 1 0 0 1 1 0 0 1 0\ndivisions = 1000 1000\nthickness = 1 mm\n"
+              "material = al\n", fp);
+        fclose(fp);
+        assert_int_equal(aef_case_struct_load(path, &c, &f, 1073741824.0, err, sizeof err),
+                         AEF_ERR_NOMEM);
+        assert_non_null(strstr(err, "1002001 nodes (6012006 DOFs, dense K and M): needs about"));
+        assert_non_null(strstr(err, "above the limit of 1 GiB"));
+        unlink(path);
+    }
     /* a count is a whole number: not cut (2.5 as 2), not wrapped (-5) */
     snprintf(text, sizeof text, "%s[modes]\ncount = 2.5\n", beam);
     expect_error(text, ":13: [modes] count: must be a whole number 1..1000");
@@ -141,7 +160,7 @@ static void test_wing_section(void **state)
     aef_fem_t f;
     char err[512];
     (void)state;
-    assert_int_equal(aef_case_struct_load("data/validation/goland.ini", &c, &f, err, sizeof err),
+    assert_int_equal(aef_case_struct_load("data/validation/goland.ini", &c, &f, 0.0, err, sizeof err),
                      AEF_OK);
     aef_fem_free(&f);
     assert_int_equal(aef_case_wing_load("data/validation/goland.ini", &w, err, sizeof err),

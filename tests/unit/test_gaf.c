@@ -329,6 +329,10 @@ static void test_file_round_trip(void **state)
     }
     unlink(bin);
     assert_int_equal(aef_gaf_read(bin, &r, NULL, 0), AEF_ERR_IO);
+    /* a NaN is not written (the reader would refuse it) */
+    Q[5] = (double)NAN;
+    assert_int_equal(aef_gaf_write(bin, NULL, &g), AEF_ERR_NONFINITE);
+    assert_int_equal(access(bin, F_OK), -1);
     /* a folder is not a file (its size means nothing): not "out of memory" */
     assert_int_equal(aef_gaf_read("tests", &r, NULL, 0), AEF_ERR_IO);
 }
