@@ -45,8 +45,9 @@ aef_status_t aef_modes_write(const char *path, const aef_modes_file_t *m);
  * dimensions (AEF_ERR_TRUNCATED), CRC (AEF_ERR_CRC), finiteness
  * (AEF_ERR_NONFINITE), then what the numbers mean (AEF_ERR_RANGE, with
  * "FIELD: reason" in why): reserved 0, fm_inertia >= 0, root_dof a DOF of
- * the nodes (or AEF_MODES_NO_ROOT), every frequency >= 0 and generalized
- * mass > 0; AEF_ERR_IO, AEF_ERR_NOMEM. why: why_len bytes, or NULL.
+ * the nodes (or AEF_MODES_NO_ROOT), every frequency >= 0 (a rigid mode's
+ * roundoff, f^2 within 1e-8 of the largest, aside) and generalized mass
+ * > 0; AEF_ERR_IO, AEF_ERR_NOMEM. why: why_len bytes, or NULL.
  */
 aef_status_t aef_modes_read(const char *path, aef_modes_file_t *m, char *why, size_t why_len);
 

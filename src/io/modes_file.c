@@ -98,6 +98,7 @@ void aef_modes_file_free(aef_modes_file_t *m)
 static aef_status_t check_meaning(const aef_modes_file_t *m, uint32_t reserved, char *why,
                                   size_t why_len)
 {
+    double fmax2 = 0.0;
     unsigned i;
     if (reserved != 0) {
         return aef_bin_why(why, why_len, "reserved word: %lu, not 0", (unsigned long)reserved);
@@ -110,7 +111,12 @@ static aef_status_t check_meaning(const aef_modes_file_t *m, uint32_t reserved, 
                            m->root_dof, 6u * m->nnode, m->nnode);
     }
     for (i = 0; i < m->nm; ++i) {
-        if (!(m->freq[i] >= 0.0)) {
+        fmax2 = fmax(fmax2, m->freq[i] * m->freq[i]);
+    }
+    for (i = 0; i < m->nm; ++i) {
+        /* negative beyond a rigid mode's roundoff (1e-8 of the largest
+         * eigenvalue, as aef_fem_modes; older files carry it as -0.005 Hz) */
+        if (m->freq[i] < 0.0 && m->freq[i] * m->freq[i] > 1e-8 * fmax2) {
             return aef_bin_why(why, why_len, "freq[%u]: %g Hz, negative", i, m->freq[i]);
         }
         if (!(m->Mg[(size_t)i * m->nm + i] > 0.0)) {

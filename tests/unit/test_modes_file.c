@@ -119,6 +119,11 @@ static void test_round_trip_and_damage(void **state)
         freq[0] = f0;
         assert_int_equal(aef_modes_read(p, &r, why, sizeof why), AEF_ERR_RANGE);
         assert_non_null(strstr(why, "freq[0]: -3 Hz, negative"));
+        freq[0] = -1e-4; /* a rigid mode's roundoff (f^2 1e-8 / 2209 of the largest): kept */
+        assert_int_equal(aef_modes_write(p, &m), AEF_OK);
+        freq[0] = f0;
+        assert_int_equal(aef_modes_read(p, &r, why, sizeof why), AEF_OK);
+        aef_modes_file_free(&r);
         mg[0] = 0.0;
         assert_int_equal(aef_modes_write(p, &m), AEF_OK);
         mg[0] = m00;
