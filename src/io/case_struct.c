@@ -65,6 +65,8 @@ typedef struct reader {
     size_t err_len;
     int failed;
     unsigned char *used; /* per entry */
+    double max_bytes;    /* the model's memory limit, 0: none */
+    double nodes;        /* the nodes so far, before merging (an upper bound) */
 } reader_t;
 
 static void fail_at(reader_t *r, const char *section, const char *key, const char *why)
@@ -75,6 +77,32 @@ static void fail_at(reader_t *r, const char *section, const char *key, const cha
         r->failed = 1;
     }
 }
+
+/* The memory of a model of n nodes: dense K and M and an eigensolver's
+ * copies, 32 (6 n)^2 bytes. */
+static double model_bytes(double n)
+{
+    return 32.0 * 36.0 * n * n;
+}
+
+/* Are n more nodes (a region's, before merging) within the limit? Else
+ * fail at the key that makes them, before any of them is made (merging
+ * them is quadratic: a mesh past the limit must not get that far). */
+static int nodes_fit(reader_t *r, const char *section, const char *key, double n)
+{
+    r->nodes += n;
+    if (r->max_bytes > 0.0 && model_bytes(r->nodes) > r->max_bytes) {
+        char why[200];
+        snprintf(why, sizeof why, "%.0f nodes so far (%.0f DOFs, dense K and M): needs about "
+                                  "%.3g GiB, above the limit of %.3g GiB",
+                 r->nodes, 6.0 * r->nodes, model_bytes(r->nodes) / 1073741824.0,
+                 r->max_bytes / 1073741824.0);
+        fail_at(r, section, key, why);
+        return 0;
+    }
+    return 1;
+}
+
 
 static const char *find(reader_t *r, const char *section, const char *key)
 {
@@ -320,6 +348,9 @@ static aef_status_t build(reader_t *r, pool_t *p, aef_fem_t *fem, int pass)
             }
             n1 = (unsigned)dv[0];
             n2 = (unsigned)dv[1];
+            if (pass == 0 && !nodes_fit(r, sec, "divisions", (n1 + 1.0) * (n2 + 1.0))) {
+                break;
+            }
             for (b = 0; b <= n2 && !r->failed; ++b) {
                 for (a = 0; a <= n1 && !r->failed; ++a) {
                     const double s = (double)a / n1, t = (double)b / n2;
@@ -385,6 +416,9 @@ static aef_status_t build(reader_t *r, pool_t *p, aef_fem_t *fem, int pass)
             beam_offset(a, b, up, cg, bs.e);
             if (ne != floor(ne) || ne > 1e5) {
                 fail_at(r, sec, "elements", "must be a whole number");
+                break;
+            }
+            if (pass == 0 && !nodes_fit(r, sec, "elements", ne + 1.0)) {
                 break;
             }
             for (k = 0; k <= (unsigned)ne; ++k) {
@@ -528,6 +562,8 @@ aef_status_t aef_case_struct_load(const char *path, aef_case_struct_t *c,
     r.err = err;
     r.err_len = err_len;
     r.failed = 0;
+    r.max_bytes = max_bytes;
+    r.nodes = 0.0;
     r.used = calloc(f.n + 1, 1);
     if (r.used == NULL) {
         free(f.e);
@@ -567,13 +603,11 @@ aef_status_t aef_case_struct_load(const char *path, aef_case_struct_t *c,
         snprintf(err, err_len, "%s: no plate or beam: nothing to analyse", path);
         r.failed = 1;
     }
-    if (st == AEF_OK && !r.failed && max_bytes > 0.0 &&
-        32.0 * (6.0 * (double)p.n) * (6.0 * (double)p.n) > max_bytes) {
+    if (st == AEF_OK && !r.failed && max_bytes > 0.0 && model_bytes((double)p.n) > max_bytes) {
         snprintf(err, err_len, "%s: %lu nodes (%lu DOFs, dense K and M): needs about %.3g GiB, "
                                "above the limit of %.3g GiB",
                  path, (unsigned long)p.n, 6ul * (unsigned long)p.n,
-                 32.0 * 36.0 * (double)p.n * (double)p.n / 1073741824.0,
-                 max_bytes / 1073741824.0);
+                 model_bytes((double)p.n) / 1073741824.0, max_bytes / 1073741824.0);
         st = AEF_ERR_NOMEM;
     }
     if (st == AEF_OK && !r.failed) {

@@ -116,9 +116,11 @@ static void test_errors(void **state)
               "corners = 0 0 0 1 0 0 1 1 0 0 1 0\ndivisions = 1000 1000\nthickness = 1 mm\n"
               "material = al\n", fp);
         fclose(fp);
+        /* refused at the plate's divisions, before its nodes are merged */
         assert_int_equal(aef_case_struct_load(path, &c, &f, 1073741824.0, err, sizeof err),
-                         AEF_ERR_NOMEM);
-        assert_non_null(strstr(err, "1002001 nodes (6012006 DOFs, dense K and M): needs about"));
+                         AEF_ERR_PARSE);
+        assert_non_null(strstr(err, ":7: [plate.p] divisions: 1002001 nodes so far (6012006 "
+                                    "DOFs, dense K and M): needs about"));
         assert_non_null(strstr(err, "above the limit of 1 GiB"));
         unlink(path);
     }
