@@ -168,6 +168,15 @@ char *aef_cli_join(const char *dir, const char *name)
     return p;
 }
 
+unsigned aef_cli_largest(const unsigned *v, unsigned n)
+{
+    unsigned i, b = 0;
+    for (i = 1; i < n; ++i) {
+        b = v[i] > v[b] ? i : b;
+    }
+    return b;
+}
+
 double aef_cli_now(void)
 {
     struct timespec ts;

@@ -69,6 +69,10 @@ int aef_cli_list(const char *cmd, const char *name, const char *text, double lo,
 void aef_cli_file_error(const char *cmd, const char *path, aef_status_t st, const char *why,
                         const char *maker);
 
+/* aef_cli_largest: the index of the largest of v[0..n-1] (the first of
+ * equals), n >= 1: the key a size estimate names. */
+unsigned aef_cli_largest(const unsigned *v, unsigned n);
+
 /* aef_cli_now: seconds on a monotonic clock (for the stage and run times
  * the commands print). */
 double aef_cli_now(void);

@@ -454,7 +454,7 @@ int aef_cmd_aero(int argc, char **argv)
         static const char *const keys[3] = {"nchord", "nspan_lower", "nspan_upper"};
         const unsigned cnt[3] = {cs.aero.nchord, cs.aero.nspan_lower, cs.aero.nspan_upper};
         char what[320];
-        const unsigned b = cnt[0] >= cnt[1] && cnt[0] >= cnt[2] ? 0u : cnt[1] >= cnt[2] ? 1u : 2u;
+        const unsigned b = aef_cli_largest(cnt, 3);
         snprintf(what, sizeof what, "%s:%d: [aero] %s %u: %.0f boxes (complex influence "
                                     "matrices)",
                  case_path, aef_ini_line_of(case_path, "aero", keys[b]), keys[b], cnt[b], nb);

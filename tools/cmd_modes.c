@@ -357,10 +357,7 @@ int aef_cmd_modes(int argc, char **argv)
         static const char *const keys[5] = {"n_front", "n_rear", "n_lower", "n_upper", "n_shaft"};
         const unsigned cnt[5] = {q->n_front, q->n_rear, q->n_lower, q->n_upper, q->n_shaft};
         char what[320];
-        unsigned b = 0, j;
-        for (j = 1; j < 5; ++j) {
-            b = cnt[j] > cnt[b] ? j : b;
-        }
+        const unsigned b = aef_cli_largest(cnt, 5);
         snprintf(what, sizeof what, "%s:%d: [mesh] %s %u: a model of %.0f DOFs (dense K and M)",
                  case_path, aef_ini_line_of(case_path, "mesh", keys[b]), keys[b], cnt[b], ndof);
         if (aef_cli_budget(cmd, what, 32.0 * ndof * ndof)) {

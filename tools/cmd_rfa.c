@@ -66,9 +66,9 @@ static void usage(FILE *fp)
                 "and the constraints (see the README).\n");
 }
 
-/* The options of one fit (A2 the apparent mass's, when held there). */
-static void fit_opts(const aef_case_rfa_t *c, aef_rfa_kind_t kind, unsigned m, const double *a2,
-                     aef_rfa_opts_t *o)
+/* The options of one fit (a held A2, the apparent mass, is passed per Mach
+ * to aef_rfa_fit_mach). */
+static void fit_opts(const aef_case_rfa_t *c, aef_rfa_kind_t kind, unsigned m, aef_rfa_opts_t *o)
 {
     aef_rfa_opts_default(o);
     o->kind = kind;
@@ -76,7 +76,6 @@ static void fit_opts(const aef_case_rfa_t *c, aef_rfa_kind_t kind, unsigned m, c
     o->optimize_roots = kind == AEF_RFA_MINSTATE && c->optimize;
     o->k_exact = kind == AEF_RFA_MINSTATE ? c->exact_k : 0.0;
     o->a2_zero = c->a2 == 1;
-    o->a2_fixed = c->a2 == 2 ? a2 : NULL;
     o->weight_k = c->weight_k;
 }
 
@@ -428,7 +427,7 @@ int aef_cmd_rfa(int argc, char **argv)
             aef_rfa_t r[AEF_MAX_MACH];
             const double t0 = aef_cli_now();
             aef_status_t sf;
-            fit_opts(&c, (aef_rfa_kind_t)kind, m, NULL, &o);
+            fit_opts(&c, (aef_rfa_kind_t)kind, m, &o);
             sf = aef_rfa_fit_mach(ngaf, g[0].nk, g[0].k, g[0].nm, Qp, c.a2 == 2 ? a2p : NULL, &o,
                                   r);
             if (sf == AEF_ERR_RANGE) {

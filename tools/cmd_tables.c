@@ -181,12 +181,6 @@ static void second_difference(const aef_rfa_t *ra, const aef_rfa_t *rb, const ae
     free(q);
 }
 
-/* The Prandtl-Glauert factor, the schedule's interpolation variable. */
-static double pg_factor(double mach)
-{
-    return 1.0 / sqrt(1.0 - mach * mach);
-}
-
 /*
  * A schedule's tables: that they form one (aef_schedule_init: rising
  * Mach, one fit's shared parts), then per interval the flutter point of
@@ -219,9 +213,11 @@ static aef_status_t check_schedule(const aef_model_t *const *models, unsigned n,
         table_flutter(&mm.model, cf, &U, &f);
         if (n >= 3) {
             const unsigned c = i == 0 ? 1 : i + 1 < n - 1 ? i : n - 2; /* the centre */
-            const double ha = pg_factor(models[c]->mach) - pg_factor(models[c - 1]->mach);
-            const double hb = pg_factor(models[c + 1]->mach) - pg_factor(models[c]->mach);
-            const double hs = pg_factor(m1) - pg_factor(m0);
+            const double sa = aef_schedule_variable(models[c - 1]->mach);
+            const double sb = aef_schedule_variable(models[c]->mach);
+            const double sc = aef_schedule_variable(models[c + 1]->mach);
+            const double ha = sb - sa, hb = sc - sb;
+            const double hs = aef_schedule_variable(m1) - aef_schedule_variable(m0);
             double qmax, d2;
             second_difference(&r[c - 1], &r[c], &r[c + 1], ha, hb, models[c]->k_min,
                               models[c]->k_max, &qmax, &d2);

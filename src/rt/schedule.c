@@ -179,9 +179,7 @@ aef_status_t aef_schedule_from_blob_cfg(unsigned long signature, size_t size,
     return AEF_OK;
 }
 
-/* The Prandtl-Glauert factor 1 / sqrt(1 - M^2), the interpolation's
- * variable (schedule.h); M < 1 (the tables' check). */
-static aef_real_t pg_factor(aef_real_t mach)
+aef_real_t aef_schedule_variable(aef_real_t mach)
 {
     return AEF_R(1.0) / AEF_SQRT(AEF_R(1.0) - mach * mach);
 }
@@ -208,8 +206,9 @@ aef_status_t aef_schedule_locate(const aef_schedule_t *s, aef_real_t mach,
     }
     *lo = i;
     {
-        const aef_real_t a = pg_factor(s->model[i].mach);
-        *w = (pg_factor(mach) - a) / (pg_factor(s->model[i + 1].mach) - a);
+        const aef_real_t a = aef_schedule_variable(s->model[i].mach);
+        const aef_real_t b = aef_schedule_variable(s->model[i + 1].mach);
+        *w = (aef_schedule_variable(mach) - a) / (b - a);
     }
     *w = *w < AEF_R(0.0) ? AEF_R(0.0) : *w > AEF_R(1.0) ? AEF_R(1.0) : *w;
     return AEF_OK;

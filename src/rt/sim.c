@@ -236,24 +236,19 @@ void aef_sim_forcing(const aef_sim_t *sim, const aef_real_t *u, const int *regio
 }
 
 /* 8 row sums of one block times one input component. */
-#define ACC8(c, xk)                     \
+/* Four row sums a0..a3 of a block's column c (4 entries) times one input
+ * component; a full block of 8 rows is two of them. */
+#define ACC4(a0, a1, a2, a3, c, xk)     \
     do {                                \
-        s0 = AEF_MAC(s0, (c)[0], (xk)); \
-        s1 = AEF_MAC(s1, (c)[1], (xk)); \
-        s2 = AEF_MAC(s2, (c)[2], (xk)); \
-        s3 = AEF_MAC(s3, (c)[3], (xk)); \
-        s4 = AEF_MAC(s4, (c)[4], (xk)); \
-        s5 = AEF_MAC(s5, (c)[5], (xk)); \
-        s6 = AEF_MAC(s6, (c)[6], (xk)); \
-        s7 = AEF_MAC(s7, (c)[7], (xk)); \
+        a0 = AEF_MAC(a0, (c)[0], (xk)); \
+        a1 = AEF_MAC(a1, (c)[1], (xk)); \
+        a2 = AEF_MAC(a2, (c)[2], (xk)); \
+        a3 = AEF_MAC(a3, (c)[3], (xk)); \
     } while (0)
-
-#define ACC4(c, xk)                     \
-    do {                                \
-        s0 = AEF_MAC(s0, (c)[0], (xk)); \
-        s1 = AEF_MAC(s1, (c)[1], (xk)); \
-        s2 = AEF_MAC(s2, (c)[2], (xk)); \
-        s3 = AEF_MAC(s3, (c)[3], (xk)); \
+#define ACC8(c, xk)                              \
+    do {                                         \
+        ACC4(s0, s1, s2, s3, (c), (xk));         \
+        ACC4(s4, s5, s6, s7, (c) + 4, (xk));     \
     } while (0)
 
 /* The last block of P when it holds r <= 4 rows: its first 4 rows of
@@ -267,10 +262,10 @@ static aef_real_t tail4(const aef_real_t *c, unsigned r, unsigned nx, unsigned n
     aef_real_t total = AEF_R(0.0);
     unsigned k;
     for (k = 0; k < nx; ++k, c += AEF_SIM_BLOCK) {
-        ACC4(c, x[k]);
+        ACC4(s0, s1, s2, s3, c, x[k]);
     }
     for (k = 0; k < nv; ++k, c += AEF_SIM_BLOCK) {
-        ACC4(c, v[k]);
+        ACC4(s0, s1, s2, s3, c, v[k]);
     }
     {
         const aef_real_t sum[AEF_SIM_BLOCK / 2] = {s0, s1, s2, s3};
@@ -281,7 +276,6 @@ static aef_real_t tail4(const aef_real_t *c, unsigned r, unsigned nx, unsigned n
     }
     return total;
 }
-#undef ACC4
 
 /*
  * y = P [x; v] in the blocked layout of sim.h: per block of 8
@@ -337,6 +331,7 @@ aef_real_t aef_sim_matvec(const aef_real_t *a, unsigned rows, unsigned nx, unsig
     return total;
 }
 #undef ACC8
+#undef ACC4
 
 /* A joint's end values from its two rows of the full step, in one pass
  * over [x; v], each summed in column order with AEF_MAC. */

@@ -107,6 +107,11 @@ aef_status_t aef_schedule_from_blob_cfg(unsigned long signature, size_t size,
                                         aef_schedule_t *s, const void *blob,
                                         size_t len);
 
+/* aef_schedule_variable: the interpolation's variable at Mach mach, the
+ * Prandtl-Glauert factor 1 / sqrt(1 - mach^2) (above); 0 <= mach < 1, not
+ * checked (the tables' Mach numbers are). */
+aef_real_t aef_schedule_variable(aef_real_t mach);
+
 /*
  * aef_schedule_locate: the interval of Mach number mach: the lower table
  * *lo (0..n-2, or 0 for a schedule of one table) and the weight *w of the
