@@ -379,7 +379,7 @@ int aef_cmd_sim(int argc, char **argv)
                     aef_input_at(sim.t + 0.5 * dt, u, &in);
                 }
                 st = aef_sim_step(&sim, input != NULL ? u : NULL);
-                rec_add(&rec[0], sim.x);
+                rec_add(&rec[0], aef_sim_state(&sim));
             }
             if (st == AEF_DIVERGED) {
                 t_div = sim.t;

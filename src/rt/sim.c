@@ -16,10 +16,12 @@ static void update_regions(aef_sim_t *sim)
     const aef_ssm_t *s = &BANK(sim)->ssm;
     unsigned j;
     for (j = 0; j < s->nj; ++j) {
-        sim->jeps[j] = aef_ssm_joint_eps(s, j, sim->x);
-        sim->jrate[j] = aef_ssm_joint_rate(s, j, sim->x);
-        sim->region[j] = aef_ssm_region(s, j, sim->jeps[j]);
+        AEF_SIM_JEPS(sim)[j] = aef_ssm_joint_eps(s, j, AEF_SIM_X(sim));
+        AEF_SIM_JRATE(sim)[j] = aef_ssm_joint_rate(s, j, AEF_SIM_X(sim));
+        sim->region[j] = aef_ssm_region(s, j, AEF_SIM_JEPS(sim)[j]);
     }
+    sim->config = aef_ssm_config(s, sim->region);
+    sim->vzero = 0; /* v is made again at the next step */
 }
 
 /* The bank a new condition goes to: the spare one, or the only one. */
@@ -52,6 +54,7 @@ aef_status_t aef_sim_set_condition_mach(aef_sim_t *sim, aef_real_t U, aef_real_t
         return st;
     }
     sim->active = bank;
+    sim->vzero = 0;
     if (sim->ready == 0) {
         sim->ready = 1;
     }
@@ -100,6 +103,7 @@ aef_status_t aef_sim_prepare_run(aef_sim_t *sim, unsigned long budget, int *done
     st = aef_sim_grid_run(sim, budget, done);
     if (st == AEF_OK && *done) {
         sim->active = sim->prep.bank; /* between two steps */
+        sim->vzero = 0;
     }
     return st;
 }
@@ -198,7 +202,7 @@ aef_status_t aef_sim_set_state(aef_sim_t *sim, const aef_real_t *x, aef_real_t t
             return AEF_ERR_NONFINITE;
         }
     }
-    memcpy(sim->x, x, BANK(sim)->ssm.nx * sizeof sim->x[0]);
+    memcpy(AEF_SIM_X(sim), x, BANK(sim)->ssm.nx * sizeof x[0]);
     sim->t = t;
     update_regions(sim);
     sim->ready = 1; /* clears a divergence */
@@ -261,13 +265,26 @@ static aef_real_t tail4(const aef_real_t *c, unsigned r, unsigned nx, unsigned n
     aef_real_t s0 = AEF_R(0.0), s1 = AEF_R(0.0), s2 = AEF_R(0.0), s3 = AEF_R(0.0);
     aef_real_t total = AEF_R(0.0);
     unsigned k;
-    for (k = 0; k < nx; ++k, c += AEF_SIM_BLOCK) {
+    for (k = 0; k + 4 <= nx; k += 4, c += 4 * AEF_SIM_BLOCK) {
+        const aef_real_t x0 = x[k], x1 = x[k + 1], x2 = x[k + 2], x3 = x[k + 3];
+        ACC4(s0, s1, s2, s3, c, x0);
+        ACC4(s0, s1, s2, s3, c + AEF_SIM_BLOCK, x1);
+        ACC4(s0, s1, s2, s3, c + 2 * AEF_SIM_BLOCK, x2);
+        ACC4(s0, s1, s2, s3, c + 3 * AEF_SIM_BLOCK, x3);
+    }
+    for (; k < nx; ++k, c += AEF_SIM_BLOCK) {
         ACC4(s0, s1, s2, s3, c, x[k]);
     }
     for (k = 0; k < nv; ++k, c += AEF_SIM_BLOCK) {
         ACC4(s0, s1, s2, s3, c, v[k]);
     }
-    {
+    if (r == AEF_SIM_BLOCK / 2) { /* stored directly: no copy through the stack */
+        y[0] = s0;
+        y[1] = s1;
+        y[2] = s2;
+        y[3] = s3;
+        return (s0 + s1) + (s2 + s3);
+    } else {
         const aef_real_t sum[AEF_SIM_BLOCK / 2] = {s0, s1, s2, s3};
         for (k = 0; k < r; ++k) {
             y[k] = sum[k];
@@ -277,11 +294,101 @@ static aef_real_t tail4(const aef_real_t *c, unsigned r, unsigned nx, unsigned n
     return total;
 }
 
+#ifdef AEF_REAL_FLOAT
+/*
+ * Two full blocks (16 rows) at once, for float builds, and with TAIL the
+ * last block after them when it holds r <= 4 rows (20 rows at once): 16
+ * or 20 accumulators and four inputs fit the 32 single-precision
+ * registers of Cortex-M4F and M7 (double has 16 registers: it stays with
+ * one block), so each input is loaded once for all the rows. The same
+ * operations in the same order per row as one block at a time, so the
+ * same bits. Returns the sum of the outputs.
+ */
+#define AEF_SIM_PAIR_KERNEL(NAME, TAIL)                                                  \
+    static aef_real_t NAME(const aef_real_t *c, unsigned cols, unsigned nx, unsigned nv, \
+                           const aef_real_t *x, const aef_real_t *v, aef_real_t *y,      \
+                           unsigned r)                                                   \
+    {                                                                                    \
+        const aef_real_t *d = c + (size_t)cols * AEF_SIM_BLOCK;                          \
+        const aef_real_t *e = d + (size_t)cols * AEF_SIM_BLOCK;                          \
+        aef_real_t s0 = AEF_R(0.0), s1 = AEF_R(0.0), s2 = AEF_R(0.0), s3 = AEF_R(0.0);   \
+        aef_real_t s4 = AEF_R(0.0), s5 = AEF_R(0.0), s6 = AEF_R(0.0), s7 = AEF_R(0.0);   \
+        aef_real_t t0 = AEF_R(0.0), t1 = AEF_R(0.0), t2 = AEF_R(0.0), t3 = AEF_R(0.0);   \
+        aef_real_t t4 = AEF_R(0.0), t5 = AEF_R(0.0), t6 = AEF_R(0.0), t7 = AEF_R(0.0);   \
+        aef_real_t u0 = AEF_R(0.0), u1 = AEF_R(0.0), u2 = AEF_R(0.0), u3 = AEF_R(0.0);   \
+        aef_real_t total;                                                                \
+        unsigned k;                                                                      \
+        for (k = 0; k + 4 <= nx; k += 4, c += 4 * AEF_SIM_BLOCK, d += 4 * AEF_SIM_BLOCK, \
+            e += 4 * AEF_SIM_BLOCK) {                                                    \
+            const aef_real_t x0 = x[k], x1 = x[k + 1], x2 = x[k + 2], x3 = x[k + 3];     \
+            ACC_ROWS(TAIL, 0, x0);                                                       \
+            ACC_ROWS(TAIL, 1, x1);                                                       \
+            ACC_ROWS(TAIL, 2, x2);                                                       \
+            ACC_ROWS(TAIL, 3, x3);                                                       \
+        }                                                                                \
+        for (; k < nx; ++k, c += AEF_SIM_BLOCK, d += AEF_SIM_BLOCK, e += AEF_SIM_BLOCK) { \
+            ACC_ROWS(TAIL, 0, x[k]);                                                     \
+        }                                                                                \
+        for (k = 0; k < nv; ++k, c += AEF_SIM_BLOCK, d += AEF_SIM_BLOCK, e += AEF_SIM_BLOCK) { \
+            ACC_ROWS(TAIL, 0, v[k]);                                                     \
+        }                                                                                \
+        y[0] = s0;                                                                       \
+        y[1] = s1;                                                                       \
+        y[2] = s2;                                                                       \
+        y[3] = s3;                                                                       \
+        y[4] = s4;                                                                       \
+        y[5] = s5;                                                                       \
+        y[6] = s6;                                                                       \
+        y[7] = s7;                                                                       \
+        y[8] = t0;                                                                       \
+        y[9] = t1;                                                                       \
+        y[10] = t2;                                                                      \
+        y[11] = t3;                                                                      \
+        y[12] = t4;                                                                      \
+        y[13] = t5;                                                                      \
+        y[14] = t6;                                                                      \
+        y[15] = t7;                                                                      \
+        total = (((s0 + s1) + (s2 + s3)) + ((s4 + s5) + (s6 + s7))) +                    \
+                (((t0 + t1) + (t2 + t3)) + ((t4 + t5) + (t6 + t7)));                     \
+        if (TAIL && r == AEF_SIM_BLOCK / 2) { /* stored directly, as in tail4 */         \
+            y[16] = u0;                                                                  \
+            y[17] = u1;                                                                  \
+            y[18] = u2;                                                                  \
+            y[19] = u3;                                                                  \
+            total += (u0 + u1) + (u2 + u3);                                              \
+        } else if (TAIL) {                                                               \
+            const aef_real_t sum[AEF_SIM_BLOCK / 2] = {u0, u1, u2, u3};                  \
+            for (k = 0; k < r; ++k) {                                                    \
+                y[2 * AEF_SIM_BLOCK + k] = sum[k];                                       \
+                total += sum[k];                                                         \
+            }                                                                            \
+        }                                                                                \
+        (void)e;                                                                         \
+        (void)r;                                                                         \
+        return total;                                                                    \
+    }
+/* column o of the 4 in hand, times xk, into the 16 (or 20) row sums */
+#define ACC_ROWS(TAIL, o, xk)                                            \
+    do {                                                                 \
+        ACC8(c + (o) * AEF_SIM_BLOCK, (xk));                             \
+        ACC4(t0, t1, t2, t3, d + (o) * AEF_SIM_BLOCK, (xk));             \
+        ACC4(t4, t5, t6, t7, d + (o) * AEF_SIM_BLOCK + 4, (xk));         \
+        if (TAIL) {                                                      \
+            ACC4(u0, u1, u2, u3, e + (o) * AEF_SIM_BLOCK, (xk));         \
+        }                                                                \
+    } while (0)
+AEF_SIM_PAIR_KERNEL(pair16, 0)
+AEF_SIM_PAIR_KERNEL(pair16_tail4, 1)
+#undef ACC_ROWS
+#undef AEF_SIM_PAIR_KERNEL
+#endif
+
 /*
  * y = P [x; v] in the blocked layout of sim.h: per block of 8
  * rows, the row sums accumulated in column order (x then v; the same order
- * on every target), four columns per pass. Returns the sum of the outputs,
- * which is not finite when some output is not (or they overflow).
+ * on every target), four columns per pass (in float, two blocks at once
+ * while two full ones remain). Returns the sum of the outputs, which is
+ * not finite when some output is not (or they overflow).
  */
 aef_real_t aef_sim_matvec(const aef_real_t *a, unsigned rows, unsigned nx, unsigned nv,
                       const aef_real_t *x, const aef_real_t *v, aef_real_t *y)
@@ -297,6 +404,17 @@ aef_real_t aef_sim_matvec(const aef_real_t *a, unsigned rows, unsigned nx, unsig
             total += tail4(c, rows - i, nx, nv, x, v, y + i);
             break;
         }
+#ifdef AEF_REAL_FLOAT
+        if (rows - i > 2 * AEF_SIM_BLOCK && rows - i <= 2 * AEF_SIM_BLOCK + 4) {
+            total += pair16_tail4(c, cols, nx, nv, x, v, y + i, rows - i - 2 * AEF_SIM_BLOCK);
+            break; /* the last rows */
+        }
+        if (rows - i >= 2 * AEF_SIM_BLOCK) {
+            total += pair16(c, cols, nx, nv, x, v, y + i, 0);
+            i += AEF_SIM_BLOCK; /* and the loop's own */
+            continue;
+        }
+#endif
         for (k = 0; k + 4 <= nx; k += 4, c += 4 * AEF_SIM_BLOCK) {
             const aef_real_t x0 = x[k], x1 = x[k + 1], x2 = x[k + 2], x3 = x[k + 3];
             ACC8(c, x0);
@@ -333,21 +451,30 @@ aef_real_t aef_sim_matvec(const aef_real_t *a, unsigned rows, unsigned nx, unsig
 #undef ACC8
 #undef ACC4
 
-/* A joint's end values from its two rows of the full step, in one pass
- * over [x; v], each summed in column order with AEF_MAC. */
-static void predict(const aef_real_t *re, const aef_real_t *rr, unsigned nx, unsigned nv,
-                    const aef_real_t *x, const aef_real_t *v, aef_real_t *eps,
-                    aef_real_t *rate)
+/* A joint's end values from its two rows of the full step (interleaved,
+ * `last` of sim.h), in one pass over [x; v], each summed in column order
+ * with AEF_MAC (two columns per pass over x: the same operations in the
+ * same order). */
+static void predict(const aef_real_t *r, unsigned nx, unsigned nv, const aef_real_t *x,
+                    const aef_real_t *v, aef_real_t *eps, aef_real_t *rate)
 {
     aef_real_t e = AEF_R(0.0), d = AEF_R(0.0);
     unsigned i;
-    for (i = 0; i < nx; ++i) {
-        e = AEF_MAC(e, re[i], x[i]);
-        d = AEF_MAC(d, rr[i], x[i]);
+    for (i = 0; i + 2 <= nx; i += 2, r += 4) {
+        const aef_real_t x0 = x[i], x1 = x[i + 1];
+        e = AEF_MAC(e, r[0], x0);
+        d = AEF_MAC(d, r[1], x0);
+        e = AEF_MAC(e, r[2], x1);
+        d = AEF_MAC(d, r[3], x1);
     }
-    for (i = 0; i < nv; ++i) {
-        e = AEF_MAC(e, re[nx + i], v[i]);
-        d = AEF_MAC(d, rr[nx + i], v[i]);
+    if (i < nx) {
+        e = AEF_MAC(e, r[0], x[i]);
+        d = AEF_MAC(d, r[1], x[i]);
+        r += 2;
+    }
+    for (i = 0; i < nv; ++i, r += 2) {
+        e = AEF_MAC(e, r[0], v[i]);
+        d = AEF_MAC(d, r[1], v[i]);
     }
     *eps = e;
     *rate = d;
@@ -360,9 +487,10 @@ aef_status_t aef_sim_step(aef_sim_t *sim, const aef_real_t *u)
     const aef_model_t *m;
     const aef_sim_conf_t *cf;
     unsigned nx, nv, i, k, j;
-    unsigned long row;
+    unsigned long row, ops = 0;
     int slow = 0, finite;
-    aef_real_t jeps1[AEF_MAX_JOINTS + 1], jrate1[AEF_MAX_JOINTS + 1];
+    const aef_real_t *x, *jeps, *jrate;
+    aef_real_t *xn, *jeps1, *jrate1;
     if (sim == NULL) {
         return AEF_ERR_NULL;
     }
@@ -385,42 +513,47 @@ aef_status_t aef_sim_step(aef_sim_t *sim, const aef_real_t *u)
     if (sim->ready == 2) {
         return AEF_DIVERGED;
     }
-    /* prediction: each joint's end values from its rows of the full step */
-    aef_sim_forcing(sim, u, sim->region, sim->v);
-    cf = &b->conf[aef_ssm_config(s, sim->region)];
-    sim->ops_last = 0;
+    /* prediction: each joint's end values from its rows of the full step;
+     * v is kept from the last step while it has no input and no switch */
+    if (u != NULL || !sim->vzero) {
+        aef_sim_forcing(sim, u, sim->region, sim->v);
+    }
+    sim->vzero = u == NULL;
+    cf = &b->conf[sim->config];
+    x = AEF_SIM_X(sim);
+    xn = AEF_SIM_XNEXT(sim);
+    jeps = AEF_SIM_JEPS(sim);
+    jrate = AEF_SIM_JRATE(sim);
+    jeps1 = sim->jeps[1u - sim->xi]; /* the joints at xn */
+    jrate1 = sim->jrate[1u - sim->xi];
     for (j = 0; j < s->nj && !slow; ++j) {
         const aef_real_t off = m->joint_offset[j];
-        predict(cf->last[j][0], cf->last[j][1], nx, nv, sim->x, sim->v, &jeps1[j],
-                &jrate1[j]);
-        sim->ops_last += 2 * row;
+        predict(cf->last[j], nx, nv, x, sim->v, &jeps1[j], &jrate1[j]);
+        ops += 2 * row;
         slow = aef_ssm_region(s, j, jeps1[j]) != sim->region[j] ||
-               aef_sim_grazes(sim->jeps[j] - off, sim->jrate[j], jeps1[j] - off,
+               aef_sim_grazes(jeps[j] - off, jrate[j], jeps1[j] - off,
                               jrate1[j], b->h, m->joint_delta[j],
                               sim->region[j]);
     }
     if (slow) {
-        aef_sim_switch_step(sim, u);
+        sim->ops_last = ops;
+        aef_sim_switch_step(sim, u); /* adds its own */
+        ops = sim->ops_last;
         ++sim->slow_steps;
         finite = 1;
         for (i = 0; i < nx; ++i) {
-            finite &= isfinite(sim->x1[i]) ? 1 : 0;
+            finite &= isfinite(xn[i]) ? 1 : 0;
         }
     } else {
         /* fast path: one product with the full step's [Phi | Gamma] */
-        finite = isfinite(aef_sim_matvec(cf->pg[b->ngrid - 1], nx, nx, nv,
-                                         sim->x, sim->v, sim->x1));
-        sim->ops_last += (unsigned long)nx * row;
+        finite = isfinite(aef_sim_matvec(cf->pg[b->ngrid - 1], nx, nx, nv, x, sim->v, xn));
+        ops += (unsigned long)nx * row;
     }
-    sim->ops_max = sim->ops_last > sim->ops_max ? sim->ops_last : sim->ops_max;
-    memcpy(sim->x, sim->x1, nx * sizeof sim->x[0]);
+    sim->ops_last = ops;
+    sim->ops_max = ops > sim->ops_max ? ops : sim->ops_max;
+    sim->xi = 1u - sim->xi;
     if (slow) {
-        update_regions(sim);
-    } else {
-        for (j = 0; j < s->nj; ++j) {
-            sim->jeps[j] = jeps1[j];
-            sim->jrate[j] = jrate1[j];
-        }
+        update_regions(sim); /* the joints at the new state */
     }
     sim->t += b->h;
     ++sim->steps;
@@ -431,7 +564,7 @@ aef_status_t aef_sim_step(aef_sim_t *sim, const aef_real_t *u)
     }
     if (sim->bound_state > AEF_R(0.0)) {
         for (i = 0; i < nx; ++i) {
-            if (AEF_FABS(sim->x[i]) > sim->bound_state) {
+            if (AEF_FABS(AEF_SIM_X(sim)[i]) > sim->bound_state) {
                 sim->ready = 2;
                 return AEF_DIVERGED;
             }
@@ -439,7 +572,7 @@ aef_status_t aef_sim_step(aef_sim_t *sim, const aef_real_t *u)
     }
     if (sim->bound_joint > AEF_R(0.0)) {
         for (j = 0; j < s->nj; ++j) {
-            if (AEF_FABS(sim->jeps[j]) > sim->bound_joint) {
+            if (AEF_FABS(AEF_SIM_JEPS(sim)[j]) > sim->bound_joint) {
                 sim->ready = 2;
                 return AEF_DIVERGED;
             }
@@ -450,7 +583,7 @@ aef_status_t aef_sim_step(aef_sim_t *sim, const aef_real_t *u)
 
 const aef_real_t *aef_sim_state(const aef_sim_t *sim)
 {
-    return sim != NULL ? sim->x : NULL;
+    return sim != NULL ? AEF_SIM_X(sim) : NULL;
 }
 
 aef_status_t aef_sim_joint(const aef_sim_t *sim, unsigned j, aef_real_t *eps)
@@ -461,7 +594,7 @@ aef_status_t aef_sim_joint(const aef_sim_t *sim, unsigned j, aef_real_t *eps)
     if (j >= BANK(sim)->ssm.nj) {
         return AEF_ERR_RANGE;
     }
-    *eps = sim->jeps[j];
+    *eps = AEF_SIM_JEPS(sim)[j];
     return AEF_OK;
 }
 
@@ -475,7 +608,7 @@ aef_status_t aef_sim_root_pitch(const aef_sim_t *sim, aef_real_t *theta)
     }
     r = sim->model->root_row;
     for (i = 0; i < BANK(sim)->ssm.n; ++i) {
-        a += r[i] * sim->x[i];
+        a += r[i] * AEF_SIM_X(sim)[i];
     }
     *theta = a;
     return AEF_OK;

@@ -137,7 +137,7 @@ static void joint_row(const aef_sim_bank_t *b, unsigned j, unsigned i, unsigned 
         const aef_real_t e = column_dot(p, rate * n, n, k, cols, cj);
         cf->grid[j][aef_sim_blk(2 * i + rate, k, cols)] = e;
         if (i + 1 == b->ngrid) {
-            cf->last[j][rate][k] = e;
+            cf->last[j][2 * k + rate] = e;
         }
     }
 }
@@ -168,7 +168,7 @@ static unsigned long unit_cost(const aef_sim_t *sim)
         return n * nx;
     case PH_NDENSE:
     case PH_TDENSE:
-        return 3 * nx;
+        return 4 * nx;
     case PH_NBAL:
         return 8 * nx;
     case PH_NSUM:
@@ -183,7 +183,7 @@ static unsigned long unit_cost(const aef_sim_t *sim)
     case PH_COMPOSE:
         return nx * cols + 4 * nx;
     case PH_JROWS:
-        return 2 * n * cols;
+        return 3 * n * cols;
     default:
         return 0;
     }

@@ -221,10 +221,10 @@ void aef_sim_switch_step(aef_sim_t *sim, const aef_real_t *u)
     aef_real_t *base = sim->xa, *other = sim->seg, s0 = AEF_R(0.0);
     unsigned a = 0, i0 = 1, slots = 0, c, j;
     c = aef_ssm_config(ss, sim->region);
-    memcpy(base, sim->x, nx * sizeof *base);
+    memcpy(base, AEF_SIM_X(sim), nx * sizeof *base);
     for (j = 0; j < nj; ++j) {
-        e0[j] = sim->jeps[j];
-        d0[j] = sim->jrate[j];
+        e0[j] = AEF_SIM_JEPS(sim)[j];
+        d0[j] = AEF_SIM_JRATE(sim)[j];
     }
     aef_sim_forcing(sim, u, sim->region, sim->v);
     for (;;) {
@@ -261,7 +261,8 @@ void aef_sim_switch_step(aef_sim_t *sim, const aef_real_t *u)
             if (found) {
                 ++sim->switch_overflows; /* regions refreshed from the end */
             }
-            aef_sim_matvec(bk->conf[c].pg[R - 1], nx, nx, nv, base, sim->v, sim->x1);
+            aef_sim_matvec(bk->conf[c].pg[R - 1], nx, nx, nv, base, sim->v,
+                           AEF_SIM_XNEXT(sim));
             sim->ops_last += mat;
             return;
         }

@@ -215,13 +215,6 @@ aef_real_t aef_ssm_joint_rate(const aef_ssm_t *s, unsigned j, const aef_real_t *
     return aef_ssm_joint_eps(s, j, x + s->n);
 }
 
-int aef_ssm_region(const aef_ssm_t *s, unsigned j, aef_real_t eps)
-{
-    aef_real_t y = eps - s->model->joint_offset[j];
-    aef_real_t d = s->model->joint_delta[j];
-    return (y > d) ? 1 : (y < -d) ? -1 : 0;
-}
-
 aef_real_t aef_ssm_joint_constant(const aef_ssm_t *s, unsigned j, int region)
 {
     const aef_model_t *m = s->model;
@@ -231,17 +224,6 @@ aef_real_t aef_ssm_joint_constant(const aef_ssm_t *s, unsigned j, int region)
     }
     return -m->joint_k[j] * e +
            (aef_real_t)region * (m->joint_preload[j] - s->dk[j] * m->joint_delta[j]);
-}
-
-unsigned aef_ssm_config(const aef_ssm_t *s, const int *regions)
-{
-    unsigned j, c = 0;
-    for (j = 0; j < s->nj; ++j) {
-        if (regions[j] != 0) {
-            c |= 1u << j;
-        }
-    }
-    return c;
 }
 
 void aef_ssm_apply(const aef_ssm_t *s, unsigned config, const aef_real_t *x,

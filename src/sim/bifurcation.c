@@ -122,7 +122,7 @@ aef_status_t aef_bif_sweep(const aef_model_t *m, double rho, unsigned nu, const 
             (void)keep(0.0, r.x, &r);
             while (st == AEF_OK && r.ns < r.cap - 1) {
                 st = aef_sim_step(sim, NULL);
-                if (st == AEF_DIVERGED || keep(sim->t, sim->x, &r)) {
+                if (st == AEF_DIVERGED || keep(sim->t, aef_sim_state(sim), &r)) {
                     diverged = 1;
                     st = AEF_OK;
                     break;

@@ -105,7 +105,7 @@ int main(int argc, char **argv)
         t0 = aef_bench_now();
         for (k = 0; k < n; ++k) {
             aef_sim_step(&sim, NULL);
-            peak_add(&pk, sim.t, sim.x[1]);
+            peak_add(&pk, sim.t, aef_sim_state(&sim)[1]);
         }
         w = aef_bench_now() - t0;
         wall_rt = w < wall_rt ? w : wall_rt;

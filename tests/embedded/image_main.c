@@ -118,8 +118,11 @@ int main(void)
         } else if (slow_before == 0 && sim.slow_steps == 1) {
             probe_end("aef_sim_step_with_switch");
         }
-        printf("x %u %.17g %.17g %.17g %.17g %.17g %.17g\n", k, sim.x[0],
-               sim.x[1], sim.x[2], sim.x[3], sim.x[4], sim.x[5]);
+        {
+            const aef_real_t *x = aef_sim_state(&sim);
+            printf("x %u %.17g %.17g %.17g %.17g %.17g %.17g\n", k, x[0], x[1], x[2], x[3],
+                   x[4], x[5]);
+        }
     }
     printf("switches %lu\n", sim.switches);
     {

@@ -49,11 +49,11 @@ static int settle(FILE *out, const char *name, const aef_model_t *m, double U, d
         fprintf(stderr, "settle: %s: %s after %lu steps\n", name, aef_status_str(st), k);
         return 1;
     }
-    memcpy(xs, sim.x, aef_sim_active(&sim)->ssm.nx * sizeof xs[0]);
+    memcpy(xs, aef_sim_state(&sim), aef_sim_active(&sim)->ssm.nx * sizeof xs[0]);
     slow0 = sim.slow_steps;
     for (k = 0; k < STEPS_MEASURED && st == AEF_OK; ++k) {
         st = aef_sim_step(&sim, NULL);
-        sig[k] = aef_model_signal(m, sim.x);
+        sig[k] = aef_model_signal(m, aef_sim_state(&sim));
     }
     aef_extract_opts_default(&o);
     o.transient = 0.0;

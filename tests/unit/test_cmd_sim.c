@@ -331,7 +331,7 @@ static void sim_state(const aef_sim_t *sim, unsigned nx, double *x)
 {
     unsigned i;
     for (i = 0; i < nx; ++i) {
-        x[i] = (double)sim->x[i];
+        x[i] = (double)aef_sim_state(sim)[i];
     }
 }
 

@@ -281,12 +281,12 @@ static void test_sim_mach_in_slices(void **state)
                         sizeof sim.bank[0].ssm.Z);
     assert_memory_equal(aef_sim_active(&sim)->conf, aef_sim_active(&sim2)->conf,
                         sizeof sim.bank[0].conf);
-    assert_int_equal(aef_sim_set_state(&sim2, sim.x, sim.t), AEF_OK);
+    assert_int_equal(aef_sim_set_state(&sim2, aef_sim_state(&sim), sim.t), AEF_OK);
     for (k = 0; k < 200; ++k) {
         assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
         assert_int_equal(aef_sim_step(&sim2, NULL), AEF_OK);
     }
-    assert_memory_equal(sim.x, sim2.x, aef_sim_active(&sim)->ssm.nx * sizeof(double));
+    assert_memory_equal(aef_sim_state(&sim), aef_sim_state(&sim2), aef_sim_active(&sim)->ssm.nx * sizeof(double));
     /* the same speed and Mach kept by aef_sim_set_condition */
     assert_int_equal(aef_sim_set_condition(&sim, 1.1 * U, rho, h), AEF_OK);
     aef_assert_close(aef_sim_active(&sim)->mach, 0.75, 0.0, 0.0);

@@ -62,7 +62,7 @@ static void check_linear(const aef_model_t *m, double U, double rho, double h,
     }
     assert_int_equal(aef_ref_solution(Aref, aef_sim_active(&sim)->ssm.nx, x0, g, h * steps, ref), 0);
     for (i = 0; i < aef_sim_active(&sim)->ssm.nx; ++i) {
-        err = fmax(err, fabs(sim.x[i] - ref[i]));
+        err = fmax(err, fabs(aef_sim_state(&sim)[i] - ref[i]));
         scale = fmax(scale, fabs(ref[i]));
     }
     print_message("linear, nx = %u, %u steps of %g s: max error %.2e of max %.2e "
@@ -100,7 +100,7 @@ static void measure_lco(double ustar, double h, double t_skip, double t_end,
     for (k = 0; k < steps; ++k) {
         double a2;
         assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
-        a2 = sim.x[1];
+        a2 = aef_sim_state(&sim)[1];
         if (sim.t > t_skip && a1 > a0 && a1 >= a2) {
             /* parabola through the three samples around the maximum */
             double den = a0 - 2.0 * a1 + a2;
@@ -173,7 +173,7 @@ static double run_pair(double ustar, double h, unsigned ratio, unsigned steps,
             assert_int_equal(aef_sim_step(&sim2, NULL), AEF_OK);
         }
         for (i = 0; i < 6; ++i) {
-            err = fmax(err, fabs(sim.x[i] - sim2.x[i]) / (fabs(sim2.x[i]) + floor[i]));
+            err = fmax(err, fabs(aef_sim_state(&sim)[i] - aef_sim_state(&sim2)[i]) / (fabs(aef_sim_state(&sim2)[i]) + floor[i]));
         }
     }
     return err;
@@ -231,7 +231,7 @@ static void test_graze_is_located(void **state)
     print_message("graze: %lu switches in one 0.1 s step, %lu in 100 fine steps "
                   "(relative difference %.2e)\n", sim.switches, sim2.switches, err);
     assert_int_equal(sim2.switches, 2);
-    assert_true(aef_ssm_region(&aef_sim_active(&sim)->ssm, 0, sim.x[1]) == 0);
+    assert_true(aef_ssm_region(&aef_sim_active(&sim)->ssm, 0, aef_sim_state(&sim)[1]) == 0);
     assert_int_equal(sim.switches, sim2.switches);
     assert_true(err < 1e-9);
 }
@@ -290,7 +290,7 @@ static void test_chattering_bounded(void **state)
     assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
     for (k = 0; k < 5000; ++k) {
         assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
-        swing = fmax(swing, fabs(sim.x[1]));
+        swing = fmax(swing, fabs(aef_sim_state(&sim)[1]));
     }
     print_message("chattering: %lu switches, %lu overflowing steps of %lu, "
                   "largest |alpha| %.2e rad ((P/I) h^2 = %.2e)\n", sim.switches,
@@ -298,7 +298,7 @@ static void test_chattering_bounded(void **state)
     assert_true(sim.switch_overflows > 0);
     assert_work_bounded(&sim);
     for (k = 0; k < 6; ++k) {
-        assert_true(isfinite(sim.x[k]));
+        assert_true(isfinite(aef_sim_state(&sim)[k]));
     }
     assert_true(swing < 2.0 * 50.0 / sec.M[3] * 1e-6);
 }
@@ -331,7 +331,7 @@ static void test_sticking_at_gap_edge(void **state)
     assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
     for (k = 0; k < 20000; ++k) {
         assert_int_equal(aef_sim_step(&sim, u), AEF_OK);
-        err = fmax(err, fabs(sim.x[1] - SEC_DELTA - amp * (1.0 - cos(omega * sim.t))));
+        err = fmax(err, fabs(aef_sim_state(&sim)[1] - SEC_DELTA - amp * (1.0 - cos(omega * sim.t))));
     }
     print_message("sticking: %lu switches in %lu steps (%lu overflowing), "
                   "error %.2e of the swing %.2e\n", sim.switches, sim.steps,
@@ -360,9 +360,9 @@ static void test_divergence_guard(void **state)
         st = aef_sim_step(&sim, NULL);
     }
     assert_int_equal(st, AEF_DIVERGED);
-    memcpy(kept, sim.x, sizeof kept);
+    memcpy(kept, aef_sim_state(&sim), sizeof kept);
     assert_int_equal(aef_sim_step(&sim, NULL), AEF_DIVERGED);
-    assert_memory_equal(kept, sim.x, sizeof kept); /* kept for inspection */
+    assert_memory_equal(kept, aef_sim_state(&sim), sizeof kept); /* kept for inspection */
     assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
     assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
     /* joint bound */
@@ -389,12 +389,12 @@ static void test_bad_inputs(void **state)
     assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(5.0), SEC_RHO, 1e-3),
                      AEF_OK);
     assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
-    memcpy(kept, sim.x, sizeof kept);
+    memcpy(kept, aef_sim_state(&sim), sizeof kept);
     u[0] = (double)NAN;
     assert_int_equal(aef_sim_step(&sim, u), AEF_ERR_NONFINITE);
     u[0] = (double)INFINITY;
     assert_int_equal(aef_sim_step(&sim, u), AEF_ERR_NONFINITE);
-    assert_memory_equal(kept, sim.x, sizeof kept);
+    assert_memory_equal(kept, aef_sim_state(&sim), sizeof kept);
     assert_int_equal(aef_sim_set_state(&sim, bad, 0.0), AEF_ERR_NONFINITE);
     assert_int_equal(aef_sim_set_bounds(&sim, -1.0, 0.0), AEF_ERR_RANGE);
     assert_int_equal(aef_sim_init(&sim, &sec.model, sec_speed(5.0), SEC_RHO, 0.0),
@@ -434,13 +434,13 @@ static void test_condition_change(void **state)
     section_in_motion();
     assert_int_equal(aef_sim_init(&sim2, &sec.model, sec_speed(5.5), 1.0, 2e-3),
                      AEF_OK);
-    assert_int_equal(aef_sim_set_state(&sim2, sim.x, sim.t), AEF_OK);
+    assert_int_equal(aef_sim_set_state(&sim2, aef_sim_state(&sim), sim.t), AEF_OK);
     assert_int_equal(aef_sim_set_condition(&sim, sec_speed(5.5), 1.0, 2e-3), AEF_OK);
     for (k = 0; k < 300; ++k) {
         assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
         assert_int_equal(aef_sim_step(&sim2, NULL), AEF_OK);
     }
-    assert_memory_equal(sim.x, sim2.x, 6 * sizeof(double));
+    assert_memory_equal(aef_sim_state(&sim), aef_sim_state(&sim2), 6 * sizeof(double));
     aef_assert_close(sim.t, sim2.t, 1e-15, 0.0);
 }
 
@@ -486,12 +486,12 @@ static void test_prepare_in_slices(void **state)
                      AEF_OK);
     assert_memory_equal(aef_sim_active(&sim)->conf, aef_sim_active(&sim2)->conf,
                         sizeof aef_sim_active(&sim)->conf);
-    assert_int_equal(aef_sim_set_state(&sim2, sim.x, sim.t), AEF_OK);
+    assert_int_equal(aef_sim_set_state(&sim2, aef_sim_state(&sim), sim.t), AEF_OK);
     for (k = 0; k < 300; ++k) {
         assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
         assert_int_equal(aef_sim_step(&sim2, NULL), AEF_OK);
     }
-    assert_memory_equal(sim.x, sim2.x, 6 * sizeof(double));
+    assert_memory_equal(aef_sim_state(&sim), aef_sim_state(&sim2), 6 * sizeof(double));
     /* a preparation that fails leaves the old condition in force */
     assert_int_equal(aef_sim_prepare(&sim, sec_speed(5.5), 1.0, 1.0), AEF_OK);
     done = 0;
@@ -533,7 +533,7 @@ static void test_agrees_with_cvode(void **state)
         unsigned i;
         assert_int_equal(aef_sim_step(&sim, NULL), AEF_OK);
         for (i = 0; i < 6; ++i) {
-            scale[i] = fmax(scale[i], fabs(sim.x[i]));
+            scale[i] = fmax(scale[i], fabs(aef_sim_state(&sim)[i]));
         }
     }
     aef_cvode_opts_default(&o);
@@ -548,7 +548,7 @@ static void test_agrees_with_cvode(void **state)
     for (k = 0; k < 6; ++k) {
         /* CVODE's own error at rtol 1e-12 over ~70 switches: ~1e-9 of the
          * signal (bench_sim shows the amplitudes converge to 2.5e-10) */
-        aef_assert_close(sim.x[k], last[k], 0.0, 1e-8 * scale[k]);
+        aef_assert_close(aef_sim_state(&sim)[k], last[k], 0.0, 1e-8 * scale[k]);
     }
 }
 

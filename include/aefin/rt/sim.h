@@ -129,8 +129,9 @@ typedef struct aef_sim_conf {
     /* joint j's eps and rate at each grid point i = 1..N: rows 2 (i-1)
      * and 2 (i-1) + 1 */
     aef_real_t grid[AEF_MAX_JOINTS][AEF_SIM_PAD(2 * AEF_SIM_MAX_GRID) * AEF_SIM_ROW];
-    /* the same two rows at i = N, contiguous, for the step's prediction */
-    aef_real_t last[AEF_MAX_JOINTS][2][AEF_SIM_ROW];
+    /* the same two rows at i = N for the step's prediction, interleaved:
+     * column k's eps entry at [2 k], its rate entry at [2 k + 1] */
+    aef_real_t last[AEF_MAX_JOINTS][2 * AEF_SIM_ROW];
     /* joint j's Taylor rows m = 0..K over one sub-interval */
     aef_real_t taylor[AEF_MAX_JOINTS][AEF_SIM_PAD(AEF_SIM_MAX_TERMS + 1) * AEF_SIM_ROW];
     /* joint j's correction vectors G_k as the columns k = 0..K-1 of an
@@ -179,19 +180,26 @@ typedef struct aef_sim {
     aef_sim_bank_t bank[AEF_SIM_BANKS];
     unsigned active; /* the bank the step reads */
     aef_sim_prep_t prep;
-    aef_real_t x[AEF_MAX_STATES]; /* state */
+    /* the state is xs[xi] (aef_sim_state); a step writes the other and
+     * flips xi, so that no copy is made */
+    aef_real_t xs[2][AEF_MAX_STATES];
+    unsigned xi;
     aef_real_t t;                 /* time, s */
     int region[AEF_MAX_JOINTS];
+    unsigned config; /* region[]'s configuration (aef_ssm_config) */
     aef_real_t f0[AEF_MAX_JOINTS][3]; /* joint j's constant force in region r at [r + 1] */
-    aef_real_t jeps[AEF_MAX_JOINTS];  /* joint displacements at x (m or rad) */
-    aef_real_t jrate[AEF_MAX_JOINTS]; /* and their rates */
+    /* joint displacements at the state (m or rad), jeps[xi], and their
+     * rates, jrate[xi]: flipped with it */
+    aef_real_t jeps[2][AEF_MAX_JOINTS];
+    aef_real_t jrate[2][AEF_MAX_JOINTS];
     aef_real_t bound_joint; /* |eps_j| limit (m or rad), 0: none */
     aef_real_t bound_state; /* max |x_i| limit, 0: none */
     unsigned long steps, switches, slow_steps, switch_overflows;
     unsigned long ops_last, ops_max; /* multiply-adds per step (see Work) */
     /* scratch of the step (kept here so the stack stays small) */
     aef_real_t v[AEF_MAX_FORCING];
-    aef_real_t x1[AEF_MAX_STATES];
+    int vzero; /* v holds the forcing of region[] with no input (u NULL) */
+    aef_real_t x1[AEF_MAX_STATES]; /* the switch step's correction */
     aef_real_t xa[AEF_MAX_STATES];
     aef_real_t seg[AEF_MAX_STATES];
     aef_real_t coef[AEF_MAX_JOINTS][AEF_SIM_PAD(AEF_SIM_MAX_TERMS + 1)];

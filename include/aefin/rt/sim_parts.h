@@ -37,11 +37,20 @@ aef_status_t aef_sim_grid_begin(aef_sim_t *sim, unsigned bank, aef_real_t U,
                                 aef_real_t rho, aef_real_t mach, aef_real_t h);
 aef_status_t aef_sim_grid_run(aef_sim_t *sim, unsigned long budget, int *done);
 
+/* The state (AEF_SIM_X) and the buffer the step writes the next one to
+ * (AEF_SIM_XNEXT) before it flips sim->xi. */
+#define AEF_SIM_X(sim) ((sim)->xs[(sim)->xi])
+#define AEF_SIM_XNEXT(sim) ((sim)->xs[1u - (sim)->xi])
+/* The joints' displacements and rates at AEF_SIM_X, flipped with it. */
+#define AEF_SIM_JEPS(sim) ((sim)->jeps[(sim)->xi])
+#define AEF_SIM_JRATE(sim) ((sim)->jrate[(sim)->xi])
+
 /*
- * aef_sim_switch_step: the step from sim->x in configuration sim->region
- * with inputs u (nu entries or NULL), where the prediction found a switch:
- * the end state goes to sim->x1, the regions to sim->region. Adds its
- * multiply-adds to sim->ops_last.
+ * aef_sim_switch_step: the step from AEF_SIM_X(sim) in configuration
+ * sim->region with inputs u (nu entries or NULL), where the prediction
+ * found a switch: the end state goes to AEF_SIM_XNEXT(sim), the regions to
+ * sim->region, sim->v is left with the forcing of u and the last regions.
+ * Adds its multiply-adds to sim->ops_last.
  */
 void aef_sim_switch_step(aef_sim_t *sim, const aef_real_t *u);
 

@@ -101,15 +101,29 @@ aef_real_t aef_ssm_joint_eps(const aef_ssm_t *ssm, unsigned j, const aef_real_t 
 aef_real_t aef_ssm_joint_rate(const aef_ssm_t *ssm, unsigned j, const aef_real_t *x);
 
 /* Region of joint j at relative displacement eps: +1 contact above the gap,
- * -1 contact below, 0 in the gap (|eps - offset| <= delta). */
-int aef_ssm_region(const aef_ssm_t *ssm, unsigned j, aef_real_t eps);
+ * -1 contact below, 0 in the gap (|eps - offset| <= delta). Inline: the
+ * integrator's step calls it once per joint. */
+static inline int aef_ssm_region(const aef_ssm_t *ssm, unsigned j, aef_real_t eps)
+{
+    const aef_real_t y = eps - ssm->model->joint_offset[j];
+    const aef_real_t d = ssm->model->joint_delta[j];
+    return (y > d) ? 1 : (y < -d) ? -1 : 0;
+}
 
 /* Constant term f0 of joint j's force in region r (N or N m): the force is
  * k_gap eps + (r != 0) dk eps + f0. */
 aef_real_t aef_ssm_joint_constant(const aef_ssm_t *ssm, unsigned j, int region);
 
-/* Configuration bit mask of a region vector (nj entries). */
-unsigned aef_ssm_config(const aef_ssm_t *ssm, const int *regions);
+/* Configuration bit mask of a region vector (nj entries). Inline, as
+ * aef_ssm_region. */
+static inline unsigned aef_ssm_config(const aef_ssm_t *ssm, const int *regions)
+{
+    unsigned j, c = 0;
+    for (j = 0; j < ssm->nj; ++j) {
+        c |= regions[j] != 0 ? 1u << j : 0u;
+    }
+    return c;
+}
 
 /*
  * aef_ssm_apply: dx = A_c x + [0; acc; 0] for configuration c, where acc
