@@ -35,13 +35,23 @@
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 #if AEF_FUZZ_TARGET >= 2
+static char path[64];
+
+/* The input file goes when the fuzzer exits. */
+static void remove_input(void)
+{
+    (void)remove(path);
+}
+
 /* The input as a file: its path (static, reused). */
 static const char *as_file(const uint8_t *data, size_t size)
 {
-    static char path[64];
     FILE *fp;
     if (path[0] == '\0') {
         snprintf(path, sizeof path, "/tmp/aef_fuzz_%ld", (long)getpid());
+        if (atexit(remove_input) != 0) {
+            abort();
+        }
     }
     fp = fopen(path, "wb");
     if (fp == NULL) {
