@@ -13,6 +13,10 @@
  *   flutter.csv     method (1 k-method, 2 p-k, 3 iterative v-g with the
  *                   dynamic stiffness, 4 divergence), U, f, k, branch,
  *                   iterations, status (0 found)
+ *   flutter_mode.csv  mode, f, share, strain, phase: the in-vacuo modes'
+ *                   shares of the kinetic and the elastic energy of the
+ *                   k-method's flutter mode (aefin/participation.h; when it
+ *                   flutters)
  *   root_sweep.csv  ratio (K / K_theta), K, U, f, branch, status (with a
  *                   root spring K_theta > 0)
  *   matched.csv     altitude, rho, a, U, mach (with matched = 1)
@@ -28,6 +32,7 @@
 #include "aefin/csv.h"
 #include "aefin/divergence.h"
 #include "aefin/lco.h"
+#include "aefin/participation.h"
 #include "aefin/pk.h"
 #include "aefin/plot.h"
 #include "cli.h"
@@ -42,6 +47,11 @@ static void usage(FILE *fp)
     fprintf(fp, "usage: aefin flutter CASE.ini [options]\n");
     aef_flutter_setup_usage(fp, "out/flutter");
 }
+
+/* flutter_mode.csv in dir: the in-vacuo modes' shares of the flutter mode
+ * eta (n) over the problem's M and K; rows: scratch of 9 n reals. */
+static aef_status_t write_mode(const char *dir, const aef_vg_problem_t *p,
+                               const double complex *eta, double *rows);
 
 /* A CSV of nrow rows of ncol values (row-major) at dir/name. */
 static aef_status_t write_table(const char *dir, const char *name, const char *title,
@@ -190,6 +200,7 @@ int aef_cmd_flutter(int argc, char **argv)
     static const char *const sw_units[6] = {"-", "N*m/rad", "m/s", "Hz", "-", "-"};
     aef_flutter_setup_t s;
     aef_vg_point_t *vg = NULL, fk;
+    double complex *eta = NULL;
     aef_pk_point_t *pk = NULL, fp;
     aef_lco_point_t *sw = NULL;
     double *rows = NULL, *U = NULL, *ratio = NULL, fl[4 * 7], umin, umax, qd = 0.0, ud = 0.0;
@@ -228,11 +239,23 @@ int aef_cmd_flutter(int argc, char **argv)
         aef_cli_error(cmd, "%s: %s", s.dir, aef_status_str(st));
         goto out;
     }
-    /* k-method */
-    st = aef_vg_flutter(&s.p, s.nk, s.ks, vg, &br, &fk);
+    /* k-method, and the make-up of its flutter mode */
+    eta = malloc(n * sizeof *eta);
+    if (eta == NULL) {
+        aef_cli_error(cmd, "%s", aef_status_str(AEF_ERR_NOMEM));
+        goto out;
+    }
+    st = aef_vg_flutter_mode(&s.p, s.nk, s.ks, vg, &br, &fk, eta);
     if (st != AEF_OK && st != AEF_ERR_NOCONV) {
         aef_cli_error(cmd, "k-method: %s", aef_status_str(st));
         goto out;
+    }
+    if (st == AEF_OK) {
+        const aef_status_t sm = write_mode(s.dir, &s.p, eta, rows);
+        if (sm != AEF_OK) {
+            aef_cli_error(cmd, "%s/flutter_mode.csv: %s", s.dir, aef_status_str(sm));
+            goto out;
+        }
     }
     for (i = 0; i < n; ++i) {
         for (j = 0; j < s.nk; ++j) {
@@ -434,12 +457,14 @@ int aef_cmd_flutter(int argc, char **argv)
     } else {
         aef_cli_progress(cmd, "gnuplot not found, no plots (tools/install-deps.sh installs it)");
     }
-    aef_cli_progress(cmd, "wrote %s/vg.csv, pk.csv, flutter.csv%s%s%s%s", s.dir,
+    aef_cli_progress(cmd, "wrote %s/vg.csv, pk.csv, flutter.csv%s%s%s%s%s", s.dir,
+                     st == AEF_OK ? ", flutter_mode.csv" : "",
                      s.k_theta > 0.0 ? ", root_sweep.csv" : "",
                      s.fc.matched ? ", matched.csv" : "", plotted ? ", vg.png, pk.png" : "",
                      plotted && s.k_theta > 0.0 && st == AEF_OK ? ", root_sweep.png" : "");
     rc = 0;
 out:
+    free(eta);
     free(vg);
     free(rows);
     free(pk);
@@ -448,4 +473,30 @@ out:
     free(ratio);
     aef_flutter_setup_free(&s);
     return rc;
+}
+
+static aef_status_t write_mode(const char *dir, const aef_vg_problem_t *p,
+                               const double complex *eta, double *rows)
+{
+    static const char *const names[5] = {"mode", "f", "share", "strain", "phase"};
+    static const char *const units[5] = {"-", "Hz", "-", "-", "deg"};
+    const unsigned n = p->n;
+    double *f = rows + 5 * (size_t)n, *sh = f + n, *se = sh + n, *ph = se + n;
+    unsigned i;
+    aef_status_t st = aef_participation(n, p->M, p->K, eta, f, sh, se, ph);
+    if (st != AEF_OK) {
+        return st;
+    }
+    for (i = 0; i < n; ++i) {
+        rows[5 * i] = i + 1;
+        rows[5 * i + 1] = f[i];
+        rows[5 * i + 2] = sh[i];
+        rows[5 * i + 3] = se[i];
+        rows[5 * i + 4] = ph[i];
+    }
+    return write_table(dir, "flutter_mode.csv",
+                       "the k-method's flutter mode in the in-vacuo modes: each one's share of "
+                       "its kinetic energy (share) and of its elastic energy (strain), phase "
+                       "against the largest share",
+                       5, names, units, n, rows);
 }

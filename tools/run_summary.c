@@ -375,6 +375,45 @@ static void table_line(out_t *o, const char *dir, const char *sub)
     free(buf);
 }
 
+/* Up to 4 modes of the flutter mode by falling share of column `col` of
+ * flutter/flutter_mode.csv (those of at least 1 %). */
+static void shares(out_t *o, const tab_t *t, const char *col)
+{
+    int used[64] = {0};
+    size_t r, shown;
+    const size_t n = rows(t) < 64 ? rows(t) : 64;
+    for (shown = 0; shown < 4; ++shown) {
+        size_t best = n;
+        for (r = 0; r < n; ++r) {
+            if (!used[r] && (best == n || cell(t, r, col) > cell(t, best, col))) {
+                best = r;
+            }
+        }
+        if (best == n || !(cell(t, best, col) >= 0.01)) {
+            break;
+        }
+        used[best] = 1;
+        put(o, "%smode %.0f %.0f %%", shown ? ", " : "", cell(t, best, "mode"),
+            100.0 * cell(t, best, col));
+    }
+}
+
+/* The row of the flutter mode's make-up (aefin flutter's flutter_mode.csv). */
+static void flutter_mode(out_t *o, const char *d)
+{
+    tab_t fm = load(d, "flutter/flutter_mode.csv", 1);
+    if (rows(&fm) == 0) {
+        return;
+    }
+    put(o, "| flutter mode: the in-vacuo modes' shares of its kinetic energy; of its elastic "
+           "energy | ");
+    shares(o, &fm, "share");
+    put(o, "; ");
+    shares(o, &fm, "strain");
+    put(o, " |\n");
+    unload(&fm);
+}
+
 static void summary(out_t *o, const aef_run_summary_in_t *in)
 {
     const char *d = in->dir;
@@ -421,6 +460,7 @@ static void summary(out_t *o, const aef_run_summary_in_t *in)
                    "%.1f Hz at U_f) and mode %d (%.1f Hz, %.1f Hz): their gap %.0f to %.0f Hz |\n",
                 b, f0b, fb, partner, f0p, fp, fabs(f0p - f0b), fabs(fp - fb));
         }
+        flutter_mode(o, d);
         if (isfinite(fl.u[2])) {
             put(o, "| flutter with the actuator's dynamic stiffness (iterative v-g) | %.2f m/s, "
                    "%.2f Hz: %+.1f %% in speed, %+.1f %% in frequency (%d iterations) |\n",

@@ -70,4 +70,15 @@ aef_status_t aef_vg_sweep(const aef_vg_problem_t *p, unsigned nk, const double *
 aef_status_t aef_vg_flutter(const aef_vg_problem_t *p, unsigned nk, const double *k,
                             aef_vg_point_t *out, unsigned *branch, aef_vg_point_t *flutter);
 
+/*
+ * aef_vg_flutter_mode: aef_vg_flutter, and the flutter mode: the right
+ * eigenvector eta (n, caller's; may be NULL) of the branch at the flutter
+ * point, (A - lambda K_s) eta = 0 at its k, in LAPACK's scaling (any
+ * complex multiple is the same mode: aefin/participation.h takes it so).
+ * Statuses as aef_vg_flutter (eta is not written without AEF_OK).
+ */
+aef_status_t aef_vg_flutter_mode(const aef_vg_problem_t *p, unsigned nk, const double *k,
+                                 aef_vg_point_t *out, unsigned *branch,
+                                 aef_vg_point_t *flutter, double complex *eta);
+
 #endif /* AEFIN_VG_H */

@@ -335,6 +335,13 @@ static aef_status_t g_near(const aef_vg_problem_t *p, roots_ws_t *w, double k,
 aef_status_t aef_vg_flutter(const aef_vg_problem_t *p, unsigned nk, const double *k,
                             aef_vg_point_t *out, unsigned *branch, aef_vg_point_t *flutter)
 {
+    return aef_vg_flutter_mode(p, nk, k, out, branch, flutter, NULL);
+}
+
+aef_status_t aef_vg_flutter_mode(const aef_vg_problem_t *p, unsigned nk, const double *k,
+                                 aef_vg_point_t *out, unsigned *branch,
+                                 aef_vg_point_t *flutter, double complex *eta)
+{
     const unsigned n = p != NULL ? p->n : 0;
     aef_vg_point_t *pts = out;
     double complex *lam = NULL, *V = NULL, *va = NULL, *vb = NULL, *vs = NULL;
@@ -421,6 +428,9 @@ aef_status_t aef_vg_flutter(const aef_vg_problem_t *p, unsigned nk, const double
                 *flutter = pt;
                 *branch = b;
                 found = 1;
+                if (eta != NULL) { /* the branch's vector at the converged point */
+                    memcpy(eta, va, n * sizeof *eta);
+                }
             }
         }
     }

@@ -56,7 +56,8 @@ static int teardown(void **state)
 static void test_flutter(void **state)
 {
     char args[1024], out[16384], path[160], dyn[160];
-    static const char *const files[] = {"vg.csv", "pk.csv", "flutter.csv", "root_sweep.csv"};
+    static const char *const files[] = {"vg.csv", "pk.csv", "flutter.csv", "root_sweep.csv",
+                                        "flutter_mode.csv"};
     double uk, fk, up, fpk, u3, f3;
     unsigned i;
     FILE *fp;
@@ -73,7 +74,7 @@ static void test_flutter(void **state)
              dir, dir, dyn, dir);
     assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 0);
     assert_non_null(strstr(out, "k-method: flutter at"));
-    for (i = 0; i < 4; ++i) {
+    for (i = 0; i < 5; ++i) {
         snprintf(path, sizeof path, "%s/fl/%s", dir, files[i]);
         assert_int_equal(access(path, R_OK), 0);
     }
@@ -92,6 +93,29 @@ static void test_flutter(void **state)
     /* coalescence of the fold and pitch modes near 134 Hz (the bundled
      * fin's design point, data/fin/README.md) */
     assert_true(fk > 100.0 && fk < 170.0);
+    /* the flutter mode's make-up: its in-vacuo modes are the FM basis's
+     * modes with the root spring (aefin modes's frequencies, from its own
+     * eigensolution), both shares sum to one, and the fold and the pitch
+     * modes carry the motion (README: 68 % and 28 % of its kinetic energy) */
+    {
+        char fq[160], fm[160];
+        double sk = 0.0, se = 0.0;
+        snprintf(fm, sizeof fm, "%s/fl/flutter_mode.csv", dir);
+        snprintf(fq, sizeof fq, "%s/modes/frequencies.csv", dir);
+        assert_int_equal(aef_test_csv_rows(fm), 8);
+        for (i = 0; i < 8; ++i) {
+            sk += aef_test_csv_cell(fm, "share", i);
+            se += aef_test_csv_cell(fm, "strain", i);
+        }
+        aef_assert_close(sk, 1.0, 1e-12, 0.0);
+        aef_assert_close(se, 1.0, 1e-12, 0.0);
+        for (i = 0; i < 6; ++i) { /* two eigensolvers of the same problem */
+            aef_assert_close(aef_test_csv_cell(fm, "f", i),
+                             aef_test_csv_cell(fq, "freq_fm", i), 1e-8, 0.0);
+        }
+        assert_true(aef_test_csv_cell(fm, "share", 0) + aef_test_csv_cell(fm, "share", 1) >
+                    0.9);
+    }
     /* a frequency-independent root: the plain result exactly, one iteration */
     assert_true(u3 == uk && f3 == fk);
     assert_true(aef_test_csv_cell(path, "iterations", 2) == 1.0);

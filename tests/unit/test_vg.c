@@ -24,8 +24,11 @@
 #include "aefin/strip.h"
 #include "aefin/atmosphere.h"
 #include "aefin/divergence.h"
+#include "aefin/participation.h"
 
 #define CI ((double complex)I)
+/* frequencies in Hz back to omega / omega_alpha (omega_alpha = 1 here) */
+#define TWO_PI_W 6.283185307179586
 
 /*
  * The section in the k-method's form with b = 1, omega_alpha = 1, rho = 1:
@@ -126,6 +129,55 @@ static void test_section_flutter(void **state)
             aef_assert_close(wp, 0.5233, 0.003, 0.0);
         }
     }
+}
+
+/* The flutter mode (aef_vg_flutter_mode) of the section: the eigenvector
+ * solves the k-method's problem at the flutter point, residual
+ * |(M + Q / (2 k^2)) eta - lambda K eta| with lambda = (1 + i g) / omega^2
+ * at rounding level (1e-10 of the terms: the point is converged to
+ * |dk| < 1e-12 k), and its in-vacuo shares: both the plunge and the pitch
+ * mode take part (bending-torsion coalescence: each carries at least 5 %
+ * of the elastic energy). */
+static void test_section_flutter_mode(void **state)
+{
+    const double xa = 0.25, ra = 0.5, wh = 0.2;
+    const double M[4] = {1.0, xa, xa, ra * ra};
+    const double complex K[4] = {wh * wh, 0.0, 0.0, ra * ra};
+    double ks[300], sh[2], st[2], f[2], ph[2], res = 0.0, scale = 0.0;
+    double complex eta[2], Q[4], lam;
+    aef_gaf_interp_t gi;
+    aef_vg_problem_t p;
+    aef_vg_point_t fl, fl2;
+    unsigned branch, branch2, i, j;
+    (void)state;
+    section_table(&gi, ks);
+    p = section_problem(M, K, &gi);
+    assert_int_equal(aef_vg_flutter_mode(&p, 300, ks, NULL, &branch, &fl, eta), AEF_OK);
+    assert_int_equal(aef_vg_flutter(&p, 300, ks, NULL, &branch2, &fl2), AEF_OK);
+    assert_int_equal(branch, branch2); /* the same point with or without the mode */
+    assert_true(fl.U == fl2.U && fl.k == fl2.k);
+    aef_gaf_interp_at(&gi, fl.k, Q);
+    lam = (1.0 + fl.g * CI) / (fl.omega * fl.omega);
+    for (i = 0; i < 2; ++i) {
+        double complex r = 0.0;
+        for (j = 0; j < 2; ++j) {
+            const double complex a = M[2 * i + j] + Q[2 * i + j] / (2.0 * fl.k * fl.k);
+            r += (a - lam * K[2 * i + j]) * eta[j];
+            scale = fmax(scale, cabs(a * eta[j]));
+        }
+        res = fmax(res, cabs(r));
+    }
+    print_message("flutter mode residual %.2e of %.2e\n", res, scale);
+    assert_true(res <= 1e-10 * scale);
+    assert_int_equal(aef_participation(2, M, K, eta, f, sh, st, ph), AEF_OK);
+    print_message("flutter mode: plunge (%.4f w_a) %.1f %% (elastic %.1f %%), pitch (%.4f w_a) "
+                  "%.1f %% (%.1f %%) at %+.1f deg\n",
+                  TWO_PI_W * f[0], 100.0 * sh[0], 100.0 * st[0], TWO_PI_W * f[1],
+                  100.0 * sh[1], 100.0 * st[1], sh[0] > sh[1] ? ph[1] : ph[0]);
+    aef_assert_close(sh[0] + sh[1], 1.0, 1e-14, 0.0);
+    aef_assert_close(st[0] + st[1], 1.0, 1e-14, 0.0);
+    assert_true(st[0] >= 0.05 && st[1] >= 0.05);
+    aef_gaf_interp_free(&gi);
 }
 
 static void test_interp(void **state)
@@ -367,6 +419,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_section_flutter),
+        cmocka_unit_test(test_section_flutter_mode),
         cmocka_unit_test(test_interp),
         cmocka_unit_test(test_iterative_vg),
         cmocka_unit_test(test_dyn_table),
