@@ -24,27 +24,56 @@ int aef_cli_budget(const char *cmd, const char *what, double bytes)
     return 1;
 }
 
+/* The folder a command writes into and the one its messages name
+ * (aef_cli_shown_dir). */
+static const char *working_dir, *shown_dir;
+
+void aef_cli_shown_dir(const char *working, const char *shown)
+{
+    working_dir = working;
+    shown_dir = shown;
+}
+
+/* "aefin CMD: " PREFIX and the message on stderr, with the working folder
+ * named as the shown one. */
+static void say(const char *cmd, const char *prefix, const char *fmt, va_list ap)
+{
+    char buf[4096];
+    const int len = vsnprintf(buf, sizeof buf, fmt, ap);
+    const char *at = buf, *hit;
+    fprintf(stderr, "aefin %s: %s", cmd, prefix);
+    if (len >= 0 && working_dir != NULL && shown_dir != NULL && working_dir[0] != '\0') {
+        const size_t wn = strlen(working_dir);
+        while ((hit = strstr(at, working_dir)) != NULL) {
+            fwrite(at, 1, (size_t)(hit - at), stderr);
+            fputs(shown_dir, stderr);
+            at = hit + wn;
+        }
+    }
+    fputs(at, stderr);
+    if (len >= (int)sizeof buf) {
+        fputs("...", stderr);
+    }
+    fputc('\n', stderr);
+}
+
 void aef_cli_progress(const char *cmd, const char *fmt, ...)
 {
     va_list ap;
     if (aef_cli_quiet) {
         return;
     }
-    fprintf(stderr, "aefin %s: ", cmd);
     va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
+    say(cmd, "", fmt, ap);
     va_end(ap);
-    fputc('\n', stderr);
 }
 
 void aef_cli_error(const char *cmd, const char *fmt, ...)
 {
     va_list ap;
-    fprintf(stderr, "aefin %s: error: ", cmd);
     va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
+    say(cmd, "error: ", fmt, ap);
     va_end(ap);
-    fputc('\n', stderr);
 }
 
 /* Is text an option ("-o", "--time") rather than a value ("-5", "-.5")? */

@@ -31,6 +31,11 @@ void aef_cli_progress(const char *cmd, const char *fmt, ...)
 #endif
     ;
 
+/* aef_cli_shown_dir: from now on, messages name the folder `working` as
+ * `shown` (out_dir.h: a command writes into DIR.partial, its messages say
+ * DIR); NULL stops it. Both strings must outlive the messages. */
+void aef_cli_shown_dir(const char *working, const char *shown);
+
 /* "aefin <cmd>: error: ..." on stderr, always. */
 void aef_cli_error(const char *cmd, const char *fmt, ...)
 #ifdef __GNUC__

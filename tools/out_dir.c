@@ -88,7 +88,15 @@ int aef_out_dir_run(const char *cmd, const char *default_dir, int (*run)(int, ch
         aef_cli_error(cmd, "%s: cannot remove an earlier run's folder", partial);
         rc = 1;
     } else {
+        char *shown = malloc(n + 1); /* dir without its trailing slashes */
+        if (shown != NULL) {
+            memcpy(shown, dir, n);
+            shown[n] = '\0';
+            aef_cli_shown_dir(partial, shown);
+        }
         rc = run(argc + (at >= 0 ? 0 : 2), args);
+        aef_cli_shown_dir(NULL, NULL);
+        free(shown);
         if (rc == 0 && move_into(partial, dir) != 0) {
             aef_cli_error(cmd, "cannot move %s into %s", partial, dir);
             rc = 1;

@@ -160,9 +160,14 @@ static void test_output_folder(void **state)
     assert_non_null(fp);
     fputs("mine\n", fp);
     fclose(fp);
-    snprintf(args, sizeof args, "--quiet modes data/fin/fin.ini -o %s", dir);
+    snprintf(args, sizeof args, "modes data/fin/fin.ini -o %s/", dir);
     assert_int_equal(run(args, out, sizeof out), 0);
     assert_int_equal(access(path, R_OK), 0);
+    /* its messages name the folder it ends up in, not the one it wrote */
+    assert_null(strstr(out, ".partial"));
+    snprintf(path, sizeof path, "writing %s\n", dir);
+    assert_non_null(strstr(out, path));
+    snprintf(path, sizeof path, "%s/notes.txt", dir);
     snprintf(path, sizeof path, "%s.partial", dir);
     assert_int_equal(access(path, F_OK), -1);
     /* a failing run: nothing of it, the folder as it was */
