@@ -170,7 +170,7 @@ static aef_status_t write_plot(const char *png, const char *grid,
                                 "set title 'mode %u: %.1f Hz'\n"
                                 "stats '%s' index %u:%u using 3 nooutput\n"
                                 "a = (abs(STATS_min) > abs(STATS_max) ? abs(STATS_min) : "
-                                "abs(STATS_max))\nset cbrange [-a:a]\n"
+                                "abs(STATS_max))\na = (a > 0 ? a : 1)\nset cbrange [-a:a]\n"
                                 "splot '%s' index %u using 1:2:3 with pm3d, "
                                 "'' index %u using 1:2:3 with pm3d\n",
                                 m + 1, freq[m], grid, 2 * m, 2 * m + 1, grid, 2 * m,
