@@ -15,47 +15,9 @@
 #include "aefin/rt/version.h"
 #include "aefin/table.h"
 #include "cli.h"
+#include "run_paper.h"
+#include "run_text.h"
 
-static const char cmd[] = "run";
-
-/* A CSV of the run, or a message; columns looked up by name. */
-typedef struct tab {
-    aef_csv_table_t t;
-    int ok;
-} tab_t;
-
-static tab_t load(const char *dir, const char *file, int quiet)
-{
-    tab_t r;
-    char p[700], err[512];
-    snprintf(p, sizeof p, "%s/%s", dir, file);
-    memset(&r, 0, sizeof r);
-    r.ok = aef_csv_read(p, &r.t, err, sizeof err) == AEF_OK;
-    if (!r.ok && !quiet) {
-        aef_cli_error(cmd, "report: %s", err);
-    }
-    return r;
-}
-
-static void unload(tab_t *t)
-{
-    if (t->ok) {
-        aef_csv_table_free(&t->t);
-    }
-    t->ok = 0;
-}
-
-/* value of column name in row r, NaN when absent */
-static double cell(const tab_t *t, size_t r, const char *name)
-{
-    const long c = t->ok ? aef_csv_column(&t->t, name) : -1;
-    return c >= 0 && r < t->t.nrow ? t->t.v[r * t->t.ncol + (size_t)c] : (double)NAN;
-}
-
-static size_t rows(const tab_t *t)
-{
-    return t->ok ? t->t.nrow : 0;
-}
 
 int aef_run_read_flutter(const char *path, aef_run_flutter_t *fl, char *err, size_t err_len)
 {
@@ -102,49 +64,6 @@ int aef_run_read_flutter(const char *path, aef_run_flutter_t *fl, char *err, siz
     return 0;
 }
 
-/* Text assembled for both outputs. */
-typedef struct out {
-    char *s;
-    size_t len, cap;
-} out_t;
-
-static void put(out_t *o, const char *fmt, ...)
-#ifdef __GNUC__
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
-
-static void put(out_t *o, const char *fmt, ...)
-{
-    va_list ap;
-    int n;
-    for (;;) {
-        va_start(ap, fmt);
-        n = vsnprintf(o->s != NULL ? o->s + o->len : NULL, o->s != NULL ? o->cap - o->len : 0,
-                      fmt, ap);
-        va_end(ap);
-        if (n < 0) {
-            return;
-        }
-        if (o->s != NULL && o->len + (size_t)n < o->cap) {
-            o->len += (size_t)n;
-            return;
-        } else {
-            size_t cap = o->cap ? 2 * o->cap : 8192;
-            char *p;
-            while (cap <= o->len + (size_t)n) {
-                cap *= 2;
-            }
-            p = realloc(o->s, cap);
-            if (p == NULL) {
-                return;
-            }
-            o->s = p;
-            o->cap = cap;
-        }
-    }
-}
-
 static int exists(const char *dir, const char *file)
 {
     char p[700];
@@ -161,51 +80,33 @@ static long file_size(const char *dir, const char *file)
     return stat(p, &sb) == 0 ? (long)sb.st_size : -1;
 }
 
-/* the frequency of vg.csv's branch b at speed u (linear between the
- * bracketing points), NaN outside its range */
-static double branch_freq(const tab_t *vg, int b, double u)
-{
-    size_t r;
-    for (r = 1; r < rows(vg); ++r) {
-        const double u0 = cell(vg, r - 1, "U"), u1 = cell(vg, r, "U");
-        if ((int)cell(vg, r, "branch") != b || (int)cell(vg, r - 1, "branch") != b) {
-            continue;
-        }
-        if ((u0 - u) * (u1 - u) <= 0.0 && u1 != u0) {
-            const double w = (u - u0) / (u1 - u0);
-            return (1.0 - w) * cell(vg, r - 1, "f") + w * cell(vg, r, "f");
-        }
-    }
-    return (double)NAN;
-}
-
 /* LCO set s of lco.csv: the stable points' speed and frequency ranges */
 typedef struct lco_sum {
     unsigned n, nstable;
     double umin, umax, fmin, fmax, rmin, rmax;
 } lco_sum_t;
 
-static lco_sum_t lco_summary(const tab_t *lc, int set)
+static lco_sum_t lco_summary(const aef_tab_t *lc, int set)
 {
     lco_sum_t s;
     size_t r;
     memset(&s, 0, sizeof s);
     s.umin = s.fmin = s.rmin = HUGE_VAL;
     s.umax = s.fmax = s.rmax = -HUGE_VAL;
-    for (r = 0; r < rows(lc); ++r) {
-        if ((int)cell(lc, r, "set") != set || cell(lc, r, "status") != 0.0) {
+    for (r = 0; r < aef_tab_rows(lc); ++r) {
+        if ((int)aef_tab_cell(lc, r, "set") != set || aef_tab_cell(lc, r, "status") != 0.0) {
             continue;
         }
         ++s.n;
-        if (cell(lc, r, "stable") == 1.0) {
-            const double u = cell(lc, r, "U"), f = cell(lc, r, "f");
+        if (aef_tab_cell(lc, r, "stable") == 1.0) {
+            const double u = aef_tab_cell(lc, r, "U"), f = aef_tab_cell(lc, r, "f");
             ++s.nstable;
             s.umin = fmin(s.umin, u);
             s.umax = fmax(s.umax, u);
             s.fmin = fmin(s.fmin, f);
             s.fmax = fmax(s.fmax, f);
-            s.rmin = fmin(s.rmin, cell(lc, r, "f_ratio"));
-            s.rmax = fmax(s.rmax, cell(lc, r, "f_ratio"));
+            s.rmin = fmin(s.rmin, aef_tab_cell(lc, r, "f_ratio"));
+            s.rmax = fmax(s.rmax, aef_tab_cell(lc, r, "f_ratio"));
         }
     }
     return s;
@@ -213,21 +114,21 @@ static lco_sum_t lco_summary(const tab_t *lc, int set)
 
 /* The speed of set s's describing-function branch at amplitude a (lco.csv
  * is ordered by rising amplitude), NaN off it or where it is unstable. */
-static double df_speed(const tab_t *lc, int set, double a)
+static double df_speed(const aef_tab_t *lc, int set, double a)
 {
     size_t r, prev = (size_t)-1;
-    for (r = 0; r < rows(lc); ++r) {
-        if ((int)cell(lc, r, "set") != set || cell(lc, r, "status") != 0.0) {
+    for (r = 0; r < aef_tab_rows(lc); ++r) {
+        if ((int)aef_tab_cell(lc, r, "set") != set || aef_tab_cell(lc, r, "status") != 0.0) {
             continue;
         }
         if (prev != (size_t)-1) {
-            const double a0 = cell(lc, prev, "A_over_delta"), a1 = cell(lc, r, "A_over_delta");
+            const double a0 = aef_tab_cell(lc, prev, "A_over_delta"), a1 = aef_tab_cell(lc, r, "A_over_delta");
             if (a0 <= a && a <= a1 && a1 > a0) {
                 const double w = (a - a0) / (a1 - a0);
-                if (cell(lc, prev, "stable") != 1.0 || cell(lc, r, "stable") != 1.0) {
+                if (aef_tab_cell(lc, prev, "stable") != 1.0 || aef_tab_cell(lc, r, "stable") != 1.0) {
                     return (double)NAN;
                 }
-                return (1.0 - w) * cell(lc, prev, "U") + w * cell(lc, r, "U");
+                return (1.0 - w) * aef_tab_cell(lc, prev, "U") + w * aef_tab_cell(lc, r, "U");
             }
         }
         prev = r;
@@ -250,21 +151,21 @@ static const char *motion_name(int m)
 
 /* The amplitude of set's branch at speed u on its stable part (the
  * nearest to a where several), NaN off it. */
-static double df_amplitude(const tab_t *lc, int set, double u, double a)
+static double df_amplitude(const aef_tab_t *lc, int set, double u, double a)
 {
     size_t r, prev = (size_t)-1;
     double best = (double)NAN;
-    for (r = 0; r < rows(lc); ++r) {
-        if ((int)cell(lc, r, "set") != set || cell(lc, r, "status") != 0.0) {
+    for (r = 0; r < aef_tab_rows(lc); ++r) {
+        if ((int)aef_tab_cell(lc, r, "set") != set || aef_tab_cell(lc, r, "status") != 0.0) {
             continue;
         }
-        if (prev != (size_t)-1 && cell(lc, prev, "stable") == 1.0 &&
-            cell(lc, r, "stable") == 1.0) {
-            const double u0 = cell(lc, prev, "U"), u1 = cell(lc, r, "U");
+        if (prev != (size_t)-1 && aef_tab_cell(lc, prev, "stable") == 1.0 &&
+            aef_tab_cell(lc, r, "stable") == 1.0) {
+            const double u0 = aef_tab_cell(lc, prev, "U"), u1 = aef_tab_cell(lc, r, "U");
             if ((u0 - u) * (u1 - u) <= 0.0 && u1 != u0) {
                 const double w = (u - u0) / (u1 - u0);
                 const double ai =
-                    (1.0 - w) * cell(lc, prev, "A_over_delta") + w * cell(lc, r, "A_over_delta");
+                    (1.0 - w) * aef_tab_cell(lc, prev, "A_over_delta") + w * aef_tab_cell(lc, r, "A_over_delta");
                 if (!isfinite(best) || fabs(ai - a) < fabs(best - a)) {
                     best = ai;
                 }
@@ -278,15 +179,15 @@ static double df_amplitude(const tab_t *lc, int set, double u, double a)
 /* The time-domain oscillations of sweep.csv (integrator 1) against set's
  * branch: amplitude differences at the same speed, and for the limit
  * cycles the branch's speed at their amplitude, (U_DF(A) - U) / U. */
-static void td_vs_df(out_t *o, const tab_t *sw, const tab_t *lc, int set)
+static void td_vs_df(aef_out_t *o, const aef_tab_t *sw, const aef_tab_t *lc, int set)
 {
     double d[512], e[512];
     unsigned n = 0, m = 0, nlco = 0, nother = 0, nruns = 0;
     size_t r;
-    for (r = 0; r < rows(sw); ++r) {
-        const int mo = (int)cell(sw, r, "motion");
-        const double u = cell(sw, r, "U"), a = cell(sw, r, "amplitude");
-        if (cell(sw, r, "integrator") != 1.0) {
+    for (r = 0; r < aef_tab_rows(sw); ++r) {
+        const int mo = (int)aef_tab_cell(sw, r, "motion");
+        const double u = aef_tab_cell(sw, r, "U"), a = aef_tab_cell(sw, r, "amplitude");
+        if (aef_tab_cell(sw, r, "integrator") != 1.0) {
             continue;
         }
         ++nruns;
@@ -306,39 +207,39 @@ static void td_vs_df(out_t *o, const tab_t *sw, const tab_t *lc, int set)
             ++nother;
         }
     }
-    put(o, "%u runs: %u limit cycles, %u quasi-periodic or chaotic", nruns, nlco, nother);
+    aef_put(o, "%u runs: %u limit cycles, %u quasi-periodic or chaotic", nruns, nlco, nother);
     if (m > 0) {
         qsort(e, m, sizeof e[0], cmp_double);
-        put(o, "; amplitude against the branch's at the same speed %+.1f to %+.1f %% (median "
+        aef_put(o, "; amplitude against the branch's at the same speed %+.1f to %+.1f %% (median "
                "%+.1f %%, %u oscillations)",
             100.0 * e[0], 100.0 * e[m - 1], 100.0 * e[m / 2], m);
     }
     if (n > 0) {
         qsort(d, n, sizeof d[0], cmp_double);
-        put(o, "; the branch reaches a limit cycle's amplitude %+.1f to %+.1f %% off its speed",
+        aef_put(o, "; the branch reaches a limit cycle's amplitude %+.1f to %+.1f %% off its speed",
             100.0 * d[0], 100.0 * d[n - 1]);
     }
 }
 
 /* runtime against CVODE in sweep.csv: motion classes alike; LCO amplitude */
-static void rt_vs_cvode(out_t *o, const tab_t *sw)
+static void rt_vs_cvode(aef_out_t *o, const aef_tab_t *sw)
 {
     unsigned npair = 0, same = 0, nlco = 0;
     double worst = 0.0;
     size_t r, q;
-    for (r = 0; r < rows(sw); ++r) {
-        if (cell(sw, r, "integrator") != 1.0) {
+    for (r = 0; r < aef_tab_rows(sw); ++r) {
+        if (aef_tab_cell(sw, r, "integrator") != 1.0) {
             continue;
         }
-        for (q = 0; q < rows(sw); ++q) {
-            if (cell(sw, q, "integrator") == 2.0 && cell(sw, q, "U") == cell(sw, r, "U") &&
-                cell(sw, q, "dir") == cell(sw, r, "dir") &&
-                cell(sw, q, "start") == cell(sw, r, "start")) {
-                const int m1 = (int)cell(sw, r, "motion"), m2 = (int)cell(sw, q, "motion");
+        for (q = 0; q < aef_tab_rows(sw); ++q) {
+            if (aef_tab_cell(sw, q, "integrator") == 2.0 && aef_tab_cell(sw, q, "U") == aef_tab_cell(sw, r, "U") &&
+                aef_tab_cell(sw, q, "dir") == aef_tab_cell(sw, r, "dir") &&
+                aef_tab_cell(sw, q, "start") == aef_tab_cell(sw, r, "start")) {
+                const int m1 = (int)aef_tab_cell(sw, r, "motion"), m2 = (int)aef_tab_cell(sw, q, "motion");
                 ++npair;
                 same += m1 == m2;
                 if (m1 == 1 && m2 == 1) {
-                    const double a1 = cell(sw, r, "amplitude"), a2 = cell(sw, q, "amplitude");
+                    const double a1 = aef_tab_cell(sw, r, "amplitude"), a2 = aef_tab_cell(sw, q, "amplitude");
                     ++nlco;
                     worst = fmax(worst, fabs(a1 - a2) / fabs(a2));
                 }
@@ -347,28 +248,28 @@ static void rt_vs_cvode(out_t *o, const tab_t *sw)
         }
     }
     if (npair == 0) {
-        put(o, "no CVODE runs");
+        aef_put(o, "no CVODE runs");
         return;
     }
-    put(o, "%u runs each: the same motion in %u; %u limit cycles, amplitudes within %.1e "
+    aef_put(o, "%u runs each: the same motion in %u; %u limit cycles, amplitudes within %.1e "
            "(relative)",
         npair, same, nlco, worst);
 }
 
 /* the model table of tables/SUB: states, sizes */
-static void table_line(out_t *o, const char *dir, const char *sub)
+static void table_line(aef_out_t *o, const char *dir, const char *sub)
 {
     char p[700], f1[64], f2[64];
     void *buf = NULL;
     aef_model_t m;
     snprintf(p, sizeof p, "%s/tables/%s/model.blob", dir, sub);
     if (aef_table_read_blob(p, &buf, &m) != AEF_OK) {
-        put(o, "(no table)");
+        aef_put(o, "(no table)");
         return;
     }
     snprintf(f1, sizeof f1, "tables/%s/model.blob", sub);
     snprintf(f2, sizeof f2, "tables/%s/model.c", sub);
-    put(o, "%u states (%u modes, %u drive-train DOFs, %u lag states), %u joint%s, %u LCO "
+    aef_put(o, "%u states (%u modes, %u drive-train DOFs, %u lag states), %u joint%s, %u LCO "
            "points; blob %ld B, C source %ld B",
         2 * (m.nm + m.na) + m.nl, m.nm, m.na, m.nl, m.nj, m.nj == 1 ? "" : "s", m.n_lco,
         file_size(dir, f1), file_size(dir, f2));
@@ -377,101 +278,101 @@ static void table_line(out_t *o, const char *dir, const char *sub)
 
 /* Up to 4 modes of the flutter mode by falling share of column `col` of
  * flutter/flutter_mode.csv (those of at least 1 %). */
-static void shares(out_t *o, const tab_t *t, const char *col)
+static void shares(aef_out_t *o, const aef_tab_t *t, const char *col)
 {
     int used[64] = {0};
     size_t r, shown;
-    const size_t n = rows(t) < 64 ? rows(t) : 64;
+    const size_t n = aef_tab_rows(t) < 64 ? aef_tab_rows(t) : 64;
     for (shown = 0; shown < 4; ++shown) {
         size_t best = n;
         for (r = 0; r < n; ++r) {
-            if (!used[r] && (best == n || cell(t, r, col) > cell(t, best, col))) {
+            if (!used[r] && (best == n || aef_tab_cell(t, r, col) > aef_tab_cell(t, best, col))) {
                 best = r;
             }
         }
-        if (best == n || !(cell(t, best, col) >= 0.01)) {
+        if (best == n || !(aef_tab_cell(t, best, col) >= 0.01)) {
             break;
         }
         used[best] = 1;
-        put(o, "%smode %.0f %.0f %%", shown ? ", " : "", cell(t, best, "mode"),
-            100.0 * cell(t, best, col));
+        aef_put(o, "%smode %.0f %.0f %%", shown ? ", " : "", aef_tab_cell(t, best, "mode"),
+            100.0 * aef_tab_cell(t, best, col));
     }
 }
 
 /* The row of the flutter mode's make-up (aefin flutter's flutter_mode.csv). */
-static void flutter_mode(out_t *o, const char *d)
+static void flutter_mode(aef_out_t *o, const char *d)
 {
-    tab_t fm = load(d, "flutter/flutter_mode.csv", 1);
-    if (rows(&fm) == 0) {
+    aef_tab_t fm = aef_tab_load(d, "flutter/flutter_mode.csv", 1);
+    if (aef_tab_rows(&fm) == 0) {
         return;
     }
-    put(o, "| flutter mode: the in-vacuo modes' shares of its kinetic energy; of its elastic "
+    aef_put(o, "| flutter mode: the in-vacuo modes' shares of its kinetic energy; of its elastic "
            "energy | ");
     shares(o, &fm, "share");
-    put(o, "; ");
+    aef_put(o, "; ");
     shares(o, &fm, "strain");
-    put(o, " |\n");
-    unload(&fm);
+    aef_put(o, " |\n");
+    aef_tab_unload(&fm);
 }
 
-static void summary(out_t *o, const aef_run_summary_in_t *in)
+static void summary(aef_out_t *o, const aef_run_summary_in_t *in)
 {
     const char *d = in->dir;
     aef_run_flutter_t fl;
     char err[512], p[700];
-    tab_t fq = load(d, "modes/frequencies.csv", 0), vg = load(d, "flutter/vg.csv", 0);
-    tab_t lc = load(d, "lco/lco.csv", 0), sw = load(d, "sweep/root/sweep.csv", 0);
-    tab_t ck = load(d, "sweep/check/sweep.csv", 1), sm = load(d, "sim/summary.csv", 0);
-    tab_t re = load(d, "rfa/rfa_errors.csv", 0);
+    aef_tab_t fq = aef_tab_load(d, "modes/frequencies.csv", 0), vg = aef_tab_load(d, "flutter/vg.csv", 0);
+    aef_tab_t lc = aef_tab_load(d, "lco/lco.csv", 0), sw = aef_tab_load(d, "sweep/root/sweep.csv", 0);
+    aef_tab_t ck = aef_tab_load(d, "sweep/check/sweep.csv", 1), sm = aef_tab_load(d, "sim/summary.csv", 0);
+    aef_tab_t re = aef_tab_load(d, "rfa/rfa_errors.csv", 0);
     unsigned s;
     snprintf(p, sizeof p, "%s/flutter/flutter.csv", d);
-    put(o, "| result | value |\n| --- | --- |\n");
-    if (rows(&fq) >= 2) {
+    aef_put(o, "| result | value |\n| --- | --- |\n");
+    if (aef_tab_rows(&fq) >= 2) {
         size_t r;
-        put(o, "| modes (FM basis, K_theta) |");
-        for (r = 0; r < rows(&fq) && r < 6; ++r) {
-            put(o, "%s%.1f", r ? ", " : " ", cell(&fq, r, "freq_fm"));
+        aef_put(o, "| modes (FM basis, K_theta) |");
+        for (r = 0; r < aef_tab_rows(&fq) && r < 6; ++r) {
+            aef_put(o, "%s%.1f", r ? ", " : " ", aef_tab_cell(&fq, r, "freq_fm"));
         }
-        put(o, " Hz |\n");
+        aef_put(o, " Hz |\n");
     }
     if (aef_run_read_flutter(p, &fl, err, sizeof err) == 0) {
         const int b = fl.branch[0];
         double fb = (double)NAN, best = HUGE_VAL;
         int partner = -1, j;
-        put(o, "| linear flutter, K_theta %.4g N m/rad (k-method; p-k) | %.2f m/s, %.2f Hz, "
+        aef_put(o, "| linear flutter, K_theta %.4g N m/rad (k-method; p-k) | %.2f m/s, %.2f Hz, "
                "k %.4f; %.2f m/s, %.2f Hz |\n",
             in->k_theta, fl.u[0], fl.f[0], fl.k[0], fl.u[1], fl.f[1]);
         /* the mode it closes on: the gap to it shrinks most from rest to U_f */
-        fb = branch_freq(&vg, b, fl.u[0]);
-        for (j = 1; j <= (int)rows(&fq); ++j) {
-            const double fj = branch_freq(&vg, j, fl.u[0]);
-            const double g0 = fabs(cell(&fq, (size_t)j - 1, "freq_fm") -
-                                   cell(&fq, (size_t)b - 1, "freq_fm"));
+        fb = aef_tab_branch_freq(&vg, b, fl.u[0]);
+        for (j = 1; j <= (int)aef_tab_rows(&fq); ++j) {
+            const double fj = aef_tab_branch_freq(&vg, j, fl.u[0]);
+            const double g0 = fabs(aef_tab_cell(&fq, (size_t)j - 1, "freq_fm") -
+                                   aef_tab_cell(&fq, (size_t)b - 1, "freq_fm"));
             if (j != b && isfinite(fj) && g0 > 0.0 && fabs(fj - fb) / g0 < best) {
                 best = fabs(fj - fb) / g0;
                 partner = j;
             }
         }
         if (partner > 0 && b >= 1) {
-            const double f0b = cell(&fq, (size_t)b - 1, "freq_fm");
-            const double f0p = cell(&fq, (size_t)partner - 1, "freq_fm");
-            const double fp = branch_freq(&vg, partner, fl.u[0]);
-            put(o, "| unstable mode, and the mode it closes on | mode %d (%.1f Hz in vacuo, "
+            const double f0b = aef_tab_cell(&fq, (size_t)b - 1, "freq_fm");
+            const double f0p = aef_tab_cell(&fq, (size_t)partner - 1, "freq_fm");
+            const double fp = aef_tab_branch_freq(&vg, partner, fl.u[0]);
+            aef_put(o, "| unstable mode, and the mode it closes on | mode %d (%.1f Hz in vacuo, "
                    "%.1f Hz at U_f) and mode %d (%.1f Hz, %.1f Hz): their gap %.0f to %.0f Hz |\n",
                 b, f0b, fb, partner, f0p, fp, fabs(f0p - f0b), fabs(fp - fb));
         }
         flutter_mode(o, d);
         if (isfinite(fl.u[2])) {
-            put(o, "| flutter with the actuator's dynamic stiffness (iterative v-g) | %.2f m/s, "
+            aef_put(o, "| flutter with the actuator's dynamic stiffness (iterative v-g) | %.2f m/s, "
                    "%.2f Hz: %+.1f %% in speed, %+.1f %% in frequency (%d iterations) |\n",
                 fl.u[2], fl.f[2], 100.0 * (fl.u[2] / fl.u[0] - 1.0),
                 100.0 * (fl.f[2] / fl.f[0] - 1.0), fl.iterations[2]);
         } else if (in->have_act) {
-            put(o, "| flutter with the actuator's dynamic stiffness | not found (status %d) |\n",
+            aef_put(o, "| flutter with the actuator's dynamic stiffness | not found (status %d) |\n",
                 fl.status[2]);
         }
         if (isfinite(fl.u[3])) {
-            put(o, "| static divergence | %.1f m/s |\n", fl.u[3]);
+            aef_put(o, "| static divergence | %.1f m/s |\n", fl.u[3]);
         }
         for (s = 1; s <= 2; ++s) {
             const lco_sum_t ls = lco_summary(&lc, (int)s);
@@ -479,52 +380,52 @@ static void summary(out_t *o, const aef_run_summary_in_t *in)
                 continue;
             }
             if (ls.nstable == 0) {
-                put(o, "| LCO, %s | no stable limit cycle |\n",
+                aef_put(o, "| LCO, %s | no stable limit cycle |\n",
                     s == 1 ? "K_theta" : "dynamic stiffness");
                 continue;
             }
-            put(o, "| LCO, %s (describing function) | stable from %.1f m/s (%.2f U_f) to "
+            aef_put(o, "| LCO, %s (describing function) | stable from %.1f m/s (%.2f U_f) to "
                    "%.1f m/s (%.2f U_f), %.1f to %.1f Hz (%.2f to %.2f f_f) |\n",
                 s == 1 ? "K_theta" : "dynamic stiffness", ls.umin, ls.umin / fl.u[0], ls.umax,
                 ls.umax / fl.u[0], ls.fmin, ls.fmax, ls.rmin, ls.rmax);
         }
-        put(o, "| time domain against the describing function (root spring, %.2g mrad "
+        aef_put(o, "| time domain against the describing function (root spring, %.2g mrad "
                "half-gap, runtime) | ",
             1e3 * in->freeplay);
         td_vs_df(o, &sw, &lc, 1);
-        put(o, " |\n");
-        if (rows(&sm) > 0) {
-            const double a = cell(&sm, 0, "amplitude"), ud = df_speed(&lc, 1, a);
-            put(o, "| time response at %.1f m/s (%.2f U_f) | %s, amplitude %.3g half-gaps, "
+        aef_put(o, " |\n");
+        if (aef_tab_rows(&sm) > 0) {
+            const double a = aef_tab_cell(&sm, 0, "amplitude"), ud = df_speed(&lc, 1, a);
+            aef_put(o, "| time response at %.1f m/s (%.2f U_f) | %s, amplitude %.3g half-gaps, "
                    "%.1f Hz",
-                in->sim_speed, in->sim_speed / fl.u[0], motion_name((int)cell(&sm, 0, "motion")),
-                a, cell(&sm, 0, "frequency"));
-            if (isfinite(ud) && (int)cell(&sm, 0, "motion") == 1) {
-                put(o, "; the branch has that amplitude at %.1f m/s (%+.1f %%)", ud,
+                in->sim_speed, in->sim_speed / fl.u[0], motion_name((int)aef_tab_cell(&sm, 0, "motion")),
+                a, aef_tab_cell(&sm, 0, "frequency"));
+            if (isfinite(ud) && (int)aef_tab_cell(&sm, 0, "motion") == 1) {
+                aef_put(o, "; the branch has that amplitude at %.1f m/s (%+.1f %%)", ud,
                     100.0 * (ud / in->sim_speed - 1.0));
             }
-            put(o, " |\n");
+            aef_put(o, " |\n");
         }
-        if (rows(&ck) > 0) {
-            put(o, "| runtime against CVODE (fin held by its actuator, up and down) | ");
+        if (aef_tab_rows(&ck) > 0) {
+            aef_put(o, "| runtime against CVODE (fin held by its actuator, up and down) | ");
             rt_vs_cvode(o, &ck);
-            put(o, " |\n");
+            aef_put(o, " |\n");
         }
     }
-    if (rows(&re) > 0) {
+    if (aef_tab_rows(&re) > 0) {
         char rp[700];
         aef_rfa_t fit;
         aef_rfa_meta_t meta;
         snprintf(rp, sizeof rp, "%s/rfa/rfa.bin", d);
         if (aef_rfa_read(rp, &fit, &meta, NULL, 0) == AEF_OK) {
             size_t r;
-            for (r = 0; r < rows(&re); ++r) { /* the kept fit: its row of the sweep */
-                if (cell(&re, r, "err_max") == fit.err_max &&
-                    (unsigned)cell(&re, r, "states") == fit.nl) {
-                    put(o, "| RFA kept | %s, %u lags (%u lag states), k %.3g to %.3g: max "
+            for (r = 0; r < aef_tab_rows(&re); ++r) { /* the kept fit: its row of the sweep */
+                if (aef_tab_cell(&re, r, "err_max") == fit.err_max &&
+                    (unsigned)aef_tab_cell(&re, r, "states") == fit.nl) {
+                    aef_put(o, "| RFA kept | %s, %u lags (%u lag states), k %.3g to %.3g: max "
                            "error %.2f %%, frequency-normalized %.2f %% |\n",
-                        cell(&re, r, "method") == 1.0 ? "Roger" : "minimum-state",
-                        (unsigned)cell(&re, r, "lags"), fit.nl, meta.k_min, meta.k_max,
+                        aef_tab_cell(&re, r, "method") == 1.0 ? "Roger" : "minimum-state",
+                        (unsigned)aef_tab_cell(&re, r, "lags"), fit.nl, meta.k_min, meta.k_max,
                         100.0 * fit.err_max, 100.0 * fit.err_kmax);
                     break;
                 }
@@ -532,61 +433,61 @@ static void summary(out_t *o, const aef_run_summary_in_t *in)
             aef_rfa_free(&fit);
         }
     }
-    put(o, "| table, root spring | ");
+    aef_put(o, "| table, root spring | ");
     table_line(o, d, "root");
-    put(o, " |\n");
+    aef_put(o, " |\n");
     if (in->have_act) {
-        put(o, "| table, actuator drive train | ");
+        aef_put(o, "| table, actuator drive train | ");
         table_line(o, d, "actuator");
-        put(o, " |\n");
+        aef_put(o, " |\n");
     }
-    unload(&fq);
-    unload(&vg);
-    unload(&lc);
-    unload(&sw);
-    unload(&ck);
-    unload(&sm);
-    unload(&re);
+    aef_tab_unload(&fq);
+    aef_tab_unload(&vg);
+    aef_tab_unload(&lc);
+    aef_tab_unload(&sw);
+    aef_tab_unload(&ck);
+    aef_tab_unload(&sm);
+    aef_tab_unload(&re);
 }
 
-static void times_table(out_t *o, const aef_run_summary_in_t *in)
+static void times_table(aef_out_t *o, const aef_run_summary_in_t *in)
 {
     static const char *const st[] = {"not run", "run", "kept (inputs unchanged)", "skipped"};
     const aef_run_times_t *t = in->times;
     unsigned i;
-    put(o, "| stage | this run | seconds |\n| --- | --- | --- |\n");
+    aef_put(o, "| stage | this run | seconds |\n| --- | --- | --- |\n");
     for (i = 0; i < t->n; ++i) {
         if (t->seconds[i] >= 0.0) {
-            put(o, "| %s | %s | %.2f |\n", t->name[i], st[t->state[i]], t->seconds[i]);
+            aef_put(o, "| %s | %s | %.2f |\n", t->name[i], st[t->state[i]], t->seconds[i]);
         } else {
-            put(o, "| %s | %s | |\n", t->name[i], st[t->state[i]]);
+            aef_put(o, "| %s | %s | |\n", t->name[i], st[t->state[i]]);
         }
     }
-    put(o, "| all | | %.1f |\n", in->total);
+    aef_put(o, "| all | | %.1f |\n", in->total);
 }
 
-static void table2(out_t *o, const char *d)
+static void table2(aef_out_t *o, const char *d)
 {
-    tab_t t = load(d, "modes/table2.csv", 1);
+    aef_tab_t t = aef_tab_load(d, "modes/table2.csv", 1);
     size_t r;
-    if (rows(&t) == 0) {
+    if (aef_tab_rows(&t) == 0) {
         return;
     }
-    put(o, "\n## Table 2: root stiffness, direct model against the FM basis\n\n"
+    aef_put(o, "\n## Table 2: root stiffness, direct model against the FM basis\n\n"
            "| K_theta (N m/rad) | mode | direct (Hz) | FM (Hz) | difference (%%) |\n"
            "| --- | --- | --- | --- | --- |\n");
-    for (r = 0; r < rows(&t); ++r) {
-        if (cell(&t, r, "mode") > 4.0) {
+    for (r = 0; r < aef_tab_rows(&t); ++r) {
+        if (aef_tab_cell(&t, r, "mode") > 4.0) {
             continue; /* the paper's four */
         }
-        put(o, "| %.0f | %.0f | %.2f | %.2f | %+.4f |\n", cell(&t, r, "k_theta"),
-            cell(&t, r, "mode"), cell(&t, r, "freq_direct"), cell(&t, r, "freq_fm"),
-            cell(&t, r, "diff"));
+        aef_put(o, "| %.0f | %.0f | %.2f | %.2f | %+.4f |\n", aef_tab_cell(&t, r, "k_theta"),
+            aef_tab_cell(&t, r, "mode"), aef_tab_cell(&t, r, "freq_direct"), aef_tab_cell(&t, r, "freq_fm"),
+            aef_tab_cell(&t, r, "diff"));
     }
-    unload(&t);
+    aef_tab_unload(&t);
 }
 
-static void figures(out_t *o, const char *d)
+static void figures(aef_out_t *o, const char *d)
 {
     static const struct {
         const char *file, *caption;
@@ -606,37 +507,38 @@ static void figures(out_t *o, const char *d)
         {"rfa/rfa.png", "The rational-function fit against the GAFs"},
     };
     unsigned i, n = 0;
-    put(o, "\n## Figures\n\n");
+    aef_put(o, "\n## Figures\n\n");
     for (i = 0; i < sizeof f / sizeof f[0]; ++i) {
         if (exists(d, f[i].file)) {
-            put(o, "### %s\n\n![%s](%s)\n\n", f[i].caption, f[i].caption, f[i].file);
+            aef_put(o, "### %s\n\n![%s](%s)\n\n", f[i].caption, f[i].caption, f[i].file);
             ++n;
         }
     }
     if (n == 0) {
-        put(o, "No figures: gnuplot was not found when the stages ran "
+        aef_put(o, "No figures: gnuplot was not found when the stages ran "
                "(tools/install-deps.sh installs it).\n");
     }
 }
 
 int aef_run_summary(const aef_run_summary_in_t *in)
 {
-    out_t sum, doc;
+    aef_out_t sum, doc;
     char p[700];
     aef_afile_t f;
     aef_status_t st;
     memset(&sum, 0, sizeof sum);
     memset(&doc, 0, sizeof doc);
     summary(&sum, in);
-    put(&doc, "# aefin run: %s\n\nCase `%s`, aefin %s. Each stage's files are in its own "
+    aef_put(&doc, "# aefin run: %s\n\nCase `%s`, aefin %s. Each stage's files are in its own "
               "folder here; its log (standard output) in `STAGE/log.txt`, its inputs in "
               "`STAGE/.inputs`.\n\n## Summary\n\n",
         in->case_name, in->case_path, AEF_VERSION_STRING);
-    put(&doc, "%s", sum.s != NULL ? sum.s : "");
-    put(&doc, "\nU_f, f_f: the linear flutter point with K_theta; amplitudes in half-gaps "
+    aef_put(&doc, "%s", sum.s != NULL ? sum.s : "");
+    aef_put(&doc, "\nU_f, f_f: the linear flutter point with K_theta; amplitudes in half-gaps "
               "of the freeplay.\n\n## Stage times\n\n");
     times_table(&doc, in);
     table2(&doc, in->dir);
+    aef_run_paper(&doc, in);
     figures(&doc, in->dir);
     snprintf(p, sizeof p, "%s/report.md", in->dir);
     st = aef_afile_open(&f, p);
@@ -645,7 +547,7 @@ int aef_run_summary(const aef_run_summary_in_t *in)
         st = aef_afile_commit(&f);
     }
     if (st != AEF_OK) {
-        aef_cli_error(cmd, "%s: %s", p, aef_status_str(st));
+        aef_cli_error("run", "%s: %s", p, aef_status_str(st));
     } else {
         fputs(sum.s != NULL ? sum.s : "", stdout);
         fflush(stdout);

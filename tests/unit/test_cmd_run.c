@@ -136,6 +136,73 @@ static int near_branch(double u, double a, double rel_u, double rel_a)
     return 0;
 }
 
+/* The row of the report's "Against the reference paper" that starts with
+ * finding; its verdict (the last cell) into v. */
+static void verdict(const char *report, const char *finding, char *v, size_t cap)
+{
+    char key[200];
+    const char *at, *end, *bar;
+    snprintf(key, sizeof key, "| %s |", finding);
+    at = strstr(report, key);
+    assert_non_null(at);
+    end = strchr(at, '\n');
+    assert_non_null(end);
+    bar = end - 1; /* the row's closing bar, then back to the one before it */
+    while (bar > at && *(bar - 1) != '|') {
+        --bar;
+    }
+    snprintf(v, cap, "%.*s", (int)(end - 1 - bar), bar);
+}
+
+/*
+ * The report's section against the reference paper: every finding has its
+ * row, and the rows that hold on this reduced fin hold by their rules
+ * (tools/run_paper.c): the FM basis against the direct model (0.1 %),
+ * Fig. 9's rising flutter speed and frequency, Fig. 11's cycles on both
+ * sides of the linear flutter speed. Fig. 7 is "partly": the fold and
+ * pitch modes make the flutter mode (README, 96 % of its kinetic energy
+ * on the bundled fin) but their branches do not merge.
+ */
+static void paper_section(void)
+{
+    static char rep[1 << 17];
+    static const char *const findings[] = {
+        "Table 2: six natural frequencies at K_theta 4.9, 8.2, 14 kN m/rad",
+        "Table 2: the FM basis against the direct model",
+        "Fig. 7: linear flutter is the coalescence of the fold and the pitch modes",
+        "Fig. 5: the dynamic stiffness over the flutter-frequency region",
+        "Fig. 8: the iterative v-g with the actuator's dynamic stiffness",
+        "Fig. 9: flutter speed and frequency against the root stiffness",
+        "Fig. 9: the dynamic stiffness against the root stiffness",
+        "Fig. 10 (freeplay only): where the limit cycles lie",
+        "Fig. 10: their frequency ratio",
+        "Fig. 11 (freeplay and dynamic stiffness): where the limit cycles lie",
+        "Fig. 11: the boundary's discontinuity",
+        "Fig. 11: stable and unstable cycles"};
+    char v[64];
+    size_t n, i;
+    FILE *fp = fopen(path_of("report.md"), "r");
+    assert_non_null(fp);
+    n = fread(rep, 1, sizeof rep - 1, fp);
+    fclose(fp);
+    rep[n] = '\0';
+    assert_non_null(strstr(rep, "## Against the reference paper"));
+    for (i = 0; i < sizeof findings / sizeof findings[0]; ++i) {
+        verdict(rep, findings[i], v, sizeof v);
+        print_message("  %s: %s\n", findings[i], v);
+        assert_true(strcmp(v, " yes ") == 0 || strcmp(v, " no ") == 0 ||
+                    strcmp(v, " partly ") == 0); /* every finding has its data */
+    }
+    verdict(rep, findings[1], v, sizeof v);
+    assert_string_equal(v, " yes ");
+    verdict(rep, findings[2], v, sizeof v);
+    assert_string_equal(v, " partly ");
+    verdict(rep, findings[5], v, sizeof v);
+    assert_string_equal(v, " yes ");
+    verdict(rep, findings[9], v, sizeof v);
+    assert_string_equal(v, " yes ");
+}
+
 static void test_pipeline(void **state)
 {
     double uf, ff = 0.0, g_below = (double)NAN, g_above = (double)NAN, umin = HUGE_VAL;
@@ -241,6 +308,7 @@ static void test_pipeline(void **state)
         free(buf);
     }
     assert_true(exists("sim/summary.csv"));
+    paper_section();
 }
 
 static void test_unchanged_and_changed(void **state)

@@ -1,0 +1,43 @@
+/*
+ * The report of `aefin run` (run_summary.h, run_paper.h): the stages' CSV
+ * files read by column name, and the text it assembles.
+ */
+#ifndef AEFIN_TOOLS_RUN_TEXT_H
+#define AEFIN_TOOLS_RUN_TEXT_H
+
+#include <stddef.h>
+
+#include "aefin/csv.h"
+
+/* A CSV of the run (ok), or nothing (ok 0: every cell NaN, no rows). */
+typedef struct aef_tab {
+    aef_csv_table_t t;
+    int ok;
+} aef_tab_t;
+
+/* dir/file; a message on stderr when it cannot be read, unless quiet. */
+aef_tab_t aef_tab_load(const char *dir, const char *file, int quiet);
+void aef_tab_unload(aef_tab_t *t);
+/* The value of column name in row r; NaN when either is absent. */
+double aef_tab_cell(const aef_tab_t *t, size_t r, const char *name);
+size_t aef_tab_rows(const aef_tab_t *t);
+/* vg.csv's branch b's frequency (Hz) at speed u (m/s), linear between the
+ * bracketing points; NaN outside its range. */
+double aef_tab_branch_freq(const aef_tab_t *vg, int b, double u);
+
+/* Text assembled in memory (s NUL-terminated, or NULL when empty; the
+ * owner frees s). */
+typedef struct aef_out {
+    char *s;
+    size_t len, cap;
+} aef_out_t;
+
+/* Appends printf-formatted text; on a failed allocation the text stays as
+ * it was. */
+void aef_put(aef_out_t *o, const char *fmt, ...)
+#ifdef __GNUC__
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+#endif /* AEFIN_TOOLS_RUN_TEXT_H */
