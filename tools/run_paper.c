@@ -258,7 +258,8 @@ static void stiffness_rows(aef_out_t *o, const aef_run_summary_in_t *in, const f
         size_t first = 0, last = 0;
         unsigned n = 0;
         for (r = 0; r < aef_tab_rows(&sw); ++r) {
-            if (aef_tab_cell(&sw, r, "ratio") < 0.1 - 1e-9 || aef_tab_cell(&sw, r, "status") != 0.0) {
+            if (aef_tab_cell(&sw, r, "ratio") < 0.1 - 1e-9 ||
+                aef_tab_cell(&sw, r, "status") != 0.0) {
                 continue;
             }
             if (n > 0 && (aef_tab_cell(&sw, r, "U") < aef_tab_cell(&sw, last, "U") ||
@@ -366,7 +367,8 @@ static void lco_rows(aef_out_t *o, const char *d)
             continue;
         }
         if (prev != (size_t)-1) {
-            const double j = fabs(aef_tab_cell(&lc, r, "f_ratio") - aef_tab_cell(&lc, prev, "f_ratio"));
+            const double j =
+                fabs(aef_tab_cell(&lc, r, "f_ratio") - aef_tab_cell(&lc, prev, "f_ratio"));
             if (j > jump) {
                 jump = j;
                 at = prev;
@@ -381,7 +383,8 @@ static void lco_rows(aef_out_t *o, const char *d)
         prev = r;
     }
     if (at != (size_t)-1) {
-        const double aa = aef_tab_cell(&lc, at, "A_over_delta"), fr = aef_tab_cell(&lc, at, "f_ratio");
+        const double aa = aef_tab_cell(&lc, at, "A_over_delta");
+        const double fr = aef_tab_cell(&lc, at, "f_ratio");
         snprintf(e.ours, sizeof e.ours, "the largest jump of f / f_f, %.2f, from %.2f at A / "
                  "delta %.2f", jump, fr, aa);
         e.holds = aa >= 0.7 && aa <= 1.8 && fr >= 0.4 && fr <= 0.9 ? "yes" : "no";
@@ -417,8 +420,8 @@ void aef_run_paper(aef_out_t *o, const aef_run_summary_in_t *in)
     stiffness_rows(o, in, &p);
     lco_rows(o, in->dir);
     aef_put(o, "\nThe rules: Table 2 within 10 %% at every root stiffness, the FM basis within "
-               "0.1 %% of the direct model below its highest mode; Fig. 7 merged when the fold (mode 1) and pitch "
-               "(mode 2) branches close to 10 %% of their gap in vacuo, \"partly\" when the "
+               "0.1 %% of the direct model below its highest mode; Fig. 7 merged when the "
+               "fold (mode 1) and pitch (mode 2) branches close to 10 %% of their gap in vacuo, \"partly\" when the "
                "two make the flutter mode without merging; Fig. 8 within 3 points of 28.35 "
                "%%; Fig. 5 from 1.3 to 3 up to 13 to 30 kN m/rad over the limit cycles' "
                "frequencies with the dynamic stiffness; Fig. 9 rising from K / K_theta 0.1, "

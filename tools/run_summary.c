@@ -122,10 +122,12 @@ static double df_speed(const aef_tab_t *lc, int set, double a)
             continue;
         }
         if (prev != (size_t)-1) {
-            const double a0 = aef_tab_cell(lc, prev, "A_over_delta"), a1 = aef_tab_cell(lc, r, "A_over_delta");
+            const double a0 = aef_tab_cell(lc, prev, "A_over_delta");
+            const double a1 = aef_tab_cell(lc, r, "A_over_delta");
             if (a0 <= a && a <= a1 && a1 > a0) {
                 const double w = (a - a0) / (a1 - a0);
-                if (aef_tab_cell(lc, prev, "stable") != 1.0 || aef_tab_cell(lc, r, "stable") != 1.0) {
+                if (aef_tab_cell(lc, prev, "stable") != 1.0 ||
+                    aef_tab_cell(lc, r, "stable") != 1.0) {
                     return (double)NAN;
                 }
                 return (1.0 - w) * aef_tab_cell(lc, prev, "U") + w * aef_tab_cell(lc, r, "U");
@@ -165,7 +167,8 @@ static double df_amplitude(const aef_tab_t *lc, int set, double u, double a)
             if ((u0 - u) * (u1 - u) <= 0.0 && u1 != u0) {
                 const double w = (u - u0) / (u1 - u0);
                 const double ai =
-                    (1.0 - w) * aef_tab_cell(lc, prev, "A_over_delta") + w * aef_tab_cell(lc, r, "A_over_delta");
+                    (1.0 - w) * aef_tab_cell(lc, prev, "A_over_delta") +
+                    w * aef_tab_cell(lc, r, "A_over_delta");
                 if (!isfinite(best) || fabs(ai - a) < fabs(best - a)) {
                     best = ai;
                 }
@@ -232,14 +235,17 @@ static void rt_vs_cvode(aef_out_t *o, const aef_tab_t *sw)
             continue;
         }
         for (q = 0; q < aef_tab_rows(sw); ++q) {
-            if (aef_tab_cell(sw, q, "integrator") == 2.0 && aef_tab_cell(sw, q, "U") == aef_tab_cell(sw, r, "U") &&
+            if (aef_tab_cell(sw, q, "integrator") == 2.0 &&
+                aef_tab_cell(sw, q, "U") == aef_tab_cell(sw, r, "U") &&
                 aef_tab_cell(sw, q, "dir") == aef_tab_cell(sw, r, "dir") &&
                 aef_tab_cell(sw, q, "start") == aef_tab_cell(sw, r, "start")) {
-                const int m1 = (int)aef_tab_cell(sw, r, "motion"), m2 = (int)aef_tab_cell(sw, q, "motion");
+                const int m1 = (int)aef_tab_cell(sw, r, "motion");
+                const int m2 = (int)aef_tab_cell(sw, q, "motion");
                 ++npair;
                 same += m1 == m2;
                 if (m1 == 1 && m2 == 1) {
-                    const double a1 = aef_tab_cell(sw, r, "amplitude"), a2 = aef_tab_cell(sw, q, "amplitude");
+                    const double a1 = aef_tab_cell(sw, r, "amplitude");
+                    const double a2 = aef_tab_cell(sw, q, "amplitude");
                     ++nlco;
                     worst = fmax(worst, fabs(a1 - a2) / fabs(a2));
                 }
@@ -320,9 +326,12 @@ static void summary(aef_out_t *o, const aef_run_summary_in_t *in)
     const char *d = in->dir;
     aef_run_flutter_t fl;
     char err[512], p[700];
-    aef_tab_t fq = aef_tab_load(d, "modes/frequencies.csv", 0), vg = aef_tab_load(d, "flutter/vg.csv", 0);
-    aef_tab_t lc = aef_tab_load(d, "lco/lco.csv", 0), sw = aef_tab_load(d, "sweep/root/sweep.csv", 0);
-    aef_tab_t ck = aef_tab_load(d, "sweep/check/sweep.csv", 1), sm = aef_tab_load(d, "sim/summary.csv", 0);
+    aef_tab_t fq = aef_tab_load(d, "modes/frequencies.csv", 0);
+    aef_tab_t vg = aef_tab_load(d, "flutter/vg.csv", 0);
+    aef_tab_t lc = aef_tab_load(d, "lco/lco.csv", 0);
+    aef_tab_t sw = aef_tab_load(d, "sweep/root/sweep.csv", 0);
+    aef_tab_t ck = aef_tab_load(d, "sweep/check/sweep.csv", 1);
+    aef_tab_t sm = aef_tab_load(d, "sim/summary.csv", 0);
     aef_tab_t re = aef_tab_load(d, "rfa/rfa_errors.csv", 0);
     unsigned s;
     snprintf(p, sizeof p, "%s/flutter/flutter.csv", d);
@@ -398,8 +407,9 @@ static void summary(aef_out_t *o, const aef_run_summary_in_t *in)
             const double a = aef_tab_cell(&sm, 0, "amplitude"), ud = df_speed(&lc, 1, a);
             aef_put(o, "| time response at %.1f m/s (%.2f U_f) | %s, amplitude %.3g half-gaps, "
                    "%.1f Hz",
-                in->sim_speed, in->sim_speed / fl.u[0], motion_name((int)aef_tab_cell(&sm, 0, "motion")),
-                a, aef_tab_cell(&sm, 0, "frequency"));
+                in->sim_speed, in->sim_speed / fl.u[0],
+                motion_name((int)aef_tab_cell(&sm, 0, "motion")), a,
+                aef_tab_cell(&sm, 0, "frequency"));
             if (isfinite(ud) && (int)aef_tab_cell(&sm, 0, "motion") == 1) {
                 aef_put(o, "; the branch has that amplitude at %.1f m/s (%+.1f %%)", ud,
                     100.0 * (ud / in->sim_speed - 1.0));
@@ -481,8 +491,8 @@ static void table2(aef_out_t *o, const char *d)
             continue; /* the paper's four */
         }
         aef_put(o, "| %.0f | %.0f | %.2f | %.2f | %+.4f |\n", aef_tab_cell(&t, r, "k_theta"),
-            aef_tab_cell(&t, r, "mode"), aef_tab_cell(&t, r, "freq_direct"), aef_tab_cell(&t, r, "freq_fm"),
-            aef_tab_cell(&t, r, "diff"));
+                aef_tab_cell(&t, r, "mode"), aef_tab_cell(&t, r, "freq_direct"),
+                aef_tab_cell(&t, r, "freq_fm"), aef_tab_cell(&t, r, "diff"));
     }
     aef_tab_unload(&t);
 }

@@ -77,7 +77,8 @@ double aef_tab_branch_freq(const aef_tab_t *vg, int b, double u)
     size_t r;
     for (r = 1; r < aef_tab_rows(vg); ++r) {
         const double u0 = aef_tab_cell(vg, r - 1, "U"), u1 = aef_tab_cell(vg, r, "U");
-        if ((int)aef_tab_cell(vg, r, "branch") != b || (int)aef_tab_cell(vg, r - 1, "branch") != b) {
+        if ((int)aef_tab_cell(vg, r, "branch") != b ||
+            (int)aef_tab_cell(vg, r - 1, "branch") != b) {
             continue;
         }
         if ((u0 - u) * (u1 - u) <= 0.0 && u1 != u0) {

@@ -173,7 +173,8 @@ static double run_pair(double ustar, double h, unsigned ratio, unsigned steps,
             assert_int_equal(aef_sim_step(&sim2, NULL), AEF_OK);
         }
         for (i = 0; i < 6; ++i) {
-            err = fmax(err, fabs(aef_sim_state(&sim)[i] - aef_sim_state(&sim2)[i]) / (fabs(aef_sim_state(&sim2)[i]) + floor[i]));
+            const double a = aef_sim_state(&sim)[i], b = aef_sim_state(&sim2)[i];
+            err = fmax(err, fabs(a - b) / (fabs(b) + floor[i]));
         }
     }
     return err;
@@ -331,7 +332,8 @@ static void test_sticking_at_gap_edge(void **state)
     assert_int_equal(aef_sim_set_state(&sim, x0, 0.0), AEF_OK);
     for (k = 0; k < 20000; ++k) {
         assert_int_equal(aef_sim_step(&sim, u), AEF_OK);
-        err = fmax(err, fabs(aef_sim_state(&sim)[1] - SEC_DELTA - amp * (1.0 - cos(omega * sim.t))));
+        err = fmax(err, fabs(aef_sim_state(&sim)[1] - SEC_DELTA -
+                             amp * (1.0 - cos(omega * sim.t))));
     }
     print_message("sticking: %lu switches in %lu steps (%lu overflowing), "
                   "error %.2e of the swing %.2e\n", sim.switches, sim.steps,
