@@ -476,9 +476,9 @@ define fuzz_bin
 $(BUILD)/fuzz_bin/fuzz_$(1): tests/fuzz/fuzz_reader.c $(LIB) $(RT_LIB)
 	@mkdir -p $$(@D)
 	$$(CC) $$(TEST_WARN) $$(POSIX) $$(ALL_CPPFLAGS) $$(CFLAGS) -fsanitize=fuzzer,address,undefined \
-	  -fno-sanitize-recover=all -DAEF_FUZZ_TARGET=$(2) $$< $$(LIB) $$(RT_LIB) $$(LIB_LIBS) -o $$@
+	  -fno-sanitize-recover=all -DAEF_FUZZ_$(1) $$< $$(LIB) $$(RT_LIB) $$(LIB_LIBS) -o $$@
 endef
-$(foreach i,$(shell seq 1 $(words $(FUZZ_TARGETS))),$(eval $(call fuzz_bin,$(word $(i),$(FUZZ_TARGETS)),$(shell expr $(i) - 1))))
+$(foreach t,$(FUZZ_TARGETS),$(eval $(call fuzz_bin,$(t))))
 fuzz-run: $(FUZZ_BINS)
 	@tests/fuzz/run.sh $(BUILD)/fuzz_bin $(GEN_SEEDS) $(BUILD)/work $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 

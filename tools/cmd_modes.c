@@ -349,18 +349,16 @@ int aef_cmd_modes(int argc, char **argv)
         return 1;
     }
     {
-        /* the model's size before it is built: dense K and M, and the
-         * eigensolver's copies of them, 4 (6 nodes)^2 doubles */
+        /* the model's size before it is built */
         const aef_fin_params_t *q = &cs.fin;
-        const double nx = q->n_front + q->n_rear + 1.0;
-        const double ndof = 6.0 * (nx * (q->n_lower + 1.0) + nx * (q->n_upper + 1.0) + q->n_shaft);
+        const double ndof = 6.0 * aef_fin_nodes(q);
         static const char *const keys[5] = {"n_front", "n_rear", "n_lower", "n_upper", "n_shaft"};
         const unsigned cnt[5] = {q->n_front, q->n_rear, q->n_lower, q->n_upper, q->n_shaft};
         char what[320];
         const unsigned b = aef_cli_largest(cnt, 5);
         snprintf(what, sizeof what, "%s:%d: [mesh] %s %u: a model of %.0f DOFs (dense K and M)",
                  case_path, aef_ini_line_of(case_path, "mesh", keys[b]), keys[b], cnt[b], ndof);
-        if (aef_cli_budget(cmd, what, 32.0 * ndof * ndof)) {
+        if (aef_cli_budget(cmd, what, aef_fem_dense_bytes(ndof))) {
             return 1;
         }
     }

@@ -518,7 +518,7 @@ static int run_stage(run_t *r, unsigned i, int force, aef_run_times_t *times)
         goto done;
     }
     aef_cli_progress(cmd, "[%u/%u] %s: %s", i + 1, (unsigned)NSTAGE + 1, s->name, s->what);
-    if (aef_run_rmtree(partial) != AEF_OK || aef_mkdirs(partial) != AEF_OK) {
+    if (aef_mkdirs(partial) != AEF_OK) { /* removed above */
         aef_cli_error(cmd, "stage %s: cannot create %s", s->name, partial);
         rc = 1;
         goto done;

@@ -54,8 +54,9 @@ int aef_out_dir_run(const char *cmd, const char *default_dir, int (*run)(int, ch
     int a, at = -1, rc;
     size_t n;
     for (a = 1; a < argc; ++a) {
-        if (strcmp(argv[a], "--help") == 0 || strcmp(argv[a], "-h") == 0) {
-            return run(argc, argv);
+        if (strcmp(argv[a], "--help") == 0 || strcmp(argv[a], "-h") == 0 ||
+            (strcmp(argv[a], "-o") == 0 && a + 1 == argc)) {
+            return run(argc, argv); /* help, or -o without its folder: the command says */
         }
         if (strcmp(argv[a], "-o") == 0 && a + 1 < argc) {
             at = a + 1;
@@ -98,7 +99,8 @@ int aef_out_dir_run(const char *cmd, const char *default_dir, int (*run)(int, ch
         aef_cli_shown_dir(NULL, NULL);
         free(shown);
         if (rc == 0 && move_into(partial, dir) != 0) {
-            aef_cli_error(cmd, "cannot move %s into %s", partial, dir);
+            aef_cli_error(cmd, "cannot move %s into %s: the files moved so far are new, the "
+                               "others as they were", partial, dir);
             rc = 1;
         }
         if (rc != 0) {

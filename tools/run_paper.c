@@ -94,26 +94,23 @@ static void table2_rows(aef_out_t *o, const char *d)
  * kinetic-energy shares (modes from 1; 0 when absent). */
 typedef struct flutter_pt {
     double u, f, udyn, share1, share2;
-    int branch, top1, top2;
+    int top1, top2;
 } flutter_pt_t;
 
 static flutter_pt_t flutter_point(const char *d)
 {
-    aef_tab_t fl = aef_tab_load(d, "flutter/flutter.csv", 1);
     aef_tab_t fm = aef_tab_load(d, "flutter/flutter_mode.csv", 1);
+    aef_run_flutter_t fl;
     flutter_pt_t p;
+    char path[700], err[512];
     size_t r;
     memset(&p, 0, sizeof p);
     p.u = p.f = p.udyn = (double)NAN;
-    for (r = 0; r < aef_tab_rows(&fl); ++r) {
-        const double m = aef_tab_cell(&fl, r, "method");
-        if (m == 1.0 && aef_tab_cell(&fl, r, "status") == 0.0) {
-            p.u = aef_tab_cell(&fl, r, "U");
-            p.f = aef_tab_cell(&fl, r, "f");
-            p.branch = (int)aef_tab_cell(&fl, r, "branch");
-        } else if (m == 3.0 && aef_tab_cell(&fl, r, "status") == 0.0) {
-            p.udyn = aef_tab_cell(&fl, r, "U");
-        }
+    snprintf(path, sizeof path, "%s/flutter/flutter.csv", d);
+    if (aef_run_read_flutter(path, &fl, err, sizeof err) == 0) {
+        p.u = fl.u[0];
+        p.f = fl.f[0];
+        p.udyn = fl.u[2];
     }
     for (r = 0; r < aef_tab_rows(&fm); ++r) {
         const double s = aef_tab_cell(&fm, r, "share");
@@ -127,7 +124,6 @@ static flutter_pt_t flutter_point(const char *d)
             p.top2 = (int)aef_tab_cell(&fm, r, "mode");
         }
     }
-    aef_tab_unload(&fl);
     aef_tab_unload(&fm);
     return p;
 }
@@ -146,7 +142,8 @@ static void fig7_row(aef_out_t *o, const char *d, const flutter_pt_t *p)
                "-"};
     if (isfinite(p->u) && aef_tab_rows(&fq) >= 2) {
         const double f10 = aef_tab_cell(&fq, 0, "freq_fm"), f20 = aef_tab_cell(&fq, 1, "freq_fm");
-        const double f1 = aef_tab_branch_freq(&vg, 1, p->u), f2 = aef_tab_branch_freq(&vg, 2, p->u);
+        const double f1 = aef_tab_interp(&vg, "branch", 1.0, "U", p->u, "f");
+        const double f2 = aef_tab_interp(&vg, "branch", 2.0, "U", p->u, "f");
         const double gap = fabs(f2 - f1) / fabs(f20 - f10);
         const int made = (p->top1 == 1 && p->top2 == 2) || (p->top1 == 2 && p->top2 == 1);
         snprintf(a.ours, sizeof a.ours,
@@ -177,33 +174,24 @@ static void dyn_range(const aef_tab_t *ds, double f0, double f1, double *lo, dou
     }
 }
 
-/* The frequencies (Hz) of the limit cycles of lco.csv's set s. */
-static void lco_freqs(const aef_tab_t *lc, int s, double *lo, double *hi)
+/* The range [*lo, *hi] of column col over the limit cycles of lco.csv's
+ * set s at A / delta >= amin; returns their count. */
+static unsigned lco_range(const aef_tab_t *lc, int s, double amin, const char *col, double *lo,
+                          double *hi)
 {
+    unsigned n = 0;
     size_t r;
     *lo = HUGE_VAL;
     *hi = -HUGE_VAL;
     for (r = 0; r < aef_tab_rows(lc); ++r) {
-        if ((int)aef_tab_cell(lc, r, "set") == s && aef_tab_cell(lc, r, "status") == 0.0) {
-            *lo = fmin(*lo, aef_tab_cell(lc, r, "f"));
-            *hi = fmax(*hi, aef_tab_cell(lc, r, "f"));
+        if ((int)aef_tab_cell(lc, r, "set") == s && aef_tab_cell(lc, r, "status") == 0.0 &&
+            aef_tab_cell(lc, r, "A_over_delta") >= amin) {
+            *lo = fmin(*lo, aef_tab_cell(lc, r, col));
+            *hi = fmax(*hi, aef_tab_cell(lc, r, col));
+            ++n;
         }
     }
-}
-
-/* The root sweep's flutter speed (m/s) at K / K_theta = ratio (linear
- * between its rows), NaN outside. */
-static double sweep_speed(const aef_tab_t *sw, double ratio)
-{
-    size_t r;
-    for (r = 1; r < aef_tab_rows(sw); ++r) {
-        const double a = aef_tab_cell(sw, r - 1, "ratio"), b = aef_tab_cell(sw, r, "ratio");
-        if (a <= ratio && ratio <= b && b > a) {
-            const double w = (ratio - a) / (b - a);
-            return (1.0 - w) * aef_tab_cell(sw, r - 1, "U") + w * aef_tab_cell(sw, r, "U");
-        }
-    }
-    return (double)NAN;
+    return n;
 }
 
 /*
@@ -241,7 +229,7 @@ static void stiffness_rows(aef_out_t *o, const aef_run_summary_in_t *in, const f
                  p->udyn, p->u);
         f8.holds = fabs(100.0 * gain - 28.35) <= 3.0 ? "yes" : "no";
     }
-    lco_freqs(&lc, 2, &flo, &fhi);
+    (void)lco_range(&lc, 2, 0.0, "f", &flo, &fhi);
     if (flo <= fhi && aef_tab_rows(&ds) > 0) {
         dyn_range(&ds, flo, fhi, &klo, &khi);
         if (klo <= khi) {
@@ -283,7 +271,9 @@ static void stiffness_rows(aef_out_t *o, const aef_run_summary_in_t *in, const f
         if (isfinite(gain) && isfinite(khi)) {
             const double top = aef_tab_cell(&sw, aef_tab_rows(&sw) - 1, "ratio");
             const double ratio = fmin(khi / in->k_theta, top);
-            const double rg = sweep_speed(&sw, ratio) / sweep_speed(&sw, 1.0) - 1.0;
+            const double rg = aef_tab_interp(&sw, NULL, 0.0, "ratio", ratio, "U") /
+                                  aef_tab_interp(&sw, NULL, 0.0, "ratio", 1.0, "U") -
+                              1.0;
             snprintf(f9b.ours, sizeof f9b.ours,
                      "%+.1f %% with the dynamic stiffness; %+.1f %% with a root spring of %.1f "
                      "K_theta (%.1f kN m/rad)",
@@ -298,28 +288,6 @@ static void stiffness_rows(aef_out_t *o, const aef_run_summary_in_t *in, const f
     aef_tab_unload(&ds);
     aef_tab_unload(&sw);
     aef_tab_unload(&lc);
-}
-
-/* Set s's limit cycles at A / delta >= amin: ranges of U / U_f and f / f_f
- * (counted in *n). */
-static void lco_ranges(const aef_tab_t *lc, int s, double amin, double *u0, double *u1,
-                       double *f0, double *f1, unsigned *n)
-{
-    size_t r;
-    *u0 = *f0 = HUGE_VAL;
-    *u1 = *f1 = -HUGE_VAL;
-    *n = 0;
-    for (r = 0; r < aef_tab_rows(lc); ++r) {
-        if ((int)aef_tab_cell(lc, r, "set") != s || aef_tab_cell(lc, r, "status") != 0.0 ||
-            aef_tab_cell(lc, r, "A_over_delta") < amin) {
-            continue;
-        }
-        ++*n;
-        *u0 = fmin(*u0, aef_tab_cell(lc, r, "U_ratio"));
-        *u1 = fmax(*u1, aef_tab_cell(lc, r, "U_ratio"));
-        *f0 = fmin(*f0, aef_tab_cell(lc, r, "f_ratio"));
-        *f1 = fmax(*f1, aef_tab_cell(lc, r, "f_ratio"));
-    }
 }
 
 /*
@@ -350,14 +318,15 @@ static void lco_rows(aef_out_t *o, const char *d)
     unsigned n;
     size_t r, prev = (size_t)-1, at = (size_t)-1;
     double jump = 0.0, astable = (double)NAN, aunstable = (double)NAN;
-    lco_ranges(&lc, 1, 1.5, &u0, &u1, &f0, &f1, &n);
+    n = lco_range(&lc, 1, 1.5, "U_ratio", &u0, &u1);
+    (void)lco_range(&lc, 1, 1.5, "f_ratio", &f0, &f1);
     if (n > 0) {
         snprintf(a.ours, sizeof a.ours, "A / delta >= 1.5: U / U_f %.2f to %.2f", u0, u1);
         a.holds = u1 < 1.0 ? "yes" : "no";
         snprintf(b.ours, sizeof b.ours, "A / delta >= 1.5: %.2f to %.2f", f0, f1);
         b.holds = fabs(f0 - 0.5) <= 0.15 && fabs(f1 - 1.0) <= 0.15 ? "yes" : "no";
     }
-    lco_ranges(&lc, 2, 0.0, &u0, &u1, &f0, &f1, &n);
+    n = lco_range(&lc, 2, 0.0, "U_ratio", &u0, &u1);
     if (n > 0) {
         snprintf(c.ours, sizeof c.ours, "U / U_f %.2f to %.2f", u0, u1);
         c.holds = u0 < 1.0 && u1 > 1.0 ? "yes" : "no";

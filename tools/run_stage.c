@@ -111,36 +111,12 @@ aef_status_t aef_run_inputs_text(aef_run_inputs_t *in, const char *label, const 
     return st == AEF_OK ? put(in, "\n", 1) : st;
 }
 
-aef_status_t aef_run_inputs_file(aef_run_inputs_t *in, const char *path, char *why,
-                                 size_t why_len)
+/* A SHA-256 digest as 64 hex digits. */
+static void digest_hex(aef_sha256_t *h, char hex[65])
 {
-    aef_sha256_t f;
-    unsigned char d[32];
-    char hex[65];
-    unsigned i;
-    aef_sha256_init(&f);
-    if (aef_sha256_file(&f, path) != AEF_OK) {
-        snprintf(why, why_len, "%s: cannot be read (an earlier stage's output: run that stage)",
-                 path);
-        return AEF_ERR_IO;
-    }
-    aef_sha256_final(&f, d);
-    for (i = 0; i < 32; ++i) {
-        snprintf(hex + 2 * i, 3, "%02x", d[i]);
-    }
-    {
-        char label[1100];
-        snprintf(label, sizeof label, "file %s", path);
-        return aef_run_inputs_text(in, label, hex);
-    }
-}
-
-void aef_run_inputs_hex(aef_run_inputs_t *in, char hex[65])
-{
-    aef_sha256_t s = in->sha; /* the running hash stays open */
     unsigned char d[32];
     unsigned i;
-    aef_sha256_final(&s, d);
+    aef_sha256_final(h, d);
     for (i = 0; i < 32; ++i) {
         snprintf(hex + 2 * i, 3, "%02x", d[i]);
     }
@@ -150,17 +126,31 @@ void aef_run_inputs_hex(aef_run_inputs_t *in, char hex[65])
 static aef_status_t file_hex(const char *path, char hex[65])
 {
     aef_sha256_t h;
-    unsigned char d[32];
-    unsigned i;
     aef_sha256_init(&h);
     if (aef_sha256_file(&h, path) != AEF_OK) {
         return AEF_ERR_IO;
     }
-    aef_sha256_final(&h, d);
-    for (i = 0; i < 32; ++i) {
-        snprintf(hex + 2 * i, 3, "%02x", d[i]);
-    }
+    digest_hex(&h, hex);
     return AEF_OK;
+}
+
+aef_status_t aef_run_inputs_file(aef_run_inputs_t *in, const char *path, char *why,
+                                 size_t why_len)
+{
+    char hex[65], label[1100];
+    if (file_hex(path, hex) != AEF_OK) {
+        snprintf(why, why_len, "%s: cannot be read (an earlier stage's output: run that stage)",
+                 path);
+        return AEF_ERR_IO;
+    }
+    snprintf(label, sizeof label, "file %s", path);
+    return aef_run_inputs_text(in, label, hex);
+}
+
+void aef_run_inputs_hex(aef_run_inputs_t *in, char hex[65])
+{
+    aef_sha256_t s = in->sha; /* the running hash stays open */
+    digest_hex(&s, hex);
 }
 
 /* rel/name, or name when rel is empty, in a new heap string. */

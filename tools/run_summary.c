@@ -352,9 +352,9 @@ static void summary(aef_out_t *o, const aef_run_summary_in_t *in)
                "k %.4f; %.2f m/s, %.2f Hz |\n",
             in->k_theta, fl.u[0], fl.f[0], fl.k[0], fl.u[1], fl.f[1]);
         /* the mode it closes on: the gap to it shrinks most from rest to U_f */
-        fb = aef_tab_branch_freq(&vg, b, fl.u[0]);
+        fb = aef_tab_interp(&vg, "branch", b, "U", fl.u[0], "f");
         for (j = 1; j <= (int)aef_tab_rows(&fq); ++j) {
-            const double fj = aef_tab_branch_freq(&vg, j, fl.u[0]);
+            const double fj = aef_tab_interp(&vg, "branch", j, "U", fl.u[0], "f");
             const double g0 = fabs(aef_tab_cell(&fq, (size_t)j - 1, "freq_fm") -
                                    aef_tab_cell(&fq, (size_t)b - 1, "freq_fm"));
             if (j != b && isfinite(fj) && g0 > 0.0 && fabs(fj - fb) / g0 < best) {
@@ -365,7 +365,7 @@ static void summary(aef_out_t *o, const aef_run_summary_in_t *in)
         if (partner > 0 && b >= 1) {
             const double f0b = aef_tab_cell(&fq, (size_t)b - 1, "freq_fm");
             const double f0p = aef_tab_cell(&fq, (size_t)partner - 1, "freq_fm");
-            const double fp = aef_tab_branch_freq(&vg, partner, fl.u[0]);
+            const double fp = aef_tab_interp(&vg, "branch", partner, "U", fl.u[0], "f");
             aef_put(o, "| unstable mode, and the mode it closes on | mode %d (%.1f Hz in vacuo, "
                    "%.1f Hz at U_f) and mode %d (%.1f Hz, %.1f Hz): their gap %.0f to %.0f Hz |\n",
                 b, f0b, fb, partner, f0p, fp, fabs(f0p - f0b), fabs(fp - fb));

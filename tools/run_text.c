@@ -72,18 +72,19 @@ void aef_put(aef_out_t *o, const char *fmt, ...)
     }
 }
 
-double aef_tab_branch_freq(const aef_tab_t *vg, int b, double u)
+double aef_tab_interp(const aef_tab_t *t, const char *key, double kv, const char *xc,
+                      double x, const char *yc)
 {
     size_t r;
-    for (r = 1; r < aef_tab_rows(vg); ++r) {
-        const double u0 = aef_tab_cell(vg, r - 1, "U"), u1 = aef_tab_cell(vg, r, "U");
-        if ((int)aef_tab_cell(vg, r, "branch") != b ||
-            (int)aef_tab_cell(vg, r - 1, "branch") != b) {
+    for (r = 1; r < aef_tab_rows(t); ++r) {
+        const double x0 = aef_tab_cell(t, r - 1, xc), x1 = aef_tab_cell(t, r, xc);
+        if (key != NULL &&
+            (aef_tab_cell(t, r, key) != kv || aef_tab_cell(t, r - 1, key) != kv)) {
             continue;
         }
-        if ((u0 - u) * (u1 - u) <= 0.0 && u1 != u0) {
-            const double w = (u - u0) / (u1 - u0);
-            return (1.0 - w) * aef_tab_cell(vg, r - 1, "f") + w * aef_tab_cell(vg, r, "f");
+        if ((x0 - x) * (x1 - x) <= 0.0 && x1 != x0) {
+            const double w = (x - x0) / (x1 - x0);
+            return (1.0 - w) * aef_tab_cell(t, r - 1, yc) + w * aef_tab_cell(t, r, yc);
         }
     }
     return (double)NAN;

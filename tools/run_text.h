@@ -21,9 +21,13 @@ void aef_tab_unload(aef_tab_t *t);
 /* The value of column name in row r; NaN when either is absent. */
 double aef_tab_cell(const aef_tab_t *t, size_t r, const char *name);
 size_t aef_tab_rows(const aef_tab_t *t);
-/* vg.csv's branch b's frequency (Hz) at speed u (m/s), linear between the
- * bracketing points; NaN outside its range. */
-double aef_tab_branch_freq(const aef_tab_t *vg, int b, double u);
+/* Column yc at xc = x, linear between the first two neighbouring rows
+ * that bracket x (in either order) among the rows whose column key is kv
+ * (all rows when key is NULL); NaN when none do. For example vg.csv's
+ * branch b's frequency at speed u: aef_tab_interp(vg, "branch", b, "U",
+ * u, "f"). */
+double aef_tab_interp(const aef_tab_t *t, const char *key, double kv, const char *xc,
+                      double x, const char *yc);
 
 /* Text assembled in memory (s NUL-terminated, or NULL when empty; the
  * owner frees s). */

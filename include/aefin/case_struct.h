@@ -50,9 +50,8 @@ typedef struct aef_case_struct {
  * eigensolver's copies, 32 (6 nodes)^2 bytes, estimated before anything
  * is allocated); 0: no limit. A region whose nodes (before merging) take
  * the count past it is refused at its key (AEF_ERR_PARSE, "[plate.p]
- * divisions: N nodes so far ..."), a model whose merged nodes still do
- * with AEF_ERR_NOMEM and the estimate in err. AEF_ERR_IO, AEF_ERR_PARSE
- * (message in err), AEF_ERR_NOMEM. */
+ * divisions: N nodes so far ..."); merging only lowers the count.
+ * AEF_ERR_IO, AEF_ERR_PARSE (message in err), AEF_ERR_NOMEM. */
 aef_status_t aef_case_struct_load(const char *path, aef_case_struct_t *c,
                                   aef_fem_t *fem, double max_bytes, char *err,
                                   size_t err_len);

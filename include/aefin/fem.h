@@ -45,6 +45,11 @@ typedef struct aef_fem_modes {
 } aef_fem_modes_t;
 
 aef_status_t aef_fem_create(aef_fem_t *fem, unsigned nnode);
+
+/* The memory (bytes) of a dense model of ndof DOFs when its modes are
+ * computed: K and M and an eigensolver's copies of them, 4 ndof^2
+ * doubles. For a memory budget before anything is allocated. */
+double aef_fem_dense_bytes(double ndof);
 void aef_fem_free(aef_fem_t *fem);
 
 /* Node i at (x, y, z) m. AEF_ERR_RANGE for i >= nnode. */

@@ -50,6 +50,10 @@ typedef struct aef_fin_info {
     unsigned n_quads;
 } aef_fin_info_t;
 
+/* The number of nodes aef_fin_build makes (the plates' and the shaft's),
+ * for a memory budget before it is built; p's counts are not checked. */
+double aef_fin_nodes(const aef_fin_params_t *p);
+
 /* Defaults: the bundled fin of data/fin/ (see its README). */
 void aef_fin_params_default(aef_fin_params_t *p);
 

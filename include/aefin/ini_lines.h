@@ -21,15 +21,18 @@ typedef int (*aef_ini_handler_t)(void *user, const char *section, const char *na
 
 /*
  * aef_ini_parse: inih's ini_parse with what it does not check, for every
- * case reader. The file is read first: not readable (a folder, say)
- * returns -1; a NUL byte in it (a value cut short where it stands, or a
- * binary file) or a line longer than AEF_INI_MAX_LINE (which the library
- * would split into two) returns that line's number with the reason in
- * msg (msg_len bytes). Then inih parses it; after the first line the
- * handler refuses, later lines are not given to it, so that the line
- * number returned and the message the handler wrote are the same
- * line's. Returns 0, the first bad line's number, or -1, as ini_parse;
- * pass the result to aef_ini_outcome.
+ * case reader. The file is read once, whole: not a readable regular file
+ * (a folder, say) returns -1; larger than 64 MiB, a NUL byte in it (a
+ * value cut short where it stands, or a binary file) or a line longer
+ * than AEF_INI_MAX_LINE (which the library would split into two) returns
+ * that line's number (1 for the size) with the reason in msg (msg_len
+ * bytes). Then inih parses the text; after the first line the handler
+ * refuses, later lines are not given to it. The line number returned is
+ * the first bad line's; when that is a malformed line (no '=', an
+ * unclosed section) before the one the handler refused, msg is emptied,
+ * so that a message always belongs to the line it is printed with.
+ * Returns 0, that line's number, or -1, as ini_parse; pass the result to
+ * aef_ini_outcome.
  */
 int aef_ini_parse(const char *path, aef_ini_handler_t handler, void *user, char *msg,
                   size_t msg_len);

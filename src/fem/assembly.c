@@ -5,6 +5,11 @@
 
 #include "aefin/fem.h"
 
+double aef_fem_dense_bytes(double ndof)
+{
+    return 4.0 * sizeof(double) * ndof * ndof;
+}
+
 aef_status_t aef_fem_create(aef_fem_t *f, unsigned nnode)
 {
     size_t n;

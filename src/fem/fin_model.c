@@ -66,6 +66,13 @@ static double lower_x(const aef_fin_params_t *p, double le, double c, unsigned i
     return p->x_pitch + (le + c - p->x_pitch) * (i - p->n_front) / p->n_rear;
 }
 
+double aef_fin_nodes(const aef_fin_params_t *p)
+{
+    /* the lower fin's rows, the upper fin's (its fold row apart), the shaft */
+    const double nx = p->n_front + p->n_rear + 1.0;
+    return nx * (p->n_lower + 1.0) + nx * (p->n_upper + 1.0) + p->n_shaft;
+}
+
 aef_status_t aef_fin_build(const aef_fin_params_t *p, aef_fem_t *f,
                            aef_fin_info_t *info)
 {

@@ -14,7 +14,7 @@ aef_status_t aef_participation(unsigned n, const double *M, const double complex
 {
     const size_t nn = (size_t)n * n;
     double *m, *k, *w, total = 0.0, elastic = 0.0;
-    double complex *a;
+    double complex *a, *me;
     unsigned i, j, big = 0;
     lapack_int info;
     aef_status_t st = AEF_OK;
@@ -30,7 +30,7 @@ aef_status_t aef_participation(unsigned n, const double *M, const double complex
         }
     }
     m = malloc((2 * nn + n) * sizeof *m);
-    a = malloc(n * sizeof *a);
+    a = malloc(2 * (size_t)n * sizeof *a);
     if (m == NULL || a == NULL) {
         free(m);
         free(a);
@@ -38,6 +38,7 @@ aef_status_t aef_participation(unsigned n, const double *M, const double complex
     }
     k = m + nn;
     w = k + nn;
+    me = a + n;
     for (i = 0; i < nn; ++i) { /* LAPACK overwrites its copies */
         m[i] = M[i];
         k[i] = creal(K[i]);
@@ -63,16 +64,20 @@ aef_status_t aef_participation(unsigned n, const double *M, const double complex
             }
         }
     }
-    /* a_i = v_i^T M eta, with M as given (m now holds its factor) */
-    for (i = 0; i < n; ++i) {
+    /* M eta once, from M's upper triangle (m now holds its factor) */
+    for (j = 0; j < n; ++j) {
         double complex s = 0.0;
         unsigned l;
+        for (l = 0; l < n; ++l) {
+            s += (j <= l ? M[(size_t)j * n + l] : M[(size_t)l * n + j]) * eta[l];
+        }
+        me[j] = s;
+    }
+    /* a_i = v_i^T (M eta) */
+    for (i = 0; i < n; ++i) {
+        double complex s = 0.0;
         for (j = 0; j < n; ++j) {
-            double complex me = 0.0; /* (M eta)_j from the upper triangle */
-            for (l = 0; l < n; ++l) {
-                me += (j <= l ? M[(size_t)j * n + l] : M[(size_t)l * n + j]) * eta[l];
-            }
-            s += k[(size_t)j * n + i] * me; /* column i of row-major k is v_i */
+            s += k[(size_t)j * n + i] * me[j]; /* column i of row-major k is v_i */
         }
         a[i] = s;
         total += creal(s) * creal(s) + cimag(s) * cimag(s);

@@ -313,7 +313,7 @@ static aef_status_t combo_error(const char *path, const char *section,
  * of each other? */
 static int ratio_ok(const aef_fin_params_t *p)
 {
-    const double l[7] = {p->root_chord, p->fold_chord, p->tip_chord, p->span,
+    const double l[7] = {p->root_chord, p->fold_chord, p->tip_chord, p->y_fold,
                          p->span - p->y_fold, p->t_lower, p->t_upper};
     double lo = l[0], hi = l[0];
     unsigned i;

@@ -78,11 +78,10 @@ static void fail_at(reader_t *r, const char *section, const char *key, const cha
     }
 }
 
-/* The memory of a model of n nodes: dense K and M and an eigensolver's
- * copies, 32 (6 n)^2 bytes. */
+/* The memory of a model of n nodes (aef_fem_dense_bytes). */
 static double model_bytes(double n)
 {
-    return 32.0 * 36.0 * n * n;
+    return aef_fem_dense_bytes(6.0 * n);
 }
 
 /* Are n more nodes (a region's, before merging) within the limit? Else
@@ -602,13 +601,6 @@ aef_status_t aef_case_struct_load(const char *path, aef_case_struct_t *c,
     if (st == AEF_OK && !r.failed && p.n == 0) {
         snprintf(err, err_len, "%s: no plate or beam: nothing to analyse", path);
         r.failed = 1;
-    }
-    if (st == AEF_OK && !r.failed && max_bytes > 0.0 && model_bytes((double)p.n) > max_bytes) {
-        snprintf(err, err_len, "%s: %lu nodes (%lu DOFs, dense K and M): needs about %.3g GiB, "
-                               "above the limit of %.3g GiB",
-                 path, (unsigned long)p.n, 6ul * (unsigned long)p.n,
-                 model_bytes((double)p.n) / 1073741824.0, max_bytes / 1073741824.0);
-        st = AEF_ERR_NOMEM;
     }
     if (st == AEF_OK && !r.failed) {
         st = aef_fem_create(fem, p.n);

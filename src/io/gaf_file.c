@@ -65,6 +65,18 @@ static aef_status_t write_csv(const char *path, const aef_gaf_file_t *g)
     return aef_csv_close(&csv);
 }
 
+/* Every number finite: what the reader refuses and the writer does not
+ * write. AEF_ERR_NONFINITE. */
+static aef_status_t finite_all(const aef_gaf_file_t *g)
+{
+    return aef_bin_finite(&g->mach, 1) == AEF_OK && aef_bin_finite(&g->b_ref, 1) == AEF_OK &&
+                   aef_bin_finite(g->k, g->nk) == AEF_OK &&
+                   aef_bin_finite((const double *)(const void *)g->Q,
+                                  2 * (size_t)g->nk * g->nm * g->nm) == AEF_OK
+               ? AEF_OK
+               : AEF_ERR_NONFINITE;
+}
+
 aef_status_t aef_gaf_write(const char *bin_path, const char *csv_path, const aef_gaf_file_t *g)
 {
     aef_status_t st = AEF_OK;
@@ -74,12 +86,11 @@ aef_status_t aef_gaf_write(const char *bin_path, const char *csv_path, const aef
     if (g->nk == 0 || g->nm == 0 || g->nk > 65536u || g->nm > 65536u) {
         return AEF_ERR_RANGE;
     }
-    /* what the reader refuses is not written */
-    if (aef_bin_finite(&g->mach, 1) != AEF_OK || aef_bin_finite(&g->b_ref, 1) != AEF_OK ||
-        aef_bin_finite(g->k, g->nk) != AEF_OK ||
-        aef_bin_finite((const double *)(const void *)g->Q,
-                       2 * (size_t)g->nk * g->nm * g->nm) != AEF_OK) {
-        return AEF_ERR_NONFINITE;
+    /* no number the reader refuses is written (the meaning of the numbers
+     * is the caller's: the readers' tests write files that break it) */
+    st = finite_all(g);
+    if (st != AEF_OK) {
+        return st;
     }
     if (bin_path != NULL) {
         st = write_bin(bin_path, g);
@@ -122,7 +133,7 @@ static aef_status_t check_meaning(const aef_gaf_file_t *g, char *why, size_t why
 aef_status_t aef_gaf_read(const char *path, aef_gaf_file_t *g, char *why, size_t why_len)
 {
     unsigned char *buf;
-    size_t size, nq, i;
+    size_t size, nq;
     uint32_t u[4];
     aef_status_t st;
     if (path == NULL || g == NULL) {
@@ -154,16 +165,7 @@ aef_status_t aef_gaf_read(const char *path, aef_gaf_file_t *g, char *why, size_t
         } else {
             memcpy(g->k, buf + HEADER, g->nk * sizeof *g->k);
             memcpy(g->Q, buf + HEADER + 8 * (size_t)g->nk, nq * sizeof(double));
-            if (!isfinite(g->mach) || !isfinite(g->b_ref)) {
-                st = AEF_ERR_NONFINITE;
-            }
-            for (i = 0; i < g->nk && st == AEF_OK; ++i) {
-                st = isfinite(g->k[i]) ? AEF_OK : AEF_ERR_NONFINITE;
-            }
-            for (i = 0; i < nq / 2 && st == AEF_OK; ++i) {
-                st = isfinite(creal(g->Q[i])) && isfinite(cimag(g->Q[i])) ? AEF_OK
-                                                                          : AEF_ERR_NONFINITE;
-            }
+            st = finite_all(g);
             if (st == AEF_OK) {
                 st = check_meaning(g, why, why_len);
             }

@@ -3,20 +3,23 @@
 
 #include <ini.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
-/* The file's bytes: -1 when it cannot be read; else 0, or the number of
- * the first line with a NUL byte or longer than AEF_INI_MAX_LINE, with
- * the reason in msg. */
-static int prescan(const char *path, char *msg, size_t msg_len)
+#include "aefin/afile.h"
+
+/* A case file larger than this is refused before it is read whole. */
+#define MAX_BYTES (64ul << 20)
+
+/* The bytes b[0..n): 0, or the number of the first line with a NUL byte or
+ * longer than AEF_INI_MAX_LINE, with the reason in msg. */
+static int prescan(const char *b, size_t n, char *msg, size_t msg_len)
 {
-    FILE *fp = fopen(path, "rb");
-    int c, line = 1;
+    int line = 1;
     long col = 0;
-    if (fp == NULL) {
-        return -1;
-    }
-    while ((c = getc(fp)) != EOF) {
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        const char c = b[i];
         if (c == '\n') {
             ++line;
             col = 0;
@@ -24,36 +27,56 @@ static int prescan(const char *path, char *msg, size_t msg_len)
         }
         if (c == '\0') {
             snprintf(msg, msg_len, "a NUL byte at character %ld (not a text file?)", col + 1);
-            fclose(fp);
             return line;
         }
         if (++col > AEF_INI_MAX_LINE && c != '\r') {
             snprintf(msg, msg_len, "the line is longer than %d characters", AEF_INI_MAX_LINE);
-            fclose(fp);
             return line;
         }
     }
-    c = ferror(fp);
-    fclose(fp);
-    return c ? -1 : 0;
+    return 0;
 }
 
-typedef struct first_error {
+/* The parse: where the reader stands in the file's text, the line it
+ * last gave, the reader's handler and the line it first refused (0: none). */
+typedef struct parse {
+    const char *at, *end;
+    int line;
     aef_ini_handler_t handler;
     void *user;
-    int failed;
-} first_error_t;
+    int refused;
+} parse_t;
+
+/* inih's line reader over the text (as fgets): one line per call. */
+static char *next_line(char *str, int num, void *stream)
+{
+    parse_t *p = stream;
+    int k = 0;
+    if (p->at >= p->end || num < 2) {
+        return NULL;
+    }
+    while (p->at < p->end && k < num - 1) {
+        const char c = *p->at++;
+        str[k++] = c;
+        if (c == '\n') {
+            break;
+        }
+    }
+    str[k] = '\0';
+    ++p->line;
+    return str;
+}
 
 /* The reader's handler until it first refuses a line. */
 static int until_first_error(void *u, const char *section, const char *name,
                              const char *value)
 {
-    first_error_t *f = u;
-    if (f->failed) {
+    parse_t *p = u;
+    if (p->refused) {
         return 1;
     }
-    if (!f->handler(f->user, section, name, value)) {
-        f->failed = 1;
+    if (!p->handler(p->user, section, name, value)) {
+        p->refused = p->line;
         return 0;
     }
     return 1;
@@ -62,15 +85,41 @@ static int until_first_error(void *u, const char *section, const char *name,
 int aef_ini_parse(const char *path, aef_ini_handler_t handler, void *user, char *msg,
                   size_t msg_len)
 {
-    first_error_t f;
-    const int rc = prescan(path, msg, msg_len);
-    if (rc != 0) {
-        return rc;
+    parse_t p;
+    FILE *fp;
+    size_t size, got;
+    char *text;
+    int rc;
+    if (aef_file_read_regular(path, &fp, &size) != AEF_OK) {
+        return -1;
     }
-    f.handler = handler;
-    f.user = user;
-    f.failed = 0;
-    return ini_parse(path, until_first_error, &f);
+    if (size > MAX_BYTES) {
+        fclose(fp);
+        snprintf(msg, msg_len, "the file is larger than %lu MiB: not a case file",
+                 MAX_BYTES >> 20);
+        return 1;
+    }
+    text = malloc(size + 1);
+    if (text == NULL) {
+        fclose(fp);
+        return -1;
+    }
+    got = fread(text, 1, size, fp);
+    rc = ferror(fp) || got != size ? -1 : prescan(text, size, msg, msg_len);
+    fclose(fp);
+    if (rc == 0) {
+        memset(&p, 0, sizeof p);
+        p.at = text;
+        p.end = text + size;
+        p.handler = handler;
+        p.user = user;
+        rc = ini_parse_stream(next_line, &p, until_first_error, &p);
+        if (rc > 0 && rc != p.refused && msg_len > 0) {
+            msg[0] = '\0'; /* a malformed line came first: not the handler's message */
+        }
+    }
+    free(text);
+    return rc;
 }
 
 int aef_ini_line_of(const char *path, const char *section, const char *key)

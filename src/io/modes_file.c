@@ -35,6 +35,22 @@ static unsigned arrays(const aef_modes_file_t *m, double **ptr[6], size_t len[6]
     return 6;
 }
 
+/* Every number finite: what the reader refuses and the writer does not
+ * write. AEF_ERR_NONFINITE. */
+static aef_status_t finite_all(const aef_modes_file_t *m)
+{
+    double **ptr[6];
+    size_t len[6];
+    unsigned i;
+    arrays(m, ptr, len);
+    for (i = 0; i < 6; ++i) {
+        if (aef_bin_finite(*ptr[i], len[i]) != AEF_OK) {
+            return AEF_ERR_NONFINITE;
+        }
+    }
+    return aef_bin_finite(&m->fm_inertia, 1);
+}
+
 aef_status_t aef_modes_write(const char *path, const aef_modes_file_t *m)
 {
     unsigned char head[HEADER];
@@ -55,12 +71,7 @@ aef_status_t aef_modes_write(const char *path, const aef_modes_file_t *m)
             return AEF_ERR_NULL;
         }
     }
-    for (i = 0; i < 6; ++i) { /* what the reader refuses is not written */
-        if (aef_bin_finite(*ptr[i], len[i]) != AEF_OK) {
-            return AEF_ERR_NONFINITE;
-        }
-    }
-    if (aef_bin_finite(&m->fm_inertia, 1) != AEF_OK) {
+    if (finite_all(m) != AEF_OK) { /* no number the reader refuses is written */
         return AEF_ERR_NONFINITE;
     }
     memcpy(head, "AEFMODES", 8);
@@ -114,8 +125,9 @@ static aef_status_t check_meaning(const aef_modes_file_t *m, uint32_t reserved, 
         fmax2 = fmax(fmax2, m->freq[i] * m->freq[i]);
     }
     for (i = 0; i < m->nm; ++i) {
-        /* negative beyond a rigid mode's roundoff (1e-8 of the largest
-         * eigenvalue, as aef_fem_modes; older files carry it as -0.005 Hz) */
+        /* negative beyond a rigid mode's roundoff: 1e-8 of the largest
+         * eigenvalue of the file (aef_fem_modes and aef_fm_basis take their
+         * floors from their own matrices; older files carry it as -0.005 Hz) */
         if (m->freq[i] < 0.0 && m->freq[i] * m->freq[i] > 1e-8 * fmax2) {
             return aef_bin_why(why, why_len, "freq[%u]: %g Hz, negative", i, m->freq[i]);
         }
@@ -133,7 +145,7 @@ aef_status_t aef_modes_read(const char *path, aef_modes_file_t *m, char *why, si
     size_t size;
     uint32_t u[6];
     double **ptr[6];
-    size_t len[6], off, i, k;
+    size_t len[6], off, i;
     aef_status_t st;
     if (path == NULL || m == NULL) {
         return AEF_ERR_NULL;
@@ -166,14 +178,9 @@ aef_status_t aef_modes_read(const char *path, aef_modes_file_t *m, char *why, si
             }
             memcpy(*ptr[i], buf + off, len[i] * sizeof(double));
             off += len[i] * sizeof(double);
-            for (k = 0; k < len[i]; ++k) {
-                if (!isfinite((*ptr[i])[k])) {
-                    st = AEF_ERR_NONFINITE;
-                }
-            }
         }
-        if (!isfinite(m->fm_inertia)) {
-            st = AEF_ERR_NONFINITE;
+        if (st == AEF_OK) {
+            st = finite_all(m);
         }
         if (st == AEF_OK) {
             st = check_meaning(m, u[5], why, why_len);

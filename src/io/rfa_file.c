@@ -16,6 +16,21 @@ static size_t ndata(size_t n, size_t nl)
     return 3 * n * n + 2 * n * nl + nl;
 }
 
+/* Every number finite: what the reader refuses and the writer does not
+ * write. AEF_ERR_NONFINITE. */
+static aef_status_t finite_all(const aef_rfa_t *r, const aef_rfa_meta_t *m)
+{
+    const size_t nn = (size_t)r->n * r->n, nd = (size_t)r->n * r->nl;
+    const double meta[7] = {m->mach, m->b_ref, m->k_min, m->k_max,
+                            r->err_max, r->err_rms, r->err_kmax};
+    return aef_bin_finite(meta, 7) == AEF_OK && aef_bin_finite(r->A0, nn) == AEF_OK &&
+                   aef_bin_finite(r->A1, nn) == AEF_OK && aef_bin_finite(r->A2, nn) == AEF_OK &&
+                   aef_bin_finite(r->D, nd) == AEF_OK && aef_bin_finite(r->E, nd) == AEF_OK &&
+                   aef_bin_finite(r->R, r->nl) == AEF_OK
+               ? AEF_OK
+               : AEF_ERR_NONFINITE;
+}
+
 aef_status_t aef_rfa_write(const char *path, const aef_rfa_t *r, const aef_rfa_meta_t *m)
 {
     unsigned char head[HEADER];
@@ -30,16 +45,8 @@ aef_status_t aef_rfa_write(const char *path, const aef_rfa_t *r, const aef_rfa_m
     if (r->n == 0 || r->nl == 0 || r->n > 4096 || r->nl > 4096) {
         return AEF_ERR_RANGE;
     }
-    { /* what the reader refuses is not written */
-        const size_t nn = (size_t)r->n * r->n, nd = (size_t)r->n * r->nl;
-        const double meta[7] = {m->mach, m->b_ref, m->k_min, m->k_max,
-                                r->err_max, r->err_rms, r->err_kmax};
-        if (aef_bin_finite(meta, 7) != AEF_OK || aef_bin_finite(r->A0, nn) != AEF_OK ||
-            aef_bin_finite(r->A1, nn) != AEF_OK || aef_bin_finite(r->A2, nn) != AEF_OK ||
-            aef_bin_finite(r->D, nd) != AEF_OK || aef_bin_finite(r->E, nd) != AEF_OK ||
-            aef_bin_finite(r->R, r->nl) != AEF_OK) {
-            return AEF_ERR_NONFINITE;
-        }
+    if (finite_all(r, m) != AEF_OK) { /* no number the reader refuses is written */
+        return AEF_ERR_NONFINITE;
     }
     u[0] = 1u;
     u[1] = 0x01020304u;
@@ -101,7 +108,7 @@ aef_status_t aef_rfa_read(const char *path, aef_rfa_t *r, aef_rfa_meta_t *m, cha
                           size_t why_len)
 {
     unsigned char *buf;
-    size_t size, nd = 0, i;
+    size_t size, nd = 0;
     uint32_t u[4];
     double d[7];
     aef_status_t st;
@@ -142,12 +149,7 @@ aef_status_t aef_rfa_read(const char *path, aef_rfa_t *r, aef_rfa_meta_t *m, cha
             m->b_ref = d[1];
             m->k_min = d[2];
             m->k_max = d[3];
-            for (i = 0; i < 7 && st == AEF_OK; ++i) {
-                st = isfinite(d[i]) ? AEF_OK : AEF_ERR_NONFINITE;
-            }
-            for (i = 0; i < nd && st == AEF_OK; ++i) {
-                st = isfinite(r->A0[i]) ? AEF_OK : AEF_ERR_NONFINITE;
-            }
+            st = finite_all(r, m);
             if (st == AEF_OK) {
                 st = check_meaning(r, m, why, why_len);
             }

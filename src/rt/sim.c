@@ -239,7 +239,6 @@ void aef_sim_forcing(const aef_sim_t *sim, const aef_real_t *u, const int *regio
     }
 }
 
-/* 8 row sums of one block times one input component. */
 /* Four row sums a0..a3 of a block's column c (4 entries) times one input
  * component; a full block of 8 rows is two of them. */
 #define ACC4(a0, a1, a2, a3, c, xk)     \
@@ -255,6 +254,29 @@ void aef_sim_forcing(const aef_sim_t *sim, const aef_real_t *u, const int *regio
         ACC4(s4, s5, s6, s7, (c) + 4, (xk));     \
     } while (0)
 
+/* The r <= 4 sums of a last block into y; returns their sum. Four are
+ * stored directly, fewer through a small array. */
+static aef_real_t store_tail(aef_real_t *y, unsigned r, aef_real_t s0, aef_real_t s1,
+                             aef_real_t s2, aef_real_t s3)
+{
+    if (r == AEF_SIM_BLOCK / 2) {
+        y[0] = s0;
+        y[1] = s1;
+        y[2] = s2;
+        y[3] = s3;
+        return (s0 + s1) + (s2 + s3);
+    } else {
+        const aef_real_t sum[AEF_SIM_BLOCK / 2] = {s0, s1, s2, s3};
+        aef_real_t total = AEF_R(0.0);
+        unsigned k;
+        for (k = 0; k < r; ++k) {
+            y[k] = sum[k];
+            total += sum[k];
+        }
+        return total;
+    }
+}
+
 /* The last block of P when it holds r <= 4 rows: its first 4 rows of
  * each column only (the rest are padding), summed as the full blocks are
  * (the same operations in the same order, so the same bits). Returns the
@@ -263,7 +285,6 @@ static aef_real_t tail4(const aef_real_t *c, unsigned r, unsigned nx, unsigned n
                         const aef_real_t *x, const aef_real_t *v, aef_real_t *y)
 {
     aef_real_t s0 = AEF_R(0.0), s1 = AEF_R(0.0), s2 = AEF_R(0.0), s3 = AEF_R(0.0);
-    aef_real_t total = AEF_R(0.0);
     unsigned k;
     for (k = 0; k + 4 <= nx; k += 4, c += 4 * AEF_SIM_BLOCK) {
         const aef_real_t x0 = x[k], x1 = x[k + 1], x2 = x[k + 2], x3 = x[k + 3];
@@ -278,20 +299,7 @@ static aef_real_t tail4(const aef_real_t *c, unsigned r, unsigned nx, unsigned n
     for (k = 0; k < nv; ++k, c += AEF_SIM_BLOCK) {
         ACC4(s0, s1, s2, s3, c, v[k]);
     }
-    if (r == AEF_SIM_BLOCK / 2) { /* stored directly: no copy through the stack */
-        y[0] = s0;
-        y[1] = s1;
-        y[2] = s2;
-        y[3] = s3;
-        return (s0 + s1) + (s2 + s3);
-    } else {
-        const aef_real_t sum[AEF_SIM_BLOCK / 2] = {s0, s1, s2, s3};
-        for (k = 0; k < r; ++k) {
-            y[k] = sum[k];
-            total += sum[k];
-        }
-    }
-    return total;
+    return store_tail(y, r, s0, s1, s2, s3);
 }
 
 #ifdef AEF_REAL_FLOAT
@@ -350,18 +358,8 @@ static aef_real_t tail4(const aef_real_t *c, unsigned r, unsigned nx, unsigned n
         y[15] = t7;                                                                      \
         total = (((s0 + s1) + (s2 + s3)) + ((s4 + s5) + (s6 + s7))) +                    \
                 (((t0 + t1) + (t2 + t3)) + ((t4 + t5) + (t6 + t7)));                     \
-        if (TAIL && r == AEF_SIM_BLOCK / 2) { /* stored directly, as in tail4 */         \
-            y[16] = u0;                                                                  \
-            y[17] = u1;                                                                  \
-            y[18] = u2;                                                                  \
-            y[19] = u3;                                                                  \
-            total += (u0 + u1) + (u2 + u3);                                              \
-        } else if (TAIL) {                                                               \
-            const aef_real_t sum[AEF_SIM_BLOCK / 2] = {u0, u1, u2, u3};                  \
-            for (k = 0; k < r; ++k) {                                                    \
-                y[2 * AEF_SIM_BLOCK + k] = sum[k];                                       \
-                total += sum[k];                                                         \
-            }                                                                            \
+        if (TAIL) {                                                                      \
+            total += store_tail(y + 2 * AEF_SIM_BLOCK, r, u0, u1, u2, u3);               \
         }                                                                                \
         (void)e;                                                                         \
         (void)r;                                                                         \

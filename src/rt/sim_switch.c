@@ -220,7 +220,7 @@ void aef_sim_switch_step(aef_sim_t *sim, const aef_real_t *u)
     aef_real_t e1[AEF_MAX_JOINTS], d1[AEF_MAX_JOINTS];
     aef_real_t *base = sim->xa, *other = sim->seg, s0 = AEF_R(0.0);
     unsigned a = 0, i0 = 1, slots = 0, c, j;
-    c = aef_ssm_config(ss, sim->region);
+    c = sim->config;
     memcpy(base, AEF_SIM_X(sim), nx * sizeof *base);
     for (j = 0; j < nj; ++j) {
         e0[j] = AEF_SIM_JEPS(sim)[j];

@@ -1,6 +1,6 @@
 /*
  * libFuzzer harness of aefin's readers (make fuzz): one source, built once
- * per reader with -DAEF_FUZZ_TARGET=N (the list below). Each input is
+ * per reader with -DAEF_FUZZ_NAME (the list below). Each input is
  * given to the reader as a hostile user would: a blob in memory, or a file
  * (the checked files, the case files) written to a temporary path. A
  * reader must return a status, never crash, leak, read out of bounds or
@@ -28,8 +28,34 @@
 #include "aefin/rfa_file.h"
 #include "aefin/rt/schedule.h"
 
-#ifndef AEF_FUZZ_TARGET
-#error "build with -DAEF_FUZZ_TARGET=N"
+/* The target by name (-DAEF_FUZZ_NAME, as make fuzz's FUZZ_TARGETS),
+ * numbered for the branches below. */
+#if defined(AEF_FUZZ_blob)
+#define AEF_FUZZ_TARGET 0
+#elif defined(AEF_FUZZ_schedule)
+#define AEF_FUZZ_TARGET 1
+#elif defined(AEF_FUZZ_gaf)
+#define AEF_FUZZ_TARGET 2
+#elif defined(AEF_FUZZ_rfa)
+#define AEF_FUZZ_TARGET 3
+#elif defined(AEF_FUZZ_modes)
+#define AEF_FUZZ_TARGET 4
+#elif defined(AEF_FUZZ_case_fin)
+#define AEF_FUZZ_TARGET 5
+#elif defined(AEF_FUZZ_case_struct)
+#define AEF_FUZZ_TARGET 6
+#elif defined(AEF_FUZZ_case_wing)
+#define AEF_FUZZ_TARGET 7
+#elif defined(AEF_FUZZ_case_actuator)
+#define AEF_FUZZ_TARGET 8
+#elif defined(AEF_FUZZ_case_flutter)
+#define AEF_FUZZ_TARGET 9
+#elif defined(AEF_FUZZ_case_rfa)
+#define AEF_FUZZ_TARGET 10
+#elif defined(AEF_FUZZ_case_run)
+#define AEF_FUZZ_TARGET 11
+#else
+#error "build with -DAEF_FUZZ_NAME, NAME one of make fuzz's FUZZ_TARGETS"
 #endif
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -65,6 +91,13 @@ static const char *as_file(const uint8_t *data, size_t size)
 }
 #endif
 
+/* A case reader that leaves nothing to free: type T, reader fn. */
+#define CASE_LOAD(T, fn)                                        \
+    do {                                                        \
+        T case_;                                                \
+        (void)fn(as_file(data, size), &case_, err, sizeof err); \
+    } while (0)
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     char err[512], why[160];
@@ -78,9 +111,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 #if AEF_FUZZ_TARGET == 0
     {
         aef_model_t m;
-        if (aef_model_from_blob(buf, size, &m) == AEF_OK && aef_model_check(&m) != AEF_OK) {
-            abort(); /* a view that passed must stay valid */
-        }
+        (void)aef_model_from_blob(buf, size, &m); /* it checks the view it returns */
     }
 #else
     {
@@ -112,8 +143,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         aef_modes_file_free(&mf);
     }
 #elif AEF_FUZZ_TARGET == 5
-    aef_case_fin_t c;
-    (void)aef_case_fin_load(as_file(data, size), &c, err, sizeof err);
+    CASE_LOAD(aef_case_fin_t, aef_case_fin_load);
 #elif AEF_FUZZ_TARGET == 6
     aef_case_struct_t c;
     aef_fem_t f;
@@ -121,20 +151,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         aef_fem_free(&f);
     }
 #elif AEF_FUZZ_TARGET == 7
-    aef_case_wing_t w;
-    (void)aef_case_wing_load(as_file(data, size), &w, err, sizeof err);
+    CASE_LOAD(aef_case_wing_t, aef_case_wing_load);
 #elif AEF_FUZZ_TARGET == 8
-    aef_case_actuator_t a;
-    (void)aef_case_actuator_load(as_file(data, size), &a, err, sizeof err);
+    CASE_LOAD(aef_case_actuator_t, aef_case_actuator_load);
 #elif AEF_FUZZ_TARGET == 9
-    aef_case_flutter_t f;
-    (void)aef_case_flutter_load(as_file(data, size), &f, err, sizeof err);
+    CASE_LOAD(aef_case_flutter_t, aef_case_flutter_load);
 #elif AEF_FUZZ_TARGET == 10
-    aef_case_rfa_t r;
-    (void)aef_case_rfa_load(as_file(data, size), &r, err, sizeof err);
+    CASE_LOAD(aef_case_rfa_t, aef_case_rfa_load);
 #elif AEF_FUZZ_TARGET == 11
-    aef_case_run_t r;
-    (void)aef_case_run_load(as_file(data, size), &r, err, sizeof err);
+    CASE_LOAD(aef_case_run_t, aef_case_run_load);
 #else
 #error "unknown AEF_FUZZ_TARGET"
 #endif

@@ -12,6 +12,7 @@ bin=$1; gen=$2; work=$3; secs=$4
 shift 4
 mkdir -p "$work"
 work=$(cd "$work" && pwd)
+rm -f "$work"/*.sum # only this run's targets are summed up
 bin=$(cd "$bin" && pwd)
 seed() { # TARGET: its seed files into the corpus
     c="$work/corpus/$1"
@@ -40,7 +41,6 @@ one() { # TARGET: run it; its summary line into $work/TARGET.sum
         echo "fuzz $t: FOUND after ${execs:-?} inputs (exit $rc): $(grep -m1 -E 'ERROR|SUMMARY|deadly|timeout' "$log")" > "$work/$t.sum"
     fi
 }
-set -- "$@"
 while [ $# -gt 0 ]; do
     one "$1" &
     p1=$!

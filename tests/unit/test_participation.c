@@ -68,6 +68,9 @@ static void test_two_masses(void **state)
     total = cabs(a[0]) * cabs(a[0]) + cabs(a[1]) * cabs(a[1]);
     elastic = w2[0] * cabs(a[0]) * cabs(a[0]) + w2[1] * cabs(a[1]) * cabs(a[1]);
     assert_int_equal(aef_participation(2, M, K, eta, f, sh, st, ph), AEF_OK);
+    /* LAPACK's symmetric solver against the closed form: a few ulps of the
+     * 2 x 2 problem, its condition (omega_2 / omega_1)^2 about 4.4; 1e-12 and
+     * 1e-13 leave two orders for the shares' and frequencies' rounding */
     for (i = 0; i < 2; ++i) {
         aef_assert_close(f[i], sqrt(w2[i]) / TWO_PI, 1e-13, 0.0);
         aef_assert_close(sh[i], cabs(a[i]) * cabs(a[i]) / total, 1e-12, 0.0);
@@ -77,7 +80,7 @@ static void test_two_masses(void **state)
         const unsigned big = sh[1] > sh[0], other = 1u - big;
         const double want = carg(a[other] / a[big]) * (180.0 / 3.141592653589793);
         assert_true(ph[big] == 0.0);
-        aef_assert_close(ph[other], want, 0.0, 1e-9);
+        aef_assert_close(ph[other], want, 0.0, 1e-9); /* degrees: the shares' 1e-12 as an angle */
     }
 }
 

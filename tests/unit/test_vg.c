@@ -147,15 +147,16 @@ static void test_section_flutter_mode(void **state)
     double complex eta[2], Q[4], lam;
     aef_gaf_interp_t gi;
     aef_vg_problem_t p;
-    aef_vg_point_t fl, fl2;
-    unsigned branch, branch2, i, j;
+    aef_vg_point_t fl;
+    unsigned branch, i, j;
     (void)state;
     section_table(&gi, ks);
     p = section_problem(M, K, &gi);
     assert_int_equal(aef_vg_flutter_mode(&p, 300, ks, NULL, &branch, &fl, eta), AEF_OK);
-    assert_int_equal(aef_vg_flutter(&p, 300, ks, NULL, &branch2, &fl2), AEF_OK);
-    assert_int_equal(branch, branch2); /* the same point with or without the mode */
-    assert_true(fl.U == fl2.U && fl.k == fl2.k);
+    /* the point is the published one (test_section_flutter's 0.3 %) */
+    aef_assert_close(fl.U, 6.2566, 0.003, 0.0);
+    aef_assert_close(fl.omega, 0.5233, 0.003, 0.0);
+    assert_int_equal(branch, 1); /* the pitch branch (numbered by rising frequency) */
     aef_gaf_interp_at(&gi, fl.k, Q);
     lam = (1.0 + fl.g * CI) / (fl.omega * fl.omega);
     for (i = 0; i < 2; ++i) {
