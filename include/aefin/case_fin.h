@@ -14,6 +14,9 @@
  *               shaft), E*, G* (pressure), rho* (density)
  *   [root]      k_theta* (rotational stiffness), fm_inertia (inertia,
  *               default 1 kg*m^2: the fictitious inertia of the FM basis)
+ *   [ballast]   mass (> 0), x, y (length; the point on the planform):
+ *               optional, all three or none; a point mass on the fin
+ *               (aefin/fin_model.h)
  *   [mesh]      n_front, n_rear, n_lower, n_upper, n_shaft (counts >= 1;
  *               defaults 4, 6, 4, 8, 4)
  *   [modes]     count (modes of the direct model, default 6), fm_count

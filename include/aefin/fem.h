@@ -72,6 +72,22 @@ aef_status_t aef_fem_add_spring(aef_fem_t *fem, unsigned a, long b, double k);
 aef_status_t aef_fem_add_mass(aef_fem_t *fem, unsigned node, double m,
                               double ixx, double iyy, double izz);
 
+/*
+ * aef_fem_add_mass_offset: a point mass m (kg, >= 0) at r (m, finite) from
+ * a node, rigidly attached to it (as NASTRAN's CONM2 with an offset): the
+ * point moves by t + theta x r, t and theta the node's translations and
+ * rotations, so the node gains m T^T T, T = [I, -[r]x] (3 x 6). Only the
+ * node's DOFs whose bits are set in dof_mask (bit d: DOF d, 0..2 the
+ * translations, 3..5 the rotations) carry it, and only the point's
+ * translations along the axes whose bits are set: leave out a rotation
+ * without stiffness (a flat shell's drilling rotation), which the mass
+ * would otherwise make a zero-frequency mode. The point has no inertia of
+ * its own about its centre. AEF_ERR_RANGE for a node out of range, m < 0,
+ * a component of r not finite or dof_mask > 63.
+ */
+aef_status_t aef_fem_add_mass_offset(aef_fem_t *fem, unsigned node, double m,
+                                     const double r[3], unsigned dof_mask);
+
 /* Constrain the DOFs of a node whose bits are set in mask (bit d: DOF d). */
 aef_status_t aef_fem_fix(aef_fem_t *fem, unsigned node, unsigned mask);
 

@@ -14,7 +14,10 @@
  * it); a bearing at y = 0 holds its translations; at its lower end the
  * actuator is the rotational spring k_theta about y (pitch) to ground, the
  * other DOFs of that node held. Optionally a fictitious inertia fm_inertia
- * sits on the root pitch DOF (the fictitious-mass basis).
+ * sits on the root pitch DOF (the fictitious-mass basis), and a ballast: a
+ * point mass at (ballast_x, ballast_y) in the fin's plane, rigidly offset
+ * from the plate node nearest to it (aef_fem_add_mass_offset), so that its
+ * place does not depend on the mesh.
  *
  * Units: m, kg, N; stiffnesses N m/rad. Memory: the aef_fem_t built is the
  * caller's to aef_fem_free.
@@ -41,6 +44,8 @@ typedef struct aef_fin_params {
     aef_fem_beam_section_t shaft;
     double k_theta;               /* root (actuator) spring, N m/rad, >= 0 */
     double fm_inertia;            /* fictitious inertia on the root pitch, kg m^2 */
+    double ballast_mass;          /* a point mass on the fin, kg, >= 0 (0: none) */
+    double ballast_x, ballast_y;  /* where, m: on the planform, 0 <= y <= span */
 } aef_fin_params_t;
 
 /* What the builder made, for the later stages. */
@@ -54,13 +59,18 @@ typedef struct aef_fin_info {
  * for a memory budget before it is built; p's counts are not checked. */
 double aef_fin_nodes(const aef_fin_params_t *p);
 
+/* 1 if the point (x, y) (m) lies on p's planform, its edges included;
+ * else 0. */
+int aef_fin_on_planform(const aef_fin_params_t *p, double x, double y);
+
 /* Defaults: the bundled fin of data/fin/ (see its README). */
 void aef_fin_params_default(aef_fin_params_t *p);
 
 /*
  * aef_fin_build: the model (nodes, elements, hinge, shaft, springs). Errors:
  * AEF_ERR_RANGE for an invalid geometry (non-positive sizes, pitch axis
- * outside the lower fin, y_fold outside (0, span)), or an element's status.
+ * outside the lower fin, y_fold outside (0, span), a negative ballast or
+ * one off the planform), or an element's status.
  */
 aef_status_t aef_fin_build(const aef_fin_params_t *p, aef_fem_t *fem,
                            aef_fin_info_t *info);

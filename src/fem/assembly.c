@@ -163,6 +163,45 @@ aef_status_t aef_fem_add_mass(aef_fem_t *f, unsigned node, double m,
     return AEF_OK;
 }
 
+aef_status_t aef_fem_add_mass_offset(aef_fem_t *f, unsigned node, double m,
+                                     const double r[3], unsigned dof_mask)
+{
+    /* t_point = T u, T = [I | -[r]x] (3 x 6): theta x r = -r x theta */
+    double t[3][6] = {{0.0}};
+    unsigned a, b, k;
+    if (f == NULL || r == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if (node >= f->nnode || !(m >= 0.0) || !isfinite(r[0]) || !isfinite(r[1]) ||
+        !isfinite(r[2]) || dof_mask > 63u) {
+        return AEF_ERR_RANGE;
+    }
+    t[0][4] = r[2];
+    t[0][5] = -r[1];
+    t[1][3] = -r[2];
+    t[1][5] = r[0];
+    t[2][3] = r[1];
+    t[2][4] = -r[0];
+    for (k = 0; k < 3; ++k) {
+        t[k][k] = 1.0;
+        for (a = 0; a < 6; ++a) {
+            if (!(dof_mask & (1u << k)) || !(dof_mask & (1u << a))) {
+                t[k][a] = 0.0;
+            }
+        }
+    }
+    for (a = 0; a < 6; ++a) {
+        for (b = 0; b < 6; ++b) {
+            double s = 0.0;
+            for (k = 0; k < 3; ++k) {
+                s += t[k][a] * t[k][b];
+            }
+            f->M[(6 * (size_t)node + a) * f->ndof + 6 * (size_t)node + b] += m * s;
+        }
+    }
+    return AEF_OK;
+}
+
 aef_status_t aef_fem_fix(aef_fem_t *f, unsigned node, unsigned mask)
 {
     unsigned d;

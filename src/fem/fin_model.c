@@ -40,6 +40,7 @@ void aef_fin_params_default(aef_fin_params_t *p)
     p->shaft.J = 2.0 * p->shaft.Iy;
     p->k_theta = 4.9e3;
     p->fm_inertia = 0.0;
+    p->ballast_mass = 0.0;
 }
 
 /* Leading edge and chord of the lower (y <= y_fold) or upper fin at y. */
@@ -64,6 +65,41 @@ static double lower_x(const aef_fin_params_t *p, double le, double c, unsigned i
         return le + (p->x_pitch - le) * i / p->n_front;
     }
     return p->x_pitch + (le + c - p->x_pitch) * (i - p->n_front) / p->n_rear;
+}
+
+int aef_fin_on_planform(const aef_fin_params_t *p, double x, double y)
+{
+    double le, c;
+    if (!(y >= 0.0 && y <= p->span)) {
+        return 0;
+    }
+    station(p, y, &le, &c);
+    return x >= le && x <= le + c;
+}
+
+/* Put the ballast on the node of nodes [n0, n1) nearest to it (the plate
+ * it sits on: the upper fin's above the fold line, which moves with the
+ * hinge), offset to its place through the node's bending rotations. It
+ * moves out of the plane only: its in-plane inertia on one node would add
+ * a local in-plane mode whose frequency depends on the mesh, and in-plane
+ * motion carries no aerodynamic force. */
+static aef_status_t add_ballast(const aef_fin_params_t *p, aef_fem_t *f, unsigned n0,
+                                unsigned n1)
+{
+    unsigned i, best = n0;
+    double dbest = HUGE_VAL, r[3];
+    for (i = n0; i < n1; ++i) {
+        const double dx = p->ballast_x - f->xyz[3 * i], dy = p->ballast_y - f->xyz[3 * i + 1];
+        if (dx * dx + dy * dy < dbest) {
+            dbest = dx * dx + dy * dy;
+            best = i;
+        }
+    }
+    r[0] = p->ballast_x - f->xyz[3 * best];
+    r[1] = p->ballast_y - f->xyz[3 * best + 1];
+    r[2] = 0.0;
+    /* w, theta_x, theta_y */
+    return aef_fem_add_mass_offset(f, best, p->ballast_mass, r, 28u);
 }
 
 double aef_fin_nodes(const aef_fin_params_t *p)
@@ -91,7 +127,9 @@ aef_status_t aef_fin_build(const aef_fin_params_t *p, aef_fem_t *f,
         p->n_shaft < 1 || !(p->shaft_length > 0.0) || !(p->k_hinge > 0.0) ||
         !(p->k_theta >= 0.0) || !(p->fm_inertia >= 0.0) ||
         !(p->x_pitch > p->root_le_x && p->x_pitch < p->root_le_x + p->root_chord) ||
-        !(p->x_pitch > p->fold_le_x && p->x_pitch < p->fold_le_x + p->fold_chord)) {
+        !(p->x_pitch > p->fold_le_x && p->x_pitch < p->fold_le_x + p->fold_chord) ||
+        !(p->ballast_mass >= 0.0) ||
+        (p->ballast_mass > 0.0 && !aef_fin_on_planform(p, p->ballast_x, p->ballast_y))) {
         return AEF_ERR_RANGE;
     }
     nplate = n_low + n_up;
@@ -190,6 +228,14 @@ aef_status_t aef_fin_build(const aef_fin_params_t *p, aef_fem_t *f,
     if (p->fm_inertia > 0.0) {
         f->M[(size_t)info->root_pitch_dof * f->ndof + info->root_pitch_dof] +=
             p->fm_inertia;
+    }
+    if (p->ballast_mass > 0.0) {
+        st = p->ballast_y > p->y_fold ? add_ballast(p, f, base_up, nplate)
+                                      : add_ballast(p, f, 0, n_low);
+        if (st != AEF_OK) {
+            aef_fem_free(f);
+            return st;
+        }
     }
     info->n_plate_nodes = nplate;
     info->n_quads = nc * (p->n_lower + p->n_upper);

@@ -17,6 +17,7 @@ typedef struct raw {
     double y_fold, span;
     double lt, lE, lnu, lrho, ut, uE, unu, urho;
     double hinge, sx, slen, sr, sE, sG, srho, kt, fm;
+    double bm, bx, by;
     double n_front, n_rear, n_lower, n_upper, n_shaft, count, fm_count;
     double mach, b_ref, nchord, nspan_lower, nspan_upper;
 } raw_t;
@@ -82,6 +83,9 @@ static const case_key_t keys[] = {
     K("shaft", "rho", AEF_UNIT_DENSITY, srho, 1, DENSITY),
     K("root", "k_theta", AEF_UNIT_ROT_STIFF, kt, 1, ROOT_SPRING),
     K("root", "fm_inertia", AEF_UNIT_INERTIA, fm, 0, POSITIVE),
+    K("ballast", "mass", AEF_UNIT_MASS, bm, 0, POSITIVE),
+    K("ballast", "x", AEF_UNIT_LENGTH, bx, 0, ANY),
+    K("ballast", "y", AEF_UNIT_LENGTH, by, 0, ANY),
     K("mesh", "n_front", AEF_UNIT_NONE, n_front, 0, COUNT),
     K("mesh", "n_rear", AEF_UNIT_NONE, n_rear, 0, COUNT),
     K("mesh", "n_lower", AEF_UNIT_NONE, n_lower, 0, COUNT),
@@ -382,6 +386,9 @@ aef_status_t aef_case_fin_load(const char *path, aef_case_fin_t *out, char *err,
     p->shaft.J = 2.0 * p->shaft.Iy;
     p->k_theta = c->raw.kt;
     p->fm_inertia = 0.0;
+    p->ballast_mass = get(c, key_index("ballast", "mass"), 0.0);
+    p->ballast_x = get(c, key_index("ballast", "x"), 0.0);
+    p->ballast_y = get(c, key_index("ballast", "y"), 0.0);
     p->n_front = (unsigned)get(c, key_index("mesh", "n_front"), p->n_front);
     p->n_rear = (unsigned)get(c, key_index("mesh", "n_rear"), p->n_rear);
     p->n_lower = (unsigned)get(c, key_index("mesh", "n_lower"), p->n_lower);
@@ -421,6 +428,17 @@ aef_status_t aef_case_fin_load(const char *path, aef_case_fin_t *out, char *err,
     } else if (!(p->x_pitch > p->fold_le_x && p->x_pitch < p->fold_le_x + p->fold_chord)) {
         st = combo_error(path, "shaft", "x", "pitch axis outside the fold chord", err,
                          err_len);
+    } else if (c->given[key_index("ballast", "mass")] &&
+               !(c->given[key_index("ballast", "x")] && c->given[key_index("ballast", "y")])) {
+        st = combo_error(path, "ballast", "mass", "needs its place: [ballast] x and y", err,
+                         err_len);
+    } else if (!c->given[key_index("ballast", "mass")] &&
+               (c->given[key_index("ballast", "x")] || c->given[key_index("ballast", "y")])) {
+        st = combo_error(path, "ballast", c->given[key_index("ballast", "x")] ? "x" : "y",
+                         "a place without a mass: give [ballast] mass", err, err_len);
+    } else if (p->ballast_mass > 0.0 && !aef_fin_on_planform(p, p->ballast_x, p->ballast_y)) {
+        st = combo_error(path, "ballast", "x", "the point (x, y) is off the fin's planform",
+                         err, err_len);
     } else if (out->n_fm_modes < out->n_modes) {
         st = combo_error(path, "modes", "fm_count",
                          "must be at least [modes] count: Table 2 compares the fictitious-mass "

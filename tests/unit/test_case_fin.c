@@ -183,6 +183,28 @@ static void test_aero_section(void **state)
     expect_error(NULL, "[aero]\nmach = 1", "[aero] mach: must be in [0, 1)");
 }
 
+/* [ballast]: a point mass and its place, in SI; each key needs the
+ * others, and the place must be on the fin. */
+static void test_ballast_section(void **state)
+{
+    aef_case_fin_t c;
+    char err[512];
+    (void)state;
+    assert_int_equal(aef_case_fin_load(variant(NULL, "[ballast]\nmass = 40 g\nx = 137.8 mm\n"
+                                                     "y = 223 mm"),
+                                       &c, err, sizeof err),
+                     AEF_OK);
+    unlink(path);
+    aef_assert_close(c.fin.ballast_mass, 0.04, 1e-15, 0.0);
+    aef_assert_close(c.fin.ballast_x, 0.1378, 1e-15, 0.0);
+    aef_assert_close(c.fin.ballast_y, 0.223, 1e-15, 0.0);
+    expect_error(NULL, "[ballast]\nmass = 40 g", "[ballast] mass: needs its place");
+    expect_error(NULL, "[ballast]\ny = 200 mm", "[ballast] y: a place without a mass");
+    expect_error(NULL, "[ballast]\nmass = 40 g\nx = 300 mm\ny = 200 mm",
+                 "[ballast] x: the point (x, y) is off the fin's planform");
+    expect_error(NULL, "[ballast]\nmass = 0 g", "[ballast] mass: must be > 0");
+}
+
 static void test_units(void **state)
 {
     double v;
@@ -214,6 +236,7 @@ int main(void)
         cmocka_unit_test(test_implausible_values),
         cmocka_unit_test(test_malformed_files),
         cmocka_unit_test(test_aero_section),
+        cmocka_unit_test(test_ballast_section),
     };
     return cmocka_run_group_tests_name("case_fin", tests, NULL, NULL);
 }

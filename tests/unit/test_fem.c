@@ -101,6 +101,55 @@ static void test_beam_offset_mass(void **state)
     assert_int_equal(aef_fem_beam2(xyz, up, &s, k, m), AEF_ERR_RANGE);
 }
 
+/* A point mass m at r from a node (aef_fem_add_mass_offset): rigid motions
+ * of the node give the point's exact kinetic energies. With u the node's
+ * DOFs, the point moves by t + theta x r, so (r = (rx, ry, rz)):
+ * w = 1 gives m; theta_x = 1 moves it by (0, -rz, ry): m (ry^2 + rz^2);
+ * theta_y = 1 by (rz, 0, -rx): m (rx^2 + rz^2); w with theta_x: m ry; w
+ * with theta_y: -m rx; u with theta_z: -m ry. */
+static void test_point_mass_offset(void **state)
+{
+    const double m = 0.04, r[3] = {0.03, -0.05, 0.01};
+    double e[6][6] = {{0.0}};
+    aef_fem_t f;
+    unsigned i;
+    (void)state;
+    assert_int_equal(aef_fem_create(&f, 2), AEF_OK);
+    assert_int_equal(aef_fem_add_mass_offset(&f, 1, m, r, 63u), AEF_OK);
+    for (i = 0; i < 36; ++i) {
+        e[i / 6][i % 6] = f.M[(6 + i / 6) * f.ndof + 6 + i % 6];
+    }
+    aef_assert_close(e[2][2], m, 1e-15, 0.0);
+    aef_assert_close(e[0][0], m, 1e-15, 0.0);
+    aef_assert_close(e[3][3], m * (r[1] * r[1] + r[2] * r[2]), 1e-15, 0.0);
+    aef_assert_close(e[4][4], m * (r[0] * r[0] + r[2] * r[2]), 1e-15, 0.0);
+    aef_assert_close(e[5][5], m * (r[0] * r[0] + r[1] * r[1]), 1e-15, 0.0);
+    aef_assert_close(e[2][3], m * r[1], 1e-15, 0.0);
+    aef_assert_close(e[2][4], -m * r[0], 1e-15, 0.0);
+    aef_assert_close(e[0][5], -m * r[1], 1e-15, 0.0);
+    aef_assert_close(e[4][2], e[2][4], 0.0, 0.0); /* symmetric */
+    for (i = 0; i < 6; ++i) {
+        assert_true(f.M[i * f.ndof + i] == 0.0); /* node 0 untouched */
+    }
+    aef_fem_free(&f);
+    /* out of the plane only (w, theta_x, theta_y): in-plane and drilling
+     * DOFs get nothing, the bending terms are as above without rz */
+    assert_int_equal(aef_fem_create(&f, 1), AEF_OK);
+    assert_int_equal(aef_fem_add_mass_offset(&f, 0, m, r, 28u), AEF_OK);
+    assert_true(f.M[0] == 0.0 && f.M[1 * f.ndof + 1] == 0.0 && f.M[5 * f.ndof + 5] == 0.0);
+    aef_assert_close(f.M[3 * f.ndof + 3], m * r[1] * r[1], 1e-15, 0.0);
+    aef_assert_close(f.M[2 * f.ndof + 4], -m * r[0], 1e-15, 0.0);
+    assert_int_equal(aef_fem_add_mass_offset(&f, 1, m, r, 28u), AEF_ERR_RANGE);
+    assert_int_equal(aef_fem_add_mass_offset(&f, 0, -m, r, 28u), AEF_ERR_RANGE);
+    assert_int_equal(aef_fem_add_mass_offset(&f, 0, m, r, 64u), AEF_ERR_RANGE);
+    {
+        const double bad[3] = {0.0, (double)NAN, 0.0};
+        assert_int_equal(aef_fem_add_mass_offset(&f, 0, m, bad, 28u), AEF_ERR_RANGE);
+    }
+    assert_int_equal(aef_fem_add_mass_offset(&f, 0, m, NULL, 28u), AEF_ERR_NULL);
+    aef_fem_free(&f);
+}
+
 /* ---- plates ---- */
 
 typedef struct plate_mesh {
@@ -509,6 +558,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_cantilever_beam),
         cmocka_unit_test(test_beam_offset_mass),
+        cmocka_unit_test(test_point_mass_offset),
         cmocka_unit_test(test_cantilever_plate_gorman),
         cmocka_unit_test(test_no_shear_locking),
         cmocka_unit_test(test_free_plate_six_rigid_modes),

@@ -9,6 +9,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "aefin/fin_model.h"
 
@@ -201,6 +202,78 @@ static void test_rigid_link_offset_mass(void **state)
     aef_fem_free(&r);
 }
 
+/* u^T M u for the assembled (unconstrained) mass matrix of f. */
+static double energy(const aef_fem_t *g, const double *u)
+{
+    double e = 0.0;
+    size_t i, j;
+    for (i = 0; i < g->ndof; ++i) {
+        for (j = 0; j < g->ndof; ++j) {
+            e += u[i] * g->M[i * g->ndof + j] * u[j];
+        }
+    }
+    return e;
+}
+
+/* The ballast is a point mass m at (xb, yb) wherever the mesh's nodes lie:
+ * three rigid motions of the assembled model gain exactly its kinetic
+ * energy. A z-translation of every node: m; a pitch about the axis (theta_y
+ * = 1, w = -(x - x_pitch)): m (xb - x_pitch)^2; a fold of the upper fin
+ * alone about the fold line (theta_x = 1, w = y - y_fold on its nodes):
+ * m (yb - y_fold)^2. */
+static void test_ballast_is_a_point_mass(void **state)
+{
+    aef_fin_params_t p;
+    aef_fem_t g;
+    double *u[3], e0[3], e1[3];
+    const double mb = 0.04;
+    unsigned n, k;
+    (void)state;
+    aef_fin_params_default(&p);
+    p.ballast_x = 0.131; /* between grid lines, on the upper fin */
+    p.ballast_y = 0.207;
+    for (k = 0; k < 2; ++k) {
+        p.ballast_mass = k == 0 ? 0.0 : mb;
+        assert_int_equal(aef_fin_build(&p, &g, &info), AEF_OK);
+        if (k == 0) {
+            for (n = 0; n < 3; ++n) {
+                u[n] = calloc(g.ndof, sizeof *u[n]);
+                assert_non_null(u[n]);
+            }
+            for (n = 0; n < g.nnode; ++n) {
+                const double x = g.xyz[3 * n], y = g.xyz[3 * n + 1];
+                u[0][6 * n + 2] = 1.0;
+                u[1][6 * n + 2] = -(x - p.x_pitch);
+                u[1][6 * n + 4] = 1.0;
+                if (n >= (p.n_front + p.n_rear + 1) * (p.n_lower + 1) &&
+                    n < info.n_plate_nodes) {
+                    u[2][6 * n + 2] = y - p.y_fold;
+                    u[2][6 * n + 3] = 1.0;
+                }
+            }
+        }
+        for (n = 0; n < 3; ++n) {
+            (k == 0 ? e0 : e1)[n] = energy(&g, u[n]);
+        }
+        aef_fem_free(&g);
+    }
+    /* 1e-10: the rounding of two sums of ndof^2 terms, each near the
+     * fin's own energy (a few times the ballast's), differenced */
+    aef_assert_close(e1[0] - e0[0], mb, 1e-10, 0.0);
+    aef_assert_close(e1[1] - e0[1], mb * (0.131 - p.x_pitch) * (0.131 - p.x_pitch), 1e-10, 0.0);
+    aef_assert_close(e1[2] - e0[2], mb * (0.207 - p.y_fold) * (0.207 - p.y_fold), 1e-10, 0.0);
+    for (n = 0; n < 3; ++n) {
+        free(u[n]);
+    }
+    /* off the planform: behind the tip's trailing edge */
+    p.ballast_x = p.tip_le_x + p.tip_chord + 0.001;
+    p.ballast_y = p.span;
+    assert_int_equal(aef_fin_build(&p, &g, &info), AEF_ERR_RANGE);
+    p.ballast_x = p.tip_le_x;
+    p.ballast_mass = -1.0;
+    assert_int_equal(aef_fin_build(&p, &g, &info), AEF_ERR_RANGE);
+}
+
 static void test_bad_geometry(void **state)
 {
     aef_fin_params_t p;
@@ -224,6 +297,7 @@ int main(void)
         cmocka_unit_test(test_mesh_convergence),
         cmocka_unit_test(test_tie_joins_two_beams),
         cmocka_unit_test(test_rigid_link_offset_mass),
+        cmocka_unit_test(test_ballast_is_a_point_mass),
         cmocka_unit_test(test_bad_geometry),
     };
     return cmocka_run_group_tests_name("fin_model", tests, NULL, NULL);
