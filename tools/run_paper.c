@@ -94,7 +94,7 @@ static void table2_rows(aef_out_t *o, const char *d)
  * kinetic-energy shares (modes from 1; 0 when absent). */
 typedef struct flutter_pt {
     double u, f, udyn, share1, share2;
-    int top1, top2;
+    int branch, top1, top2; /* branch: the k-method's unstable one */
 } flutter_pt_t;
 
 static flutter_pt_t flutter_point(const char *d)
@@ -110,6 +110,7 @@ static flutter_pt_t flutter_point(const char *d)
     if (aef_run_read_flutter(path, &fl, err, sizeof err) == 0) {
         p.u = fl.u[0];
         p.f = fl.f[0];
+        p.branch = fl.branch[0];
         p.udyn = fl.u[2];
     }
     for (r = 0; r < aef_tab_rows(&fm); ++r) {
@@ -142,8 +143,15 @@ static void fig7_row(aef_out_t *o, const char *d, const flutter_pt_t *p)
                "-"};
     if (isfinite(p->u) && aef_tab_rows(&fq) >= 2) {
         const double f10 = aef_tab_cell(&fq, 0, "freq_fm"), f20 = aef_tab_cell(&fq, 1, "freq_fm");
-        const double f1 = aef_tab_interp(&vg, "branch", 1.0, "U", p->u, "f");
-        const double f2 = aef_tab_interp(&vg, "branch", 2.0, "U", p->u, "f");
+        /* the unstable branch is at the flutter frequency by definition; the
+         * other is read at U_f along its own points (its first crossing of
+         * U_f). Reading the unstable one too would be ill-posed: near a
+         * coalescence its U turns back close to U_f, and which crossing
+         * comes first decides the figure. */
+        const double f1 = p->branch == 1 ? p->f
+                                         : aef_tab_interp(&vg, "branch", 1.0, "U", p->u, "f");
+        const double f2 = p->branch == 2 ? p->f
+                                         : aef_tab_interp(&vg, "branch", 2.0, "U", p->u, "f");
         const double gap = fabs(f2 - f1) / fabs(f20 - f10);
         const int made = (p->top1 == 1 && p->top2 == 2) || (p->top1 == 2 && p->top2 == 1);
         snprintf(a.ours, sizeof a.ours,
