@@ -46,6 +46,7 @@
 #include "aefin/units.h"
 #include "cli.h"
 #include "commands.h"
+#include "table_sensors.h"
 
 static const char cmd[] = "tables";
 
@@ -248,6 +249,7 @@ int aef_cmd_tables(int argc, char **argv)
     aef_case_flutter_t cf;
     aef_fin_table_opts_t o;
     aef_fin_table_t t[AEF_MAX_MACH];
+    aef_table_sensors_t sens;
     const aef_model_t *models[AEF_MAX_MACH];
     aef_sha256_t h;
     unsigned char hash[AEF_INPUT_HASH_LEN];
@@ -377,6 +379,11 @@ int aef_cmd_tables(int argc, char **argv)
         return 1;
     }
     memset(r, 0, sizeof r);
+    if (aef_table_sensors_load(cmd, case_path, &mf, actuator, &sens) != 0) {
+        goto out;
+    }
+    o.n_y = sens.n_y;
+    o.sensors = sens.y;
     for (i = 0; i < nrfa; ++i) {
         st = aef_rfa_read(rfa[i], &r[i], &meta[i], why, sizeof why);
         if (st != AEF_OK) {
@@ -394,13 +401,13 @@ int aef_cmd_tables(int argc, char **argv)
         models[nt] = &t[nt].model;
         ++nt;
         aef_cli_progress(cmd, "%u modes, %u extra DOFs, %u lag states, %u joint%s%s, %u LCO "
-                              "points, Mach %g",
+                              "points, %u sensor outputs, Mach %g",
                          t[i].model.nm, t[i].model.na, t[i].model.nl, t[i].model.nj,
                          t[i].model.nj == 1 ? "" : "s",
                          t[i].model.nj == 0 ? ""
                          : actuator         ? " (load-link transmission)"
                                             : " (root spring)",
-                         t[i].model.n_lco, t[i].model.mach);
+                         t[i].model.n_lco, t[i].model.n_y, t[i].model.mach);
         print_flutter(&t[i].model, &cf);
     }
     st = aef_mkdirs(dir);
@@ -423,6 +430,9 @@ int aef_cmd_tables(int argc, char **argv)
     }
     if (st != AEF_OK) {
         aef_cli_error(cmd, "%s: %s", dir, aef_status_str(st));
+        goto out;
+    }
+    if (aef_table_sensors_write(cmd, dir, &sens) != 0) {
         goto out;
     }
     if (nt > 1) {

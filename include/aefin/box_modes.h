@@ -29,4 +29,17 @@ aef_status_t aef_box_modes_ips(const aef_aero_panel_t *panels, unsigned npanel,
                                unsigned nm, const double *w, double tol, double *hd, double *hc,
                                double *dhc);
 
+/*
+ * aef_point_modes_ips: the same spline at npt points pt (npt x 3, m), each
+ * on a panel (within tol of its plane and trapezoid; the first panel that
+ * holds it): out (nm x npt, caller's) the displacement along the panel
+ * normal per mode (a sensor's mode shapes). AEF_ERR_RANGE for a point on
+ * no panel, or a panel with fewer than 3 structural points;
+ * AEF_ERR_SINGULAR, AEF_ERR_NULL, AEF_ERR_NOMEM as above.
+ */
+aef_status_t aef_point_modes_ips(const aef_aero_panel_t *panels, unsigned npanel,
+                                 unsigned nnode, const double *xyz, unsigned nm,
+                                 const double *w, double tol, unsigned npt, const double *pt,
+                                 double *out);
+
 #endif /* AEFIN_BOX_MODES_H */

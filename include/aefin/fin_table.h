@@ -28,12 +28,31 @@
 #include "aefin/rfa_file.h"
 #include "aefin/rt/model.h"
 
+/* A sensor of the table (aefin/rt/model.h, "Sensors"): what it measures. */
+typedef enum aef_fin_sensor_what {
+    AEF_FIN_ACCEL,   /* an accelerometer: row w (nm values: each mode's
+                        displacement along its axis at its point, m per unit
+                        modal coordinate), kind AEF_SENSOR_ACCEL */
+    AEF_FIN_ENCODER, /* the root pitch phi_r . xi (rad), AEF_SENSOR_POSITION */
+    AEF_FIN_MOTOR,   /* the drive train's motor angle theta_m (rad; needs the
+                        actuator), AEF_SENSOR_POSITION */
+    AEF_FIN_JOINT    /* the joint's deflection eps (rad; needs the joint),
+                        AEF_SENSOR_ESTIMATE */
+} aef_fin_sensor_what_t;
+
+typedef struct aef_fin_sensor {
+    aef_fin_sensor_what_t what;
+    const double *w; /* AEF_FIN_ACCEL only */
+} aef_fin_sensor_t;
+
 typedef struct aef_fin_table_opts {
     double k_theta;                      /* N m/rad, root spring (no actuator) */
     double delta;                        /* rad, its half-gap (no actuator) */
     const aef_drive_train_t *actuator;   /* NULL: the root spring */
     unsigned n_lco;                      /* 0 or 2..AEF_MAX_LCO_POINTS */
     const double *lco_amp, *lco_speed, *lco_freq;
+    unsigned n_y;                        /* sensors, 0..AEF_MAX_SENSORS */
+    const aef_fin_sensor_t *sensors;     /* n_y of them, in the table's order */
     const unsigned char *input_hash;     /* AEF_INPUT_HASH_LEN bytes, or NULL */
     const char *tool_version;            /* or NULL */
 } aef_fin_table_opts_t;
@@ -46,10 +65,11 @@ typedef struct aef_fin_table {
 /*
  * aef_fin_table_build: the table from the modes (Mg, Kg, phi_r) and the
  * fit r (over the same modes) with its range meta. AEF_ERR_NULL,
- * AEF_ERR_DIM (more modes, extra DOFs or lag states than the runtime
- * holds, or the fit's modes not the modes file's), AEF_ERR_RANGE (the
- * train's parameters), AEF_ERR_NOMEM, or aef_model_seal's status (the
- * model is sealed: its crc set).
+ * AEF_ERR_DIM (more modes, extra DOFs, lag states or sensors than the
+ * runtime holds, or the fit's modes not the modes file's), AEF_ERR_RANGE
+ * (the train's parameters; a motor sensor without the actuator, a joint
+ * sensor without a joint, an unknown sensor), AEF_ERR_NOMEM, or
+ * aef_model_seal's status (the model is sealed: its crc set).
  */
 aef_status_t aef_fin_table_build(const aef_modes_file_t *mf, const aef_rfa_t *r,
                                  const aef_rfa_meta_t *meta, const aef_fin_table_opts_t *o,

@@ -20,6 +20,8 @@
  * Inputs: u0 = pitch moment (N m per m span), u1 = plunge force (N/m, down).
  * root_row picks alpha. With pitch freeplay, K_alpha moves from K into
  * joint 0 (c = [0, 1], stiffness K_alpha, half-gap delta, no preload).
+ * Sensors: h'' (an accelerometer at the elastic axis, m/s^2), alpha (rad),
+ * and with freeplay the joint's deflection alpha to estimate.
  *
  * Memory: everything lives in the caller's aef_section_t; its .model points
  * into it, so the object must not be copied or moved after the build.
@@ -48,6 +50,7 @@ typedef struct aef_section {
     double joint_c[2], joint_k[1], joint_k_gap[1], joint_delta[1];
     double joint_offset[1], joint_preload[1];
     double A0[4], A1[4], A2[4], D[4], E[4], R[2];
+    double sensor_row[6], sensor_kind[3];
     aef_model_t model;
 } aef_section_t;
 

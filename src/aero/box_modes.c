@@ -46,6 +46,101 @@ static int inside(const aef_aero_panel_t *p, const frame_t *f, const double *l, 
     return l[0] >= xle - tol && l[0] <= xle + c + tol;
 }
 
+/* The structural points of nodes xyz inside panel p (frame f) within tol,
+ * in its local (x, s), into pts (2 per point), with the displacements w
+ * (nm x nnode) summed per point into wv (nm x nnode) and their counts into
+ * cnt (points closer than 1e-9 of the panel's size are one). Returns how
+ * many points. */
+static unsigned panel_points(const aef_aero_panel_t *p, const frame_t *f, unsigned nnode,
+                             const double *xyz, unsigned nm, const double *w, double tol,
+                             double *pts, double *wv, double *cnt)
+{
+    const double size = fmax(fmax(p->c1, p->c4), 1.0);
+    unsigned i, j, np = 0, mo;
+    for (i = 0; i < nnode; ++i) {
+        double l[3];
+        local(f, xyz + 3 * (size_t)i, l);
+        if (!inside(p, f, l, tol)) {
+            continue;
+        }
+        for (j = 0; j < np; ++j) { /* coincident with one taken? */
+            if (fabs(pts[2 * j] - l[0]) + fabs(pts[2 * j + 1] - l[1]) < 1e-9 * size) {
+                break;
+            }
+        }
+        if (j == np) {
+            pts[2 * np] = l[0];
+            pts[2 * np + 1] = l[1];
+            cnt[np] = 0.0;
+            for (mo = 0; mo < nm; ++mo) {
+                wv[(size_t)mo * nnode + np] = 0.0;
+            }
+            ++np;
+        }
+        cnt[j] += 1.0;
+        for (mo = 0; mo < nm; ++mo) {
+            wv[(size_t)mo * nnode + j] += w[(size_t)mo * nnode + i];
+        }
+    }
+    return np;
+}
+
+aef_status_t aef_point_modes_ips(const aef_aero_panel_t *panels, unsigned npanel,
+                                 unsigned nnode, const double *xyz, unsigned nm,
+                                 const double *w, double tol, unsigned npt, const double *pt,
+                                 double *out)
+{
+    double *pts = NULL, *wv = NULL, *cnt = NULL, *G = NULL, *Gx = NULL;
+    aef_status_t st = AEF_OK;
+    unsigned k;
+    if (panels == NULL || xyz == NULL || w == NULL || (npt > 0 && (pt == NULL || out == NULL))) {
+        return AEF_ERR_NULL;
+    }
+    pts = malloc(2 * (size_t)nnode * sizeof *pts);
+    wv = malloc((size_t)nm * nnode * sizeof *wv);
+    cnt = malloc(nnode * sizeof *cnt);
+    G = malloc((nnode + 1) * sizeof *G);
+    Gx = malloc((nnode + 1) * sizeof *Gx); /* the slopes, unused here */
+    if (pts == NULL || wv == NULL || cnt == NULL || G == NULL || Gx == NULL) {
+        st = AEF_ERR_NOMEM;
+    }
+    for (k = 0; k < npt && st == AEF_OK; ++k) {
+        unsigned pi, np, j, mo;
+        frame_t f;
+        double l[3];
+        for (pi = 0; pi < npanel; ++pi) {
+            frame_of(&panels[pi], &f);
+            local(&f, pt + 3 * (size_t)k, l);
+            if (inside(&panels[pi], &f, l, tol)) {
+                break;
+            }
+        }
+        if (pi == npanel) {
+            st = AEF_ERR_RANGE; /* on no panel */
+            break;
+        }
+        np = panel_points(&panels[pi], &f, nnode, xyz, nm, w, tol, pts, wv, cnt);
+        if (np < 3) {
+            st = AEF_ERR_RANGE;
+            break;
+        }
+        st = aef_ips_build(np, pts, 1, l, G, Gx);
+        for (mo = 0; mo < nm && st == AEF_OK; ++mo) {
+            double v = 0.0;
+            for (j = 0; j < np; ++j) {
+                v += G[j] * wv[(size_t)mo * nnode + j] / cnt[j];
+            }
+            out[(size_t)mo * npt + k] = v;
+        }
+    }
+    free(pts);
+    free(wv);
+    free(cnt);
+    free(G);
+    free(Gx);
+    return st;
+}
+
 aef_status_t aef_box_modes_ips(const aef_aero_panel_t *panels, unsigned npanel,
                                const aef_aero_mesh_t *mesh, unsigned nnode, const double *xyz,
                                unsigned nm, const double *w, double tol, double *hd, double *hc,
@@ -67,35 +162,10 @@ aef_status_t aef_box_modes_ips(const aef_aero_panel_t *panels, unsigned npanel,
     for (pi = 0; pi < npanel && st == AEF_OK; ++pi) {
         const aef_aero_panel_t *p = &panels[pi];
         const unsigned nb = p->nchord * p->nspan;
-        const double size = fmax(fmax(p->c1, p->c4), 1.0);
         frame_t f;
-        unsigned i, j, np = 0, mo, b;
+        unsigned j, np, mo, b;
         frame_of(p, &f);
-        for (i = 0; i < nnode; ++i) {
-            double l[3];
-            local(&f, xyz + 3 * (size_t)i, l);
-            if (!inside(p, &f, l, tol)) {
-                continue;
-            }
-            for (j = 0; j < np; ++j) { /* coincident with one taken? */
-                if (fabs(pts[2 * j] - l[0]) + fabs(pts[2 * j + 1] - l[1]) < 1e-9 * size) {
-                    break;
-                }
-            }
-            if (j == np) {
-                pts[2 * np] = l[0];
-                pts[2 * np + 1] = l[1];
-                cnt[np] = 0.0;
-                for (mo = 0; mo < nm; ++mo) {
-                    wv[(size_t)mo * nnode + np] = 0.0;
-                }
-                ++np;
-            }
-            cnt[j] += 1.0;
-            for (mo = 0; mo < nm; ++mo) {
-                wv[(size_t)mo * nnode + j] += w[(size_t)mo * nnode + i];
-            }
-        }
+        np = panel_points(p, &f, nnode, xyz, nm, w, tol, pts, wv, cnt);
         if (np < 3) {
             st = AEF_ERR_RANGE;
             break;

@@ -144,6 +144,17 @@ aef_status_t aef_section_build(const aef_section_params_t *p,
         md->joint_offset = o->joint_offset;
         md->joint_preload = o->joint_preload;
     }
+    /* sensors: an accelerometer at the elastic axis (h'', down), the pitch
+     * angle, and with freeplay the joint's deflection to estimate */
+    o->sensor_row[0] = 1.0;
+    o->sensor_kind[0] = AEF_SENSOR_ACCEL;
+    o->sensor_row[3] = 1.0;
+    o->sensor_kind[1] = AEF_SENSOR_POSITION;
+    o->sensor_row[5] = 1.0;
+    o->sensor_kind[2] = AEF_SENSOR_ESTIMATE;
+    md->n_y = 2 + md->nj;
+    md->sensor_row = o->sensor_row;
+    md->sensor_kind = o->sensor_kind;
     strncpy(md->tool_version, AEF_VERSION_STRING, AEF_TOOL_VERSION_LEN - 1);
     return aef_model_seal(md);
 }

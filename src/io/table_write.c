@@ -66,28 +66,28 @@ aef_status_t aef_table_blob_as(const aef_model_t *m, unsigned es, void **blob,
     put_u32(b + 16, AEF_BLOB_HEADER_SIZE);
     put_u32(b + 20, (uint32_t)total);
     put_u32(b + 28, es == 4 ? AEF_BLOB_FLAG_FLOAT : 0u);
-    put_u32(b + 32, m->nm);
-    put_u32(b + 36, m->na);
-    put_u32(b + 40, m->nl);
-    put_u32(b + 44, m->nj);
-    put_u32(b + 48, m->nu);
-    put_u32(b + 52, m->n_lco);
-    memcpy(b + 56, m->tool_version, AEF_TOOL_VERSION_LEN);
-    memcpy(b + 72, m->input_hash, AEF_INPUT_HASH_LEN);
+    {
+        const uint32_t dims[8] = {m->nm, m->na, m->nl, m->nj, m->nu, m->n_lco, m->n_y, 0u};
+        for (s = 0; s < 8; ++s) {
+            put_u32(b + AEF_BLOB_OFF_DIMS + 4 * s, dims[s]);
+        }
+    }
+    memcpy(b + AEF_BLOB_OFF_TOOL, m->tool_version, AEF_TOOL_VERSION_LEN);
+    memcpy(b + AEF_BLOB_OFF_HASH, m->input_hash, AEF_INPUT_HASH_LEN);
     {
         /* one at a time through an array: GCC 12.2 at -O2 merged the four
          * stores and dropped the rounding of the first two */
         const double sc[4] = {m->b_ref, m->mach, m->k_min, m->k_max};
         for (s = 0; s < 4; ++s) {
-            put_f64(b + 104 + 8 * s, as_real(sc[s], es));
+            put_f64(b + AEF_BLOB_OFF_SCALARS + 8 * s, as_real(sc[s], es));
         }
     }
     off = AEF_BLOB_HEADER_SIZE;
     for (s = 0; s < AEF_BLOB_NSECTIONS; ++s) {
         size_t count = aef_model_section_count(m, (aef_blob_section_t)s);
         const double *p = aef_model_section(m, (aef_blob_section_t)s);
-        put_u32(b + 136 + 8 * s, count > 0 ? (uint32_t)off : 0u);
-        put_u32(b + 136 + 8 * s + 4, (uint32_t)count);
+        put_u32(b + AEF_BLOB_OFF_SECTIONS + 8 * s, count > 0 ? (uint32_t)off : 0u);
+        put_u32(b + AEF_BLOB_OFF_SECTIONS + 8 * s + 4, (uint32_t)count);
         for (k = 0; k < count; ++k, off += es) {
             put_real(b + off, p[k], es);
         }
@@ -107,7 +107,7 @@ aef_status_t aef_table_blob(const aef_model_t *m, void **blob, size_t *len)
 
 /* The crc (aefin/rt/model.h) the table of element size es carries: the
  * model's own for double, that of its float rounding (the CRC-32 of the
- * float blob's bytes [32, 136) and [296, total)) for float. */
+ * float blob's bytes [32, 144) and [320, total)) for float. */
 static aef_status_t crc_as(const aef_model_t *m, unsigned es, uint32_t *crc)
 {
     unsigned char *b;
@@ -123,7 +123,8 @@ static aef_status_t crc_as(const aef_model_t *m, unsigned es, uint32_t *crc)
         return st;
     }
     b = blob;
-    *crc = aef_crc32(aef_crc32(0, b + 32, 104), b + AEF_BLOB_HEADER_SIZE,
+    *crc = aef_crc32(aef_crc32(0, b + AEF_BLOB_OFF_DIMS, AEF_BLOB_OFF_SECTIONS - AEF_BLOB_OFF_DIMS),
+                     b + AEF_BLOB_HEADER_SIZE,
                      len - AEF_BLOB_HEADER_SIZE);
     free(blob);
     return AEF_OK;
@@ -185,7 +186,7 @@ aef_status_t aef_table_write_blob(const aef_model_t *m, const char *path)
 static const char *const section_name[AEF_BLOB_NSECTIONS] = {
     "M", "C", "K", "B", "root_row", "joint_c", "joint_k", "joint_k_gap",
     "joint_delta", "joint_offset", "joint_preload", "A0", "A1", "A2", "D",
-    "E", "R", "lco_amp", "lco_speed", "lco_freq"};
+    "E", "R", "lco_amp", "lco_speed", "lco_freq", "sensor_row", "sensor_kind"};
 
 static int is_identifier(const char *s)
 {
@@ -250,9 +251,9 @@ static void put_number(FILE *fp, double v, unsigned es)
 
 /* The source's opening: what it is, and the checks of the runtime's
  * real type, table format and maxima against the tables (m: the first;
- * n_lco: the largest LCO branch). */
-static void write_preamble(FILE *fp, const aef_model_t *m, unsigned n_lco, const char *sym,
-                           unsigned es)
+ * n_lco: the largest LCO branch; n_y: the most sensors). */
+static void write_preamble(FILE *fp, const aef_model_t *m, unsigned n_lco, unsigned n_y,
+                           const char *sym, unsigned es)
 {
     const char *type = es == 4 ? "float" : "double";
     fprintf(fp,
@@ -273,11 +274,12 @@ static void write_preamble(FILE *fp, const aef_model_t *m, unsigned n_lco, const
             "#endif\n"
             "#if AEF_MAX_MODES < %u || AEF_MAX_EXTRA_DOFS < %u || "
             "AEF_MAX_LAGS < %u || \\\n    AEF_MAX_JOINTS < %u || "
-            "AEF_MAX_INPUTS < %u || AEF_MAX_LCO_POINTS < %u\n"
+            "AEF_MAX_INPUTS < %u || AEF_MAX_LCO_POINTS < %u || \\\n    "
+            "AEF_MAX_SENSORS < %u\n"
             "#error \"%s does not fit the compile-time maxima of aefin/rt/config.h\"\n"
             "#endif\n\n",
             es, sym, type, es == 4 ? " (-DAEF_REAL_FLOAT)" : "", AEF_TABLE_FORMAT,
-            sym, AEF_TABLE_FORMAT, m->nm, m->na, m->nl, m->nj, m->nu, n_lco, sym);
+            sym, AEF_TABLE_FORMAT, m->nm, m->na, m->nl, m->nj, m->nu, n_lco, n_y, sym);
 }
 
 /* Is section s of m bitwise that of base (so that m can point to base's)? */
@@ -318,8 +320,8 @@ static void write_model(FILE *fp, const aef_model_t *m, const char *sym, unsigne
     fprintf(fp,
             "\nconst aef_model_t %s = {\n"
             "    .nm = %uu, .na = %uu, .nl = %uu, .nj = %uu, .nu = %uu, "
-            ".n_lco = %uu,\n    .b_ref = ",
-            sym, m->nm, m->na, m->nl, m->nj, m->nu, m->n_lco);
+            ".n_lco = %uu, .n_y = %uu,\n    .b_ref = ",
+            sym, m->nm, m->na, m->nl, m->nj, m->nu, m->n_lco, m->n_y);
     put_number(fp, m->b_ref, es);
     fputs(", .mach = ", fp);
     put_number(fp, m->mach, es);
@@ -360,7 +362,7 @@ static aef_status_t write_c(const aef_model_t *const *models, unsigned n, unsign
     aef_afile_t c, h;
     aef_status_t st = AEF_OK;
     uint32_t crc[AEF_MAX_MACH];
-    unsigned i, n_lco = 0;
+    unsigned i, n_lco = 0, n_y = 0;
     char sym[AEF_MAX_MACH][80];
     if (models == NULL || symbol == NULL || c_path == NULL || h_path == NULL) {
         return AEF_ERR_NULL;
@@ -373,6 +375,7 @@ static aef_status_t write_c(const aef_model_t *const *models, unsigned n, unsign
         if (st == AEF_OK) {
             st = crc_as(models[i], es, &crc[i]);
             n_lco = models[i]->n_lco > n_lco ? models[i]->n_lco : n_lco;
+            n_y = models[i]->n_y > n_y ? models[i]->n_y : n_y;
             snprintf(sym[i], sizeof sym[i], n > 1 ? "%s_%u" : "%s", symbol, i + 1);
         }
     }
@@ -388,7 +391,7 @@ static aef_status_t write_c(const aef_model_t *const *models, unsigned n, unsign
         aef_afile_abort(&c);
         return st;
     }
-    write_preamble(c.fp, models[0], n_lco, symbol, es);
+    write_preamble(c.fp, models[0], n_lco, n_y, symbol, es);
     for (i = 0; i < n; ++i) {
         write_model(c.fp, models[i], sym[i], es, crc[i], i > 0 ? models[0] : NULL,
                     n > 1 ? sym[0] : NULL);

@@ -27,15 +27,29 @@ aef_status_t aef_fin_table_build(const aef_modes_file_t *mf, const aef_rfa_t *r,
     }
     memset(t, 0, sizeof *t);
     if (r->n != nm || nm > AEF_MAX_MODES || nl > AEF_MAX_LAGS || na > AEF_MAX_EXTRA_DOFS ||
-        o->n_lco > AEF_MAX_LCO_POINTS) {
+        o->n_lco > AEF_MAX_LCO_POINTS || o->n_y > AEF_MAX_SENSORS) {
         return AEF_ERR_DIM;
+    }
+    if (o->n_y > 0 && o->sensors == NULL) {
+        return AEF_ERR_NULL;
     }
     for (i = 0; i < nm; ++i) {
         root_norm += mf->phi_r[i] * mf->phi_r[i];
     }
     nj = root_norm > 0.0 && (na > 0 || o->k_theta > 0.0) ? 1 : 0;
+    for (i = 0; i < o->n_y; ++i) {
+        const aef_fin_sensor_t *y = &o->sensors[i];
+        if ((y->what == AEF_FIN_ACCEL && y->w == NULL)) {
+            return AEF_ERR_NULL;
+        }
+        if ((y->what == AEF_FIN_MOTOR && na == 0) || (y->what == AEF_FIN_JOINT && nj == 0) ||
+            (unsigned)y->what > (unsigned)AEF_FIN_JOINT) {
+            return AEF_ERR_RANGE;
+        }
+    }
     total = 3 * (size_t)n * n + (size_t)n * nu + n + (size_t)nj * n + 5 * (size_t)nj +
-            3 * (size_t)nm * nm + 2 * (size_t)nm * nl + nl + 3 * (size_t)o->n_lco;
+            3 * (size_t)nm * nm + 2 * (size_t)nm * nl + nl + 3 * (size_t)o->n_lco +
+            (size_t)o->n_y * (n + 1);
     t->store = calloc(total, sizeof *t->store);
     if (t->store == NULL) {
         return AEF_ERR_NOMEM;
@@ -141,6 +155,34 @@ aef_status_t aef_fin_table_build(const aef_modes_file_t *mf, const aef_rfa_t *r,
     PUT(lco_amp, (size_t)o->n_lco, o->lco_amp);
     PUT(lco_speed, (size_t)o->n_lco, o->lco_speed);
     PUT(lco_freq, (size_t)o->n_lco, o->lco_freq);
+    {
+        /* the sensors' rows over q and their kinds */
+        double *row = p, *kind;
+        TAKE(sensor_row, (size_t)o->n_y * n);
+        kind = p;
+        TAKE(sensor_kind, (size_t)o->n_y);
+        for (i = 0; i < o->n_y; ++i) {
+            double *ri = row + (size_t)i * n;
+            switch (o->sensors[i].what) {
+            case AEF_FIN_ACCEL:
+                memcpy(ri, o->sensors[i].w, nm * sizeof *ri);
+                kind[i] = AEF_SENSOR_ACCEL;
+                break;
+            case AEF_FIN_ENCODER:
+                memcpy(ri, m->root_row, n * sizeof *ri);
+                kind[i] = AEF_SENSOR_POSITION;
+                break;
+            case AEF_FIN_MOTOR:
+                ri[nm] = 1.0; /* theta_m, the first extra DOF */
+                kind[i] = AEF_SENSOR_POSITION;
+                break;
+            case AEF_FIN_JOINT:
+                memcpy(ri, m->joint_c, n * sizeof *ri);
+                kind[i] = AEF_SENSOR_ESTIMATE;
+                break;
+            }
+        }
+    }
 #undef PUT
 #undef TAKE
     m->nm = nm;
@@ -149,6 +191,7 @@ aef_status_t aef_fin_table_build(const aef_modes_file_t *mf, const aef_rfa_t *r,
     m->nj = nj;
     m->nu = nu;
     m->n_lco = o->n_lco;
+    m->n_y = o->n_y;
     m->b_ref = meta->b_ref;
     m->mach = meta->mach;
     m->k_min = meta->k_min;

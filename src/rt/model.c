@@ -14,11 +14,11 @@ enum {
     OFF_TOTAL = 20,
     OFF_CRC = 24,
     OFF_FLAGS = 28,
-    OFF_DIMS = 32,
-    OFF_TOOL = 56,
-    OFF_HASH = 72,
-    OFF_SCALARS = 104,
-    OFF_SECTIONS = 136
+    OFF_DIMS = AEF_BLOB_OFF_DIMS,
+    OFF_TOOL = AEF_BLOB_OFF_TOOL,
+    OFF_HASH = AEF_BLOB_OFF_HASH,
+    OFF_SCALARS = AEF_BLOB_OFF_SCALARS,
+    OFF_SECTIONS = AEF_BLOB_OFF_SECTIONS
 };
 
 size_t aef_model_section_count(const aef_model_t *m, aef_blob_section_t s)
@@ -54,6 +54,10 @@ size_t aef_model_section_count(const aef_model_t *m, aef_blob_section_t s)
     case AEF_SEC_LCO_SPEED:
     case AEF_SEC_LCO_FREQ:
         return m->n_lco;
+    case AEF_SEC_SENSOR_ROW:
+        return (size_t)m->n_y * n;
+    case AEF_SEC_SENSOR_KIND:
+        return m->n_y;
     case AEF_BLOB_NSECTIONS:
         break;
     }
@@ -82,6 +86,8 @@ static const size_t section_offset[AEF_BLOB_NSECTIONS] = {
     offsetof(aef_model_t, lco_amp),
     offsetof(aef_model_t, lco_speed),
     offsetof(aef_model_t, lco_freq),
+    offsetof(aef_model_t, sensor_row),
+    offsetof(aef_model_t, sensor_kind),
 };
 
 const aef_real_t *aef_model_section(const aef_model_t *model, aef_blob_section_t s)
@@ -103,7 +109,7 @@ static aef_status_t check_dims(const aef_model_t *m)
     if (m->nm < 1 || m->nm > AEF_MAX_MODES || m->na > AEF_MAX_EXTRA_DOFS ||
         m->nl > AEF_MAX_LAGS || m->nj > AEF_MAX_JOINTS ||
         m->nu > AEF_MAX_INPUTS || m->n_lco == 1 ||
-        m->n_lco > AEF_MAX_LCO_POINTS) {
+        m->n_lco > AEF_MAX_LCO_POINTS || m->n_y > AEF_MAX_SENSORS) {
         return AEF_ERR_DIM;
     }
     return AEF_OK;
@@ -131,9 +137,9 @@ static aef_status_t check_shape(const aef_model_t *m)
 /* The crc of a model of checked shape (model.h says of which bytes). */
 static uint32_t model_crc(const aef_model_t *m)
 {
-    const uint32_t dims[6] = {(uint32_t)m->nm, (uint32_t)m->na,
-                              (uint32_t)m->nl, (uint32_t)m->nj,
-                              (uint32_t)m->nu, (uint32_t)m->n_lco};
+    const uint32_t dims[8] = {(uint32_t)m->nm, (uint32_t)m->na,  (uint32_t)m->nl,
+                              (uint32_t)m->nj, (uint32_t)m->nu,  (uint32_t)m->n_lco,
+                              (uint32_t)m->n_y, 0u};
     double scalars[4]; /* as a blob's header holds them */
     uint32_t crc;
     unsigned s;
@@ -245,6 +251,13 @@ aef_status_t aef_model_check(const aef_model_t *m)
     }
     for (j = 0; j < m->nl; ++j) {
         if (!(m->R[j] < AEF_R(0.0))) {
+            return AEF_ERR_RANGE;
+        }
+    }
+    for (j = 0; j < m->n_y; ++j) {
+        const aef_real_t kind = m->sensor_kind[j];
+        if (kind != AEF_R(AEF_SENSOR_POSITION) && kind != AEF_R(AEF_SENSOR_ACCEL) &&
+            kind != AEF_R(AEF_SENSOR_ESTIMATE)) {
             return AEF_ERR_RANGE;
         }
     }
@@ -372,6 +385,10 @@ aef_status_t aef_model_from_blob_cfg(unsigned long signature, size_t size,
     m.nj = get_u32(b + OFF_DIMS + 12);
     m.nu = get_u32(b + OFF_DIMS + 16);
     m.n_lco = get_u32(b + OFF_DIMS + 20);
+    m.n_y = get_u32(b + OFF_DIMS + 24);
+    if (get_u32(b + OFF_DIMS + 28) != 0u) {
+        return AEF_ERR_LAYOUT; /* the reserved field */
+    }
     st = check_dims(&m);
     if (st != AEF_OK) {
         return st;

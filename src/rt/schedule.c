@@ -9,14 +9,14 @@ static const aef_blob_section_t shared_section[] = {
     AEF_SEC_M, AEF_SEC_C, AEF_SEC_K, AEF_SEC_B, AEF_SEC_ROOT_ROW,
     AEF_SEC_JOINT_C, AEF_SEC_JOINT_K, AEF_SEC_JOINT_K_GAP,
     AEF_SEC_JOINT_DELTA, AEF_SEC_JOINT_OFFSET, AEF_SEC_JOINT_PRELOAD,
-    AEF_SEC_D, AEF_SEC_R};
+    AEF_SEC_D, AEF_SEC_R, AEF_SEC_SENSOR_ROW, AEF_SEC_SENSOR_KIND};
 
 /* Does table b share a's dimensions, scalars and shared sections? */
 static int same_fin(const aef_model_t *a, const aef_model_t *b)
 {
     size_t k;
     if (a->nm != b->nm || a->na != b->na || a->nl != b->nl || a->nj != b->nj ||
-        a->nu != b->nu || a->b_ref != b->b_ref || a->k_min != b->k_min ||
+        a->nu != b->nu || a->n_y != b->n_y || a->b_ref != b->b_ref || a->k_min != b->k_min ||
         a->k_max != b->k_max) {
         return 0;
     }

@@ -57,6 +57,8 @@ static aef_status_t round_model(const aef_model_t *m, aef_model_t *out, double *
     field[AEF_SEC_LCO_AMP] = &out->lco_amp;
     field[AEF_SEC_LCO_SPEED] = &out->lco_speed;
     field[AEF_SEC_LCO_FREQ] = &out->lco_freq;
+    field[AEF_SEC_SENSOR_ROW] = &out->sensor_row;
+    field[AEF_SEC_SENSOR_KIND] = &out->sensor_kind;
     for (s = 0; s < AEF_BLOB_NSECTIONS; ++s) {
         total += aef_model_section_count(m, (aef_blob_section_t)s);
     }

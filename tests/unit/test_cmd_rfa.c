@@ -69,6 +69,50 @@ static int teardown(void **state)
     return system(cmd) != 0;
 }
 
+/* The bundled case's [sensors] in table m (na extra DOFs: the motor's with
+ * the drive train): three accelerometers, the encoder, the motor (drive
+ * train only) and the joint, in that order; the angles' rows are the
+ * table's own root and joint rows, the motor's picks theta_m. */
+static void check_sensors(const aef_model_t *m, const char *tab)
+{
+    const unsigned n = m->nm + m->na, ny = m->na > 0 ? 6u : 5u;
+    char path[600];
+    unsigned i, k;
+    assert_int_equal(m->n_y, ny);
+    for (i = 0; i < 3; ++i) {
+        double norm = 0.0;
+        assert_true(m->sensor_kind[i] == AEF_SENSOR_ACCEL);
+        for (k = 0; k < n; ++k) {
+            norm += fabs(m->sensor_row[i * n + k]);
+        }
+        assert_true(norm > 0.0);
+        for (k = m->nm; k < n; ++k) {
+            assert_true(m->sensor_row[i * n + k] == 0.0); /* no motion of the train */
+        }
+    }
+    assert_true(m->sensor_kind[3] == AEF_SENSOR_POSITION);
+    assert_memory_equal(m->sensor_row + 3 * n, m->root_row, n * sizeof(double));
+    if (m->na > 0) {
+        assert_true(m->sensor_kind[4] == AEF_SENSOR_POSITION &&
+                    m->sensor_row[4 * n + m->nm] == 1.0);
+    }
+    assert_true(m->sensor_kind[ny - 1] == AEF_SENSOR_ESTIMATE);
+    assert_memory_equal(m->sensor_row + (ny - 1) * n, m->joint_c, n * sizeof(double));
+    snprintf(path, sizeof path, "%s/sensors.csv", tab);
+    {
+        /* its text: the header, then one line per output, named */
+        FILE *fp = fopen(path, "r");
+        char line[256];
+        unsigned rows = 0;
+        assert_non_null(fp);
+        while (fgets(line, sizeof line, fp) != NULL) {
+            rows += line[0] >= '0' && line[0] <= '9';
+        }
+        fclose(fp);
+        assert_int_equal(rows, ny);
+    }
+}
+
 static void test_fin(void **state)
 {
     char path[160], cv[64], p2[160], cmd[1024];
@@ -119,6 +163,8 @@ static void test_fin(void **state)
     aef_assert_close(U, upk, 0.01, 0.0); /* the 1 % */
     aef_assert_close(w / 6.283185307179586, fpk, 0.01, 0.0);
     assert_true(m.nj == 1 && m.na == 0 && m.nl <= AEF_MAX_LAGS);
+    snprintf(path, sizeof path, "%s/tab", dir);
+    check_sensors(&m, path);
     {
         unsigned i, nz = 0;
         for (i = 0; i < AEF_INPUT_HASH_LEN; ++i) {
@@ -142,7 +188,23 @@ static void test_fin(void **state)
     aef_assert_close(U, uit, 0.01, 0.0);
     aef_assert_close(w / 6.283185307179586, fit_, 0.01, 0.0);
     assert_true(m.nj == 1 && m.na == 2);
+    snprintf(path, sizeof path, "%s/taba", dir);
+    check_sensors(&m, path);
     free(buf);
+    /* an accelerometer off the fin: its line and key named */
+    {
+        char var[64], args[1024], out[4096];
+        aef_test_case_variant("accel.lower", "accel.lower  = 300 mm, 70 mm", var);
+        snprintf(args, sizeof args,
+                 "tables %s --modes %s/modes/fm_basis.bin --rfa %s/rfa/rfa.bin -o %s/bad", var,
+                 dir, dir, dir);
+        assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 1);
+        if (strstr(out, "[sensors] accel.lower: (0.3, 0.07) m is off the fin") == NULL) {
+            print_error("got: %s\n", out);
+            fail();
+        }
+        unlink(var);
+    }
     /* identical inputs, identical tables */
     assert_int_equal(run("--quiet tables data/fin/fin.ini --modes %s/modes/fm_basis.bin --rfa "
                          "%s/rfa/rfa.bin -o %s/tab2",

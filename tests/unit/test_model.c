@@ -50,7 +50,7 @@ static void put_f64(unsigned char *b, size_t off, double v)
 static uint32_t section_offset(const unsigned char *b, unsigned s)
 {
     uint32_t v;
-    memcpy(&v, b + 136 + 8 * s, 4);
+    memcpy(&v, b + AEF_BLOB_OFF_SECTIONS + 8 * s, 4);
     return v;
 }
 
@@ -223,33 +223,57 @@ static void expect_patched(patch_fn patch, aef_status_t want)
     free(blob);
 }
 
-static void p_nm_big(unsigned char *b, size_t len) { (void)len; put_u32(b, 32, AEF_MAX_MODES + 1); }
-static void p_nj_big(unsigned char *b, size_t len) { (void)len; put_u32(b, 44, AEF_MAX_JOINTS + 1); }
-static void p_nl_big(unsigned char *b, size_t len) { (void)len; put_u32(b, 40, AEF_MAX_LAGS + 1); }
-static void p_lco_one(unsigned char *b, size_t len) { (void)len; put_u32(b, 52, 1); }
-static void p_nm_huge(unsigned char *b, size_t len) { (void)len; put_u32(b, 32, 0xFFFFFFFFu); }
+static void p_nm_big(unsigned char *b, size_t len)
+{
+    (void)len;
+    put_u32(b, AEF_BLOB_OFF_DIMS, AEF_MAX_MODES + 1);
+}
+static void p_nj_big(unsigned char *b, size_t len)
+{
+    (void)len;
+    put_u32(b, AEF_BLOB_OFF_DIMS + 12, AEF_MAX_JOINTS + 1);
+}
+static void p_nl_big(unsigned char *b, size_t len)
+{
+    (void)len;
+    put_u32(b, AEF_BLOB_OFF_DIMS + 8, AEF_MAX_LAGS + 1);
+}
+static void p_lco_one(unsigned char *b, size_t len)
+{
+    (void)len;
+    put_u32(b, AEF_BLOB_OFF_DIMS + 20, 1);
+}
+static void p_nm_huge(unsigned char *b, size_t len)
+{
+    (void)len;
+    put_u32(b, AEF_BLOB_OFF_DIMS, 0xFFFFFFFFu);
+}
 /* the float flag on a double runtime's blob: made for the other type;
  * an unknown flag: a layout this runtime does not know */
-static void p_flags(unsigned char *b, size_t len) { (void)len; put_u32(b, 28, AEF_BLOB_FLAG_FLOAT); }
+static void p_flags(unsigned char *b, size_t len)
+{
+    (void)len;
+    put_u32(b, 28, AEF_BLOB_FLAG_FLOAT);
+}
 static void p_flags_unknown(unsigned char *b, size_t len) { (void)len; put_u32(b, 28, 2); }
 static void p_misalign(unsigned char *b, size_t len)
 {
     (void)len;
-    put_u32(b, 136 + 8 * AEF_SEC_K, section_offset(b, AEF_SEC_K) + 4);
+    put_u32(b, AEF_BLOB_OFF_SECTIONS + 8 * AEF_SEC_K, section_offset(b, AEF_SEC_K) + 4);
 }
 static void p_overlap(unsigned char *b, size_t len)
 {
     (void)len;
-    put_u32(b, 136 + 8 * AEF_SEC_K, section_offset(b, AEF_SEC_C));
+    put_u32(b, AEF_BLOB_OFF_SECTIONS + 8 * AEF_SEC_K, section_offset(b, AEF_SEC_C));
 }
 static void p_past_end(unsigned char *b, size_t len)
 {
-    put_u32(b, 136 + 8 * AEF_SEC_R, (uint32_t)len);
+    put_u32(b, AEF_BLOB_OFF_SECTIONS + 8 * AEF_SEC_R, (uint32_t)len);
 }
 static void p_count(unsigned char *b, size_t len)
 {
     (void)len;
-    put_u32(b, 136 + 8 * AEF_SEC_M + 4, 3);
+    put_u32(b, AEF_BLOB_OFF_SECTIONS + 8 * AEF_SEC_M + 4, 3);
 }
 static void p_nan(unsigned char *b, size_t len)
 {
@@ -276,9 +300,34 @@ static void p_zero_k(unsigned char *b, size_t len)
     (void)len;
     put_f64(b, section_offset(b, AEF_SEC_JOINT_K), 0.0);
 }
-static void p_bref(unsigned char *b, size_t len) { (void)len; put_f64(b, 104, 0.0); }
-static void p_mach(unsigned char *b, size_t len) { (void)len; put_f64(b, 112, 1.0); }
-static void p_tool(unsigned char *b, size_t len) { (void)len; memset(b + 56, 'x', 16); }
+static void p_bref(unsigned char *b, size_t len)
+{
+    (void)len;
+    put_f64(b, AEF_BLOB_OFF_SCALARS, 0.0);
+}
+static void p_mach(unsigned char *b, size_t len)
+{
+    (void)len;
+    put_f64(b, AEF_BLOB_OFF_SCALARS + 8, 1.0);
+}
+static void p_tool(unsigned char *b, size_t len)
+{
+    (void)len;
+    memset(b + AEF_BLOB_OFF_TOOL, 'x', 16);
+}
+
+static void p_ny_big(unsigned char *b, size_t len)
+{
+    (void)len;
+    put_u32(b, AEF_BLOB_OFF_DIMS + 24, AEF_MAX_SENSORS + 1);
+}
+static void p_reserved(unsigned char *b, size_t len)
+{
+    (void)len;
+    put_u32(b, AEF_BLOB_OFF_DIMS + 28, 1);
+}
+/* a blob of the format before (2): refused by its version, whatever follows */
+static void p_format2(unsigned char *b, size_t len) { (void)len; put_u32(b, 8, 2); }
 
 static void test_patched_blobs(void **state)
 {
@@ -289,6 +338,9 @@ static void test_patched_blobs(void **state)
     expect_patched(p_nl_big, AEF_ERR_DIM);
     expect_patched(p_lco_one, AEF_ERR_DIM);
     expect_patched(p_nm_huge, AEF_ERR_DIM);
+    expect_patched(p_ny_big, AEF_ERR_DIM);
+    expect_patched(p_reserved, AEF_ERR_LAYOUT);
+    expect_patched(p_format2, AEF_ERR_VERSION);
     expect_patched(p_flags, AEF_ERR_REAL);
     expect_patched(p_flags_unknown, AEF_ERR_LAYOUT);
     expect_patched(p_misalign, AEF_ERR_LAYOUT);
@@ -365,7 +417,7 @@ static void test_c_table_altered(void **state)
     assert_int_equal(aef_model_from_blob(blob, len, &m), AEF_OK);
     assert_same_model(&m, c);
     assert_int_equal(aef_model_check(&m), AEF_OK);
-    /* the arrays are the blob's bytes [296, len), viewed in place */
+    /* the arrays are the blob's bytes [320, len), viewed in place */
     for (bit = 8 * AEF_BLOB_HEADER_SIZE; bit < 8 * len; ++bit) {
         aef_status_t st;
         blob[bit / 8] ^= (unsigned char)(1u << (bit % 8));
@@ -405,7 +457,7 @@ static void test_c_table_altered(void **state)
 }
 
 /* The documented definition: the view's crc is the CRC-32 of the blob's
- * bytes [32, 136) and [296, total); the C table's is the same number. */
+ * bytes [32, 144) and [320, total); the C table's is the same number. */
 static void test_crc_definition(void **state)
 {
     unsigned char *blob;
@@ -416,7 +468,10 @@ static void test_crc_definition(void **state)
     assert_int_equal(aef_table_blob(&aef_table_section_fp, (void **)&blob, &len),
                      AEF_OK);
     assert_int_equal(aef_model_from_blob(blob, len, &view), AEF_OK);
-    crc = aef_crc32(0, blob + 32, 136 - 32);
+    assert_int_equal(AEF_BLOB_OFF_DIMS, 32);
+    assert_int_equal(AEF_BLOB_OFF_SECTIONS, 144);
+    assert_int_equal(AEF_BLOB_HEADER_SIZE, AEF_BLOB_OFF_SECTIONS + 8 * AEF_BLOB_NSECTIONS);
+    crc = aef_crc32(0, blob + 32, 144 - 32);
     crc = aef_crc32(crc, blob + AEF_BLOB_HEADER_SIZE, len - AEF_BLOB_HEADER_SIZE);
     assert_int_equal(view.crc, crc);
     assert_int_equal(aef_table_section_fp.crc, crc);
@@ -454,15 +509,16 @@ static void test_seal(void **state)
     assert_int_equal(aef_model_check(&m), AEF_ERR_RANGE);
 }
 
-/* A blob of the previous format (1, same layout) is refused. */
+/* A blob of an earlier format (1 or 2) is refused by its version. */
 static void p_format1(unsigned char *b, size_t len) { (void)len; put_u32(b, 8, 1); }
 
 static void test_old_format(void **state)
 {
     (void)state;
-    assert_int_equal(AEF_TABLE_FORMAT, 2);
+    assert_int_equal(AEF_TABLE_FORMAT, 3);
     build_section(0.01);
     expect_patched(p_format1, AEF_ERR_VERSION);
+    expect_patched(p_format2, AEF_ERR_VERSION);
     assert_non_null(strstr(aef_status_str(AEF_ERR_VERSION), "regenerate"));
 }
 

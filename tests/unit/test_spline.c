@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "aefin/box_modes.h"
 #include "aefin/spline.h"
 
 #define NS 36
@@ -186,6 +187,59 @@ static void test_beam_spline(void **state)
     }
 }
 
+/* aef_point_modes_ips: two panels, each with its own nodes (a fold line
+ * where the second one's motion breaks from the first's). A linear field
+ * on each is reproduced exactly at any point of it (the spline's affine
+ * part); a point on a node takes that node's value; off both, refused. */
+static void test_point_modes(void **state)
+{
+    const aef_aero_panel_t pan[2] = {
+        {{0.0, 0.0, 0.0}, 0.2, {0.04, 0.08, 0.0}, 0.16, 4, 2, NULL, NULL},
+        {{0.04, 0.08, 0.0}, 0.16, {0.1, 0.22, 0.0}, 0.06, 4, 4, NULL, NULL}};
+    double xyz[3 * 30], w[2 * 30], pts[3 * 4], out[2 * 4];
+    unsigned n = 0, i, j, k;
+    (void)state;
+    for (k = 0; k < 2; ++k) { /* 3 x 5 nodes per panel, fold row on both */
+        for (j = 0; j < 3; ++j) {
+            const double t = j / 2.0;
+            const double y = pan[k].p1[1] + t * (pan[k].p4[1] - pan[k].p1[1]);
+            const double le = pan[k].p1[0] + t * (pan[k].p4[0] - pan[k].p1[0]);
+            const double c = pan[k].c1 + t * (pan[k].c4 - pan[k].c1);
+            for (i = 0; i < 5; ++i, ++n) {
+                const double x = le + c * i / 4.0;
+                xyz[3 * n] = x;
+                xyz[3 * n + 1] = y;
+                xyz[3 * n + 2] = 0.0;
+                /* mode 1: one plane over both; mode 2: a fold about the
+                 * line y = 0.08, w = 0 on the first panel, 3 (y - 0.08) on
+                 * the second (both 0 on the shared row) */
+                w[n] = 0.5 + 2.0 * x - 1.5 * y;
+                w[30 + n] = k == 0 ? 0.0 : 3.0 * (y - 0.08);
+            }
+        }
+    }
+    pts[0] = 0.11, pts[1] = 0.03;  /* inside the first panel */
+    pts[3] = 0.12, pts[4] = 0.19;  /* inside the second */
+    pts[6] = xyz[3 * 22], pts[7] = xyz[3 * 22 + 1]; /* on a node of the second */
+    pts[9] = 0.15, pts[10] = 0.12;
+    for (k = 0; k < 4; ++k) {
+        pts[3 * k + 2] = 0.0;
+    }
+    assert_int_equal(aef_point_modes_ips(pan, 2, 30, xyz, 2, w, 1e-9, 4, pts, out), AEF_OK);
+    for (k = 0; k < 4; ++k) {
+        const double x = pts[3 * k], y = pts[3 * k + 1];
+        /* exact but for rounding of the spline's solve (condition ~1e6) */
+        aef_assert_close(out[k], 0.5 + 2.0 * x - 1.5 * y, 0.0, 1e-9);
+        aef_assert_close(out[4 + k], k == 0 ? 0.0 : 3.0 * (y - 0.08), 0.0, 1e-9);
+    }
+    /* a point behind both panels' trailing edges */
+    pts[0] = 0.3;
+    assert_int_equal(aef_point_modes_ips(pan, 2, 30, xyz, 2, w, 1e-9, 1, pts, out),
+                     AEF_ERR_RANGE);
+    assert_int_equal(aef_point_modes_ips(pan, 2, 30, xyz, 2, w, 1e-9, 1, NULL, out),
+                     AEF_ERR_NULL);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -193,6 +247,7 @@ int main(void)
         cmocka_unit_test(test_quadratic_to_spline_accuracy),
         cmocka_unit_test(test_collinear_is_singular),
         cmocka_unit_test(test_beam_spline),
+        cmocka_unit_test(test_point_modes),
     };
     return cmocka_run_group_tests_name("spline", tests, NULL, NULL);
 }

@@ -80,6 +80,11 @@
 #define AEF_MAX_LCO_POINTS 64
 #endif
 
+/* Sensor outputs of a model table (aefin/rt/model.h, "Sensors"). */
+#ifndef AEF_MAX_SENSORS
+#define AEF_MAX_SENSORS 8
+#endif
+
 /* Tables of a schedule over Mach number (aefin/rt/schedule.h). */
 #ifndef AEF_MAX_MACH
 #define AEF_MAX_MACH 8
@@ -120,18 +125,20 @@
 #define AEF_CONFIG_MIX_(h, v) \
     ((((h) ^ (unsigned long)(v)) * 16777619ul) & 0xFFFFFFFFul)
 #define AEF_CONFIG_SIGNATURE_OF(modes, extra, lags, joints, inputs, switches, \
-                                lco, grid, terms, banks, real, mach)          \
+                                lco, grid, terms, banks, real, mach, sensors) \
     AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(           \
     AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(           \
     AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(           \
+    AEF_CONFIG_MIX_(                                                          \
     2166136261ul, modes), extra), lags), joints), inputs), switches), lco),   \
-    grid), terms), banks), real), mach)
+    grid), terms), banks), real), mach), sensors)
 #define AEF_CONFIG_SIGNATURE                                                  \
     AEF_CONFIG_SIGNATURE_OF(AEF_MAX_MODES, AEF_MAX_EXTRA_DOFS, AEF_MAX_LAGS,   \
                             AEF_MAX_JOINTS, AEF_MAX_INPUTS,                   \
                             AEF_MAX_SWITCHES_PER_STEP, AEF_MAX_LCO_POINTS,    \
                             AEF_SIM_MAX_GRID, AEF_SIM_MAX_TERMS,              \
-                            AEF_SIM_BANKS, AEF_REAL_ID, AEF_MAX_MACH)
+                            AEF_SIM_BANKS, AEF_REAL_ID, AEF_MAX_MACH,         \
+                            AEF_MAX_SENSORS)
 
 /*
  * Init functions. Every runtime function that initializes an object of the

@@ -42,10 +42,20 @@
  * and from which inputs; aef_model_provenance compares them with what the
  * firmware expects.
  *
- * Format 2 (this one) added crc to aef_model_t; the blob layout is that of
- * format 1 but its version field says 2. Tables of format 1 are refused: a
- * C source one does not compile (its #error), a blob gives AEF_ERR_VERSION.
- * Regenerate them with `aefin tables`.
+ * Sensors. n_y outputs (0..AEF_MAX_SENSORS), each a row over q and a
+ * kind (aef_sensor_kind_t, stored as its value in aef_real_t): a
+ * position-like output y = row . q (m, rad: the root encoder, a motor
+ * angle), an acceleration y = row . q'' (m/s^2 at an accelerometer, its
+ * row the mode shapes along its axis at its point), or a position-like
+ * output nothing measures (the freeplay joint's deflection), to be
+ * estimated. Accelerations follow from the state derivative at the flight
+ * condition and the joints' contact state (aefin/rt/sensors.h).
+ *
+ * Format 3 (this one) added the sensors: the dimension n_y, the sections
+ * sensor_row and sensor_kind, and a blob header of 320 bytes. Format 2
+ * added crc. Tables of an earlier format are refused: a C source one does
+ * not compile (its #error), a blob gives AEF_ERR_VERSION. Regenerate them
+ * with `aefin tables`.
  *
  * Real type. The arrays and scalars are aef_real_t (aefin/rt/real.h):
  * double, or float in a runtime built with -DAEF_REAL_FLOAT. A table is
@@ -65,14 +75,14 @@
  *   24  u32      CRC-32 (IEEE 802.3) of bytes [0, 24) and [28, total)
  *   28  u32      flags: AEF_BLOB_FLAG_FLOAT when the arrays are float
  *                (4-byte elements), else 0 (double, 8-byte elements)
- *   32  u32 x 6  nm, na, nl, nj, nu, n_lco
- *   56  char[16] tool version (NUL-padded)
- *   72  u8[32]   hash of the inputs the table was made from
- *   104 f64 x 4  b_ref (m), mach, k_min, k_max (reduced frequencies),
+ *   32  u32 x 8  nm, na, nl, nj, nu, n_lco, n_y, 0 (reserved)
+ *   64  char[16] tool version (NUL-padded)
+ *   80  u8[32]   hash of the inputs the table was made from
+ *   112 f64 x 4  b_ref (m), mach, k_min, k_max (reduced frequencies),
  *                doubles in either type (a float table's rounded to float)
- *   136 {u32 offset, u32 count} x AEF_BLOB_NSECTIONS, in aef_blob_section_t
+ *   144 {u32 offset, u32 count} x AEF_BLOB_NSECTIONS, in aef_blob_section_t
  *       order: byte offset and number of elements of each array
- *   296 data
+ *   320 data
  */
 #ifndef AEFIN_RT_MODEL_H
 #define AEFIN_RT_MODEL_H
@@ -89,11 +99,17 @@ extern "C" {
 
 /* Version of the table format (C source and blob). A C source table checks
  * it at compile time; aef_model_from_blob at load time (AEF_ERR_VERSION). */
-#define AEF_TABLE_FORMAT 2
+#define AEF_TABLE_FORMAT 3
 
 #define AEF_BLOB_MAGIC "AEFINMDL"
 #define AEF_BLOB_BYTE_ORDER 0x01020304u
-#define AEF_BLOB_HEADER_SIZE 296u
+#define AEF_BLOB_HEADER_SIZE 320u
+/* Byte offsets of the header's fields (the layout above). */
+#define AEF_BLOB_OFF_DIMS 32u
+#define AEF_BLOB_OFF_TOOL 64u
+#define AEF_BLOB_OFF_HASH 80u
+#define AEF_BLOB_OFF_SCALARS 112u
+#define AEF_BLOB_OFF_SECTIONS 144u
 #define AEF_BLOB_FLAG_FLOAT 1u
 #define AEF_TOOL_VERSION_LEN 16
 #define AEF_INPUT_HASH_LEN 32
@@ -105,8 +121,16 @@ typedef enum aef_blob_section {
     AEF_SEC_JOINT_DELTA, AEF_SEC_JOINT_OFFSET, AEF_SEC_JOINT_PRELOAD,
     AEF_SEC_A0, AEF_SEC_A1, AEF_SEC_A2, AEF_SEC_D, AEF_SEC_E, AEF_SEC_R,
     AEF_SEC_LCO_AMP, AEF_SEC_LCO_SPEED, AEF_SEC_LCO_FREQ,
+    AEF_SEC_SENSOR_ROW, AEF_SEC_SENSOR_KIND,
     AEF_BLOB_NSECTIONS
 } aef_blob_section_t;
+
+/* What a sensor output is (sensor_kind's values). */
+typedef enum aef_sensor_kind {
+    AEF_SENSOR_POSITION = 0, /* y = row . q, measured (m or rad) */
+    AEF_SENSOR_ACCEL = 1,    /* y = row . q'', measured (m/s^2 or rad/s^2) */
+    AEF_SENSOR_ESTIMATE = 2  /* y = row . q, not measured: to estimate */
+} aef_sensor_kind_t;
 
 typedef struct aef_model {
     /* dimensions */
@@ -116,6 +140,7 @@ typedef struct aef_model {
     unsigned nj;    /* joints, 0..AEF_MAX_JOINTS */
     unsigned nu;    /* inputs, 0..AEF_MAX_INPUTS */
     unsigned n_lco; /* LCO monitoring points, 0 or 2..AEF_MAX_LCO_POINTS */
+    unsigned n_y;   /* sensor outputs, 0..AEF_MAX_SENSORS */
     /* scalars */
     aef_real_t b_ref;   /* reference semichord of p = s b_ref / U, m, > 0 */
     aef_real_t mach;    /* Mach number of the aerodynamics, [0, 1) */
@@ -143,17 +168,20 @@ typedef struct aef_model {
     const aef_real_t *lco_amp;   /* joint amplitude / half-gap */
     const aef_real_t *lco_speed; /* U / U_flutter */
     const aef_real_t *lco_freq;  /* f / f_flutter */
+    /* sensor outputs */
+    const aef_real_t *sensor_row;  /* n_y x n */
+    const aef_real_t *sensor_kind; /* n_y: aef_sensor_kind_t values */
     /* provenance */
     char tool_version[AEF_TOOL_VERSION_LEN];       /* NUL-padded */
     unsigned char input_hash[AEF_INPUT_HASH_LEN];
     /* integrity: CRC-32 (aef_crc32) of, in this order, nm, na, nl, nj, nu,
-     * n_lco (each as a uint32_t), tool_version (AEF_TOOL_VERSION_LEN bytes),
+     * n_lco, n_y, 0 (each as a uint32_t), tool_version (AEF_TOOL_VERSION_LEN bytes),
      * input_hash (AEF_INPUT_HASH_LEN bytes), b_ref, mach, k_min, k_max (as
      * doubles), then every array section in aef_blob_section_t order
      * (aef_model_section_count elements of aef_real_t each, none for an
      * empty one); every number as its bytes in native order. For a blob written by the
-     * offline writer this is the CRC-32 of its bytes [32, 136) followed by
-     * [296, total). */
+     * offline writer this is the CRC-32 of its bytes [32, 144) followed by
+     * [320, total). */
     uint32_t crc;
 } aef_model_t;
 
@@ -165,7 +193,8 @@ typedef struct aef_model {
  * M and K symmetric to 1e-12 of their largest entry (AEF_ERR_ASYMMETRIC),
  * M positive definite (AEF_ERR_NOT_PD, by Cholesky), joints and scalars in
  * range (AEF_ERR_RANGE: k > 0, k_gap, delta, preload >= 0, R < 0, b_ref > 0,
- * 0 <= mach < 1, 0 <= k_min <= k_max, tool_version NUL-terminated).
+ * 0 <= mach < 1, 0 <= k_min <= k_max, tool_version NUL-terminated, every
+ * sensor_kind one of aef_sensor_kind_t's values).
  * Work O(n^3) for the Cholesky of M on the stack (no allocation), plus one
  * CRC-32 pass over the model's bytes.
  */

@@ -72,7 +72,7 @@ typedef struct aef_model_mach {
  * on failure, crc included). AEF_ERR_NULL (a NULL pointer), AEF_ERR_DIM (n
  * = 0 or above AEF_MAX_MACH), AEF_ERR_RANGE (Mach not rising strictly),
  * AEF_ERR_LAYOUT (a table whose dimensions, b_ref, k range, structure,
- * joints, inputs, root row, D or R are not bitwise those of models[0]:
+ * joints, inputs, root row, D, R or sensors are not bitwise those of models[0]:
  * tables of other fits or other fins). On failure *s is unchanged.
  * AEF_ERR_CONFIG (before anything else) for a caller built with other
  * compile-time maxima: a macro over aef_schedule_init_cfg
