@@ -27,17 +27,18 @@
 #define FILL 0xA5
 
 /* The maxima of this build, in the order of AEF_CONFIG_SIGNATURE_OF. */
-#define NVALUES 13
+#define NVALUES 15
 static const unsigned long values[NVALUES] = {
     AEF_MAX_MODES, AEF_MAX_EXTRA_DOFS, AEF_MAX_LAGS, AEF_MAX_JOINTS,
     AEF_MAX_INPUTS, AEF_MAX_SWITCHES_PER_STEP, AEF_MAX_LCO_POINTS,
     AEF_SIM_MAX_GRID, AEF_SIM_MAX_TERMS, AEF_SIM_BANKS, AEF_REAL_ID,
-    AEF_MAX_MACH, AEF_MAX_SENSORS};
+    AEF_MAX_MACH, AEF_MAX_SENSORS, AEF_MAX_AR_ORDER, AEF_MAX_CORR_LAGS};
 
 static unsigned long signature_of(const unsigned long *v)
 {
     return AEF_CONFIG_SIGNATURE_OF(v[0], v[1], v[2], v[3], v[4], v[5], v[6],
-                                   v[7], v[8], v[9], v[10], v[11], v[12]);
+                                   v[7], v[8], v[9], v[10], v[11], v[12], v[13],
+                                   v[14]);
 }
 
 static void test_signature(void **state)

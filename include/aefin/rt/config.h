@@ -85,6 +85,15 @@
 #define AEF_MAX_SENSORS 8
 #endif
 
+/* The online damping estimator (aefin/rt/damping.h): the order of its
+ * autoregressive fit and the lags of its correlation. */
+#ifndef AEF_MAX_AR_ORDER
+#define AEF_MAX_AR_ORDER 10
+#endif
+#ifndef AEF_MAX_CORR_LAGS
+#define AEF_MAX_CORR_LAGS 128
+#endif
+
 /* Tables of a schedule over Mach number (aefin/rt/schedule.h). */
 #ifndef AEF_MAX_MACH
 #define AEF_MAX_MACH 8
@@ -125,25 +134,27 @@
 #define AEF_CONFIG_MIX_(h, v) \
     ((((h) ^ (unsigned long)(v)) * 16777619ul) & 0xFFFFFFFFul)
 #define AEF_CONFIG_SIGNATURE_OF(modes, extra, lags, joints, inputs, switches, \
-                                lco, grid, terms, banks, real, mach, sensors) \
+                                lco, grid, terms, banks, real, mach, sensors, \
+                                ar, corr)                                     \
     AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(           \
     AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(           \
     AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(           \
-    AEF_CONFIG_MIX_(                                                          \
+    AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(AEF_CONFIG_MIX_(                          \
     2166136261ul, modes), extra), lags), joints), inputs), switches), lco),   \
-    grid), terms), banks), real), mach), sensors)
+    grid), terms), banks), real), mach), sensors), ar), corr)
 #define AEF_CONFIG_SIGNATURE                                                  \
     AEF_CONFIG_SIGNATURE_OF(AEF_MAX_MODES, AEF_MAX_EXTRA_DOFS, AEF_MAX_LAGS,   \
                             AEF_MAX_JOINTS, AEF_MAX_INPUTS,                   \
                             AEF_MAX_SWITCHES_PER_STEP, AEF_MAX_LCO_POINTS,    \
                             AEF_SIM_MAX_GRID, AEF_SIM_MAX_TERMS,              \
                             AEF_SIM_BANKS, AEF_REAL_ID, AEF_MAX_MACH,         \
-                            AEF_MAX_SENSORS)
+                            AEF_MAX_SENSORS, AEF_MAX_AR_ORDER,                \
+                            AEF_MAX_CORR_LAGS)
 
 /*
  * Init functions. Every runtime function that initializes an object of the
  * caller's (aef_ssm_build, aef_sim_init, aef_sim_init_schedule,
- * aef_monitor_init, aef_model_from_blob, aef_schedule_init,
+ * aef_monitor_init, aef_damping_init, aef_model_from_blob, aef_schedule_init,
  * aef_schedule_from_blob) is a macro of that name over the real function,
  * named with the suffix _cfg, which takes two more leading arguments,
  * AEF_CONFIG_ARGS(type): the signature and sizeof(type) as the caller's
