@@ -66,47 +66,39 @@ aef_status_t aef_damping_update(aef_damping_t *d, aef_real_t y)
     return AEF_OK;
 }
 
-/* Solve the symmetric positive definite p x p system N a = b (N row-major,
- * overwritten by its Cholesky factor). AEF_ERR_SINGULAR for a pivot lost to
- * rounding. */
-static aef_status_t cholesky_solve(aef_real_t *N, aef_real_t *b, unsigned p)
+/* Row h (p entries, overwritten) and right-hand side y of a least-squares
+ * system into its triangular factor: R (p x p, upper, row-major) and Q'b
+ * (qb) by Givens rotations, so that the solution costs no squaring of the
+ * condition number (normal equations would, which float cannot afford). */
+static void givens_row(aef_real_t *R, aef_real_t *qb, aef_real_t *h, aef_real_t y, unsigned p)
 {
-    unsigned i, j, k;
-    for (j = 0; j < p; ++j) {
-        aef_real_t s = N[j * p + j];
-        for (k = 0; k < j; ++k) {
-            s -= N[j * p + k] * N[j * p + k];
+    unsigned i, k;
+    for (i = 0; i < p; ++i) {
+        const aef_real_t a = R[i * p + i], b = h[i];
+        aef_real_t rr, c, sn;
+        if (b == AEF_R(0.0)) {
+            continue;
         }
-        if (!(s > AEF_R(1e3) * AEF_REAL_EPS * N[j * p + j])) {
-            return AEF_ERR_SINGULAR;
-        }
-        N[j * p + j] = AEF_SQRT(s);
-        for (i = j + 1; i < p; ++i) {
-            aef_real_t t = N[i * p + j];
-            for (k = 0; k < j; ++k) {
-                t -= N[i * p + k] * N[j * p + k];
-            }
-            N[i * p + j] = t / N[j * p + j];
-        }
-    }
-    for (i = 0; i < p; ++i) { /* L z = b */
-        for (k = 0; k < i; ++k) {
-            b[i] -= N[i * p + k] * b[k];
-        }
-        b[i] /= N[i * p + i];
-    }
-    for (i = p; i-- > 0;) { /* L' a = z */
+        rr = AEF_SQRT(a * a + b * b);
+        c = a / rr;
+        sn = b / rr;
+        R[i * p + i] = rr;
         for (k = i + 1; k < p; ++k) {
-            b[i] -= N[k * p + i] * b[k];
+            const aef_real_t u = R[i * p + k], v = h[k];
+            R[i * p + k] = c * u + sn * v;
+            h[k] = c * v - sn * u;
         }
-        b[i] /= N[i * p + i];
+        {
+            const aef_real_t u = qb[i];
+            qb[i] = c * u + sn * y;
+            y = c * y - sn * u;
+        }
     }
-    return AEF_OK;
 }
 
 aef_status_t aef_damping_mode(const aef_damping_t *d, aef_real_t *f, aef_real_t *zeta)
 {
-    /* N: the normal equations' matrix, then the companion matrix */
+    /* N: the least squares' triangular factor, then the companion matrix */
     aef_real_t N[AEF_MAX_AR_ORDER * AEF_MAX_AR_ORDER], a[AEF_MAX_AR_ORDER];
     aef_real_t wr[AEF_MAX_AR_ORDER], wi[AEF_MAX_AR_ORDER];
     aef_real_t best_z = AEF_REAL_MAX, best_f = AEF_R(0.0);
@@ -120,25 +112,32 @@ aef_status_t aef_damping_mode(const aef_damping_t *d, aef_real_t *f, aef_real_t 
     if (d->n < 4ul * d->L) {
         return AEF_ERR_RANGE;
     }
-    /* normal equations of R(tau) = sum_i a_i R(tau - i), tau = p+1..L */
-    for (i = 0; i < p; ++i) {
-        aef_real_t s = AEF_R(0.0);
-        for (tau = p + 1; tau <= d->L; ++tau) {
-            s = AEF_MAC(s, d->r[tau], d->r[tau - 1 - i]);
+    /* least squares of R(tau) = sum_i a_i R(tau - i), tau = p+1..L, by
+     * an incremental QR; singular when a diagonal of R falls below the
+     * rounding of the largest */
+    memset(N, 0, sizeof N);
+    memset(a, 0, sizeof a);
+    for (tau = p + 1; tau <= d->L; ++tau) {
+        aef_real_t h[AEF_MAX_AR_ORDER];
+        for (i = 0; i < p; ++i) {
+            h[i] = d->r[tau - 1 - i];
         }
-        a[i] = s;
-        for (j = 0; j <= i; ++j) {
-            aef_real_t t = AEF_R(0.0);
-            for (tau = p + 1; tau <= d->L; ++tau) {
-                t = AEF_MAC(t, d->r[tau - 1 - i], d->r[tau - 1 - j]);
-            }
-            N[i * p + j] = t;
-            N[j * p + i] = t;
-        }
+        givens_row(N, a, h, d->r[tau], p);
     }
-    st = cholesky_solve(N, a, p);
-    if (st != AEF_OK) {
-        return st;
+    {
+        aef_real_t dmax = AEF_R(0.0);
+        for (i = 0; i < p; ++i) {
+            dmax = AEF_FMAX(dmax, AEF_FABS(N[i * p + i]));
+        }
+        for (i = p; i-- > 0;) {
+            if (!(AEF_FABS(N[i * p + i]) > AEF_R(100.0) * AEF_REAL_EPS * dmax)) {
+                return AEF_ERR_SINGULAR;
+            }
+            for (j = i + 1; j < p; ++j) {
+                a[i] -= N[i * p + j] * a[j];
+            }
+            a[i] /= N[i * p + i];
+        }
     }
     /* companion matrix of z^p - a_1 z^(p-1) - ... - a_p */
     memset(N, 0, sizeof N);

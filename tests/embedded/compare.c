@@ -17,7 +17,7 @@
 
 #define MAXLINES 4096
 #define MAXWORDS 16
-#define MAXTRAJ 8 /* distinct trajectory keys */
+#define MAXTRAJ 16 /* distinct trajectory keys */
 
 typedef struct table {
     int n;

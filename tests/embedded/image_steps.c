@@ -44,6 +44,15 @@
  * the slice's start). The test (a "passed, failed" line that run.sh
  * counts): per case, the largest slice is at most 2 x the median step.
  *
+ * Then, per case, the monitoring calls at the new condition: STEPS_MONITOR
+ * steps, each followed by aef_sensors_eval (the table's sensor outputs at
+ * the state) and aef_damping_update (the online damping estimator, order
+ * 8, 64 lags, fed the first accelerometer), both timed, and one
+ * aef_damping_mode at the end, timed. Compared with the host: the first
+ * and the last output every STEPS_PRINT_MONITOR steps ("xm" lines).
+ * Figures: one "# monitor-summary" line per case: n_y, median and maximum
+ * of each call, and the mode's instructions.
+ *
  * Last, the change of Mach (case root_mach): the root case's table as a
  * schedule over Mach (aefin/rt/schedule.h; Mach 0.5 and 0.7 of one fit),
  * flown from the root case's settled state at Mach 0.7, then changed to
@@ -53,7 +62,9 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "aefin/rt/damping.h"
 #include "aefin/rt/schedule.h"
+#include "aefin/rt/sensors.h"
 #include "aefin/rt/sim.h"
 #include "fin/settled.h" /* settle.c: steps_x0_NAME, STEPS_T0_NAME, ... */
 #include "real_tables.h"   /* the fin's tables of the build's real type */
@@ -586,6 +597,65 @@ static aef_status_t change(const steps_case_t *c, uint32_t empty, steps_change_t
     return st;
 }
 
+#define STEPS_MONITOR 1000u
+#define STEPS_PRINT_MONITOR 100u
+static uint32_t mon_sens[STEPS_MONITOR], mon_upd[STEPS_MONITOR];
+static aef_damping_t dmp;
+
+/* The monitoring calls after the change (above); prints the figures. */
+static aef_status_t monitor(const steps_case_t *c, uint32_t empty)
+{
+    aef_real_t y[AEF_MAX_SENSORS], f = 0, z = 0;
+    const aef_model_t *m = aef_sim_active(&sim)->ssm.model;
+    uint32_t a, b, mode_ticks;
+    unsigned k;
+    aef_status_t st = aef_damping_init(&dmp, 8, 64, c->h, AEF_R(1.0), AEF_R(20.0), AEF_R(400.0));
+    if (st == AEF_OK && m->n_y == 0) {
+        printf("error %s: the table has no sensor outputs\n", c->name);
+        st = AEF_ERR_RANGE;
+    }
+    for (k = 0; k < STEPS_MONITOR && st == AEF_OK; ++k) {
+        st = aef_sim_step(&sim, NULL);
+        if (st != AEF_OK) {
+            break;
+        }
+        a = timer_now();
+        st = aef_sensors_eval(&aef_sim_active(&sim)->ssm, aef_sim_state(&sim), NULL, y);
+        b = timer_now();
+        mon_sens[k] = net_ticks(a, b, empty);
+        a = timer_now();
+        (void)aef_damping_update(&dmp, y[0]);
+        b = timer_now();
+        mon_upd[k] = net_ticks(a, b, empty);
+        if (st == AEF_OK && k % STEPS_PRINT_MONITOR == 0u) {
+            printf("xm%s %u %.17g %.17g\n", c->name, k, (double)y[0], (double)y[m->n_y - 1]);
+        }
+    }
+    if (st != AEF_OK) {
+        return st;
+    }
+    a = timer_now();
+    (void)aef_damping_mode(&dmp, &f, &z); /* timed whatever it finds */
+    b = timer_now();
+    mode_ticks = net_ticks(a, b, empty);
+#ifdef __arm__
+    {
+        uint32_t ms, xs, mu, xu;
+        med_max(mon_sens, STEPS_MONITOR, &ms, &xs);
+        med_max(mon_upd, STEPS_MONITOR, &mu, &xu);
+        /* run.sh: name n_y sensors-median sensors-max update-median update-max mode */
+        printf("# monitor-summary %s %u %lu %lu %lu %lu %lu\n", c->name, m->n_y,
+               instructions(ms), instructions(xs), instructions(mu), instructions(xu),
+               instructions(mode_ticks));
+    }
+#else
+    (void)mode_ticks;
+    printf("# monitor %s: %u sensor outputs, host build (no instruction counts)\n", c->name,
+           m->n_y);
+#endif
+    return AEF_OK;
+}
+
 int main(void)
 {
     aef_status_t st = AEF_OK;
@@ -616,6 +686,7 @@ int main(void)
         }
         if (st == AEF_OK) {
             passed += (unsigned)report_change(&c, &ch, med);
+            st = monitor(&c, empty);
         }
     }
 #ifdef __arm__

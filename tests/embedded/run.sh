@@ -50,10 +50,11 @@ steps() { # T BOARD TOL HOST
     rc=$?
     end=$(date +%s)
     echo "cortex-$t steps ($board, -icount shift=$shift_): exit $rc after $((end - start)) s"
-    grep '^#' "$out/steps_$t.txt" | grep -v '^# \(change-\)\{0,1\}summary ' |
+    grep '^#' "$out/steps_$t.txt" | grep -v '^# \(change-\|monitor-\)\{0,1\}summary ' |
         sed "s/^# /cortex-$t: /"
     sed -n 's/^# summary //p' "$out/steps_$t.txt" > "$out/steps_$t.sum"
     sed -n 's/^# change-summary //p' "$out/steps_$t.txt" > "$out/change_$t.sum"
+    sed -n 's/^# monitor-summary //p' "$out/steps_$t.txt" > "$out/monitor_$t.sum"
     count "$out/steps_$t.txt" # the change's slice test (none printed: failed)
     if [ $rc -ne 0 ]; then
         tail -n 5 "$out/steps_$t.txt"
@@ -131,7 +132,7 @@ steps_n=$(sed -n 's/^#define STEPS_MEASURED \([0-9]*\)u.*/\1/p' tests/embedded/s
 echo "instructions per aef_sim_step, $steps_n consecutive steps in each table's limit cycle" \
      "(qemu -icount shift=$shift_, CMSDK dual timer)"
 # every target's summary file, prefixed by "target real"
-sums() { # steps|change
+sums() { # steps|change|monitor
     for spec in $specs; do
         t=${spec%%:*}; rest=${spec#*:*:*:}; real=${rest%%:*}
         sed "s/^/cortex-${t%_f32} $real /" "$out/$1_$t.sum"
@@ -175,6 +176,13 @@ if [ $bench -eq 0 ]; then
     echo "(median, max: per slice; max/step: the largest slice / the median step above, at" \
          "most 2; total: aef_sim_prepare and all slices; ms: at one slice per 0.1 ms tick;" \
          "set_cond: aef_sim_set_condition of the same change at once)"
+    echo "monitoring calls after each step (1000 steps at the changed condition), instructions"
+    printf '%-11s %-6s %-11s %4s %9s %9s %9s %9s %9s\n' target real table n_y sens-med \
+        sens-max upd-med upd-max mode
+    sums monitor | awk '{ printf "%-11s %-6s %-11s %4d %9d %9d %9d %9d %9d\n",
+        $1, $2, $3, $4, $5, $6, $7, $8, $9 }'
+    echo "(sens: aef_sensors_eval of the table's outputs; upd: aef_damping_update, order 8," \
+         "64 lags; mode: one aef_damping_mode)"
     # The 2 kHz loop of a 168 MHz M4F: 84000 cycles a tick. Instructions
     # are taken as the cycle estimate (qemu counts instructions, not
     # cycles: an M4F's FPU and load/store instructions mostly take one or

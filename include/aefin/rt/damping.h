@@ -17,7 +17,8 @@
  * for the dominant modes when p is smaller. The estimator keeps R(0..L)
  * as exponentially weighted sums (factor lambda: a memory of about
  * 1/(1 - lambda) samples; 1: all samples) and on request solves the
- * recursion for tau = p+1..L by least squares; the
+ * recursion for tau = p+1..L by least squares (Givens QR, so that float
+ * does not meet the normal equations' squared condition); the
  * roots z of z^p - a_1 z^(p-1) - ... - a_p (the companion matrix's
  * eigenvalues, aefin/rt/eig.h) are the sampled modes, s = ln(z) / ts:
  * damped frequency Im s / 2 pi, damping ratio -Re s / |s|. The critical
@@ -89,8 +90,9 @@ aef_status_t aef_damping_update(aef_damping_t *d, aef_real_t y);
  * frequency (Hz) and damping ratio (negative: growing) of the least damped
  * pole pair in the band; either pointer may be NULL. AEF_ERR_RANGE before
  * 4 L samples, or when no pole pair lies in the band (outputs untouched);
- * AEF_ERR_SINGULAR when the least-squares system is (the signal is zero or
- * p exceeds the modes it holds); AEF_ERR_NOCONV from the eigenvalues;
+ * AEF_ERR_SINGULAR when the least-squares system is (a diagonal of its
+ * triangular factor under 100 rounding units of the largest: the signal is
+ * zero, or p well exceeds the modes it holds); AEF_ERR_NOCONV from the eigenvalues;
  * AEF_ERR_NULL.
  */
 aef_status_t aef_damping_mode(const aef_damping_t *d, aef_real_t *f, aef_real_t *zeta);
