@@ -47,11 +47,14 @@
  * Then, per case, the monitoring calls at the new condition: STEPS_MONITOR
  * steps, each followed by aef_sensors_eval (the table's sensor outputs at
  * the state) and aef_damping_update (the online damping estimator, order
- * 8, 64 lags, fed the first accelerometer), both timed, and one
- * aef_damping_mode at the end, timed. Compared with the host: the first
- * and the last output every STEPS_PRINT_MONITOR steps ("xm" lines).
- * Figures: one "# monitor-summary" line per case: n_y, median and maximum
- * of each call, and the mode's instructions.
+ * 8, 64 lags, fed the first accelerometer), both timed, one
+ * aef_damping_mode at the end, and one aef_flutter_speed scanning two
+ * speeds below flutter (U and 1.01 U: two state-space builds and
+ * eigenvalue solves, the unit of a flutter-speed search), timed. Compared
+ * with the host: the first and the last output every STEPS_PRINT_MONITOR
+ * steps ("xm" lines). Figures: one "# monitor-summary" line per case: n_y,
+ * median and maximum of each call, the mode's instructions and those of
+ * one of the flutter search's evaluations.
  *
  * Last, the change of Mach (case root_mach): the root case's table as a
  * schedule over Mach (aefin/rt/schedule.h; Mach 0.5 and 0.7 of one fit),
@@ -63,6 +66,7 @@
 #include <stdio.h>
 
 #include "aefin/rt/damping.h"
+#include "aefin/rt/margin.h"
 #include "aefin/rt/schedule.h"
 #include "aefin/rt/sensors.h"
 #include "aefin/rt/sim.h"
@@ -601,13 +605,14 @@ static aef_status_t change(const steps_case_t *c, uint32_t empty, steps_change_t
 #define STEPS_PRINT_MONITOR 100u
 static uint32_t mon_sens[STEPS_MONITOR], mon_upd[STEPS_MONITOR];
 static aef_damping_t dmp;
+static aef_margin_ws_t mws;
 
 /* The monitoring calls after the change (above); prints the figures. */
 static aef_status_t monitor(const steps_case_t *c, uint32_t empty)
 {
     aef_real_t y[AEF_MAX_SENSORS], f = 0, z = 0;
     const aef_model_t *m = aef_sim_active(&sim)->ssm.model;
-    uint32_t a, b, mode_ticks;
+    uint32_t a, b, mode_ticks, eval_ticks;
     unsigned k;
     aef_status_t st = aef_damping_init(&dmp, 8, 64, c->h, AEF_R(1.0), AEF_R(20.0), AEF_R(400.0));
     if (st == AEF_OK && m->n_y == 0) {
@@ -638,18 +643,35 @@ static aef_status_t monitor(const steps_case_t *c, uint32_t empty)
     (void)aef_damping_mode(&dmp, &f, &z); /* timed whatever it finds */
     b = timer_now();
     mode_ticks = net_ticks(a, b, empty);
+    eval_ticks = 0u;
+    if (c->sched == NULL) { /* a table; a schedule's view at a Mach is not sealed */
+        aef_real_t uf = 0, omf = 0;
+        a = timer_now();
+        st = aef_flutter_speed(m, (aef_real_t)c->rho, (aef_real_t)c->U,
+                               (aef_real_t)(1.01 * c->U), 2, AEF_R(0.5), &mws, &uf, &omf);
+        b = timer_now();
+        eval_ticks = net_ticks(a, b, empty) / 2u;
+        if (st != AEF_ERR_NOCONV) {
+            printf("error %s: the flutter search crossed at %.17g m/s (%d)\n", c->name,
+                   (double)uf, (int)st);
+            return st == AEF_OK ? AEF_ERR_RANGE : st;
+        }
+        st = AEF_OK;
+    }
 #ifdef __arm__
     {
         uint32_t ms, xs, mu, xu;
         med_max(mon_sens, STEPS_MONITOR, &ms, &xs);
         med_max(mon_upd, STEPS_MONITOR, &mu, &xu);
-        /* run.sh: name n_y sensors-median sensors-max update-median update-max mode */
-        printf("# monitor-summary %s %u %lu %lu %lu %lu %lu\n", c->name, m->n_y,
+        /* run.sh: name n_y sensors-median sensors-max update-median update-max mode
+         * flutter-evaluation */
+        printf("# monitor-summary %s %u %lu %lu %lu %lu %lu %lu\n", c->name, m->n_y,
                instructions(ms), instructions(xs), instructions(mu), instructions(xu),
-               instructions(mode_ticks));
+               instructions(mode_ticks), instructions(eval_ticks));
     }
 #else
     (void)mode_ticks;
+    (void)eval_ticks;
     printf("# monitor %s: %u sensor outputs, host build (no instruction counts)\n", c->name,
            m->n_y);
 #endif

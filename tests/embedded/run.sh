@@ -177,12 +177,13 @@ if [ $bench -eq 0 ]; then
          "most 2; total: aef_sim_prepare and all slices; ms: at one slice per 0.1 ms tick;" \
          "set_cond: aef_sim_set_condition of the same change at once)"
     echo "monitoring calls after each step (1000 steps at the changed condition), instructions"
-    printf '%-11s %-6s %-11s %4s %9s %9s %9s %9s %9s\n' target real table n_y sens-med \
-        sens-max upd-med upd-max mode
-    sums monitor | awk '{ printf "%-11s %-6s %-11s %4d %9d %9d %9d %9d %9d\n",
-        $1, $2, $3, $4, $5, $6, $7, $8, $9 }'
+    printf '%-11s %-6s %-11s %4s %9s %9s %9s %9s %9s %10s\n' target real table n_y sens-med \
+        sens-max upd-med upd-max mode flutter-ev
+    sums monitor | awk '{ printf "%-11s %-6s %-11s %4d %9d %9d %9d %9d %9d %10d\n",
+        $1, $2, $3, $4, $5, $6, $7, $8, $9, $10 }'
     echo "(sens: aef_sensors_eval of the table's outputs; upd: aef_damping_update, order 8," \
-         "64 lags; mode: one aef_damping_mode)"
+         "64 lags; mode: one aef_damping_mode; flutter-ev: one evaluation of" \
+         "aef_flutter_speed's search, a state-space build and eigenvalue solve)"
     # The 2 kHz loop of a 168 MHz M4F: 84000 cycles a tick. Instructions
     # are taken as the cycle estimate (qemu counts instructions, not
     # cycles: an M4F's FPU and load/store instructions mostly take one or

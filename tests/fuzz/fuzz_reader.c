@@ -20,6 +20,7 @@
 #include "aefin/case_flutter.h"
 #include "aefin/case_rfa.h"
 #include "aefin/case_run.h"
+#include "aefin/case_sensors.h"
 #include "aefin/case_struct.h"
 #include "aefin/case_wing.h"
 #include "aefin/fem.h"
@@ -54,6 +55,8 @@
 #define AEF_FUZZ_TARGET 10
 #elif defined(AEF_FUZZ_case_run)
 #define AEF_FUZZ_TARGET 11
+#elif defined(AEF_FUZZ_case_sensors)
+#define AEF_FUZZ_TARGET 12
 #else
 #error "build with -DAEF_FUZZ_NAME, NAME one of make fuzz's FUZZ_TARGETS"
 #endif
@@ -160,6 +163,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     CASE_LOAD(aef_case_rfa_t, aef_case_rfa_load);
 #elif AEF_FUZZ_TARGET == 11
     CASE_LOAD(aef_case_run_t, aef_case_run_load);
+#elif AEF_FUZZ_TARGET == 12
+    CASE_LOAD(aef_case_sensors_t, aef_case_sensors_load);
 #else
 #error "unknown AEF_FUZZ_TARGET"
 #endif
