@@ -269,7 +269,8 @@ $(ACC_GEN): $(BUILD)/obj/tests/gen/gen_accuracy_ref.o $(BUILD)/obj/tests/gen/acc
 $(ACC_REF): $(ACC_GEN)
 	$(ACC_GEN) $@
 $(BUILD)/obj/tests/gen/accuracy.o: $(GEN_STAMPS)
-$(BUILD)/obj-f32/tests/gen/accuracy.o $(BUILD)/obj-f32/tests/unit_f32/test_f32_accuracy.o: $(GEN_STAMPS_f32)
+# every float test may include the generated float tables (real_tables.h)
+$(BUILD)/obj-f32/tests/gen/accuracy.o $(patsubst tests/unit_f32/%.c,$(BUILD)/obj-f32/tests/unit_f32/%.o,$(wildcard tests/unit_f32/test_*.c)): $(GEN_STAMPS_f32)
 $(BUILD)/obj-f32/tests/unit_f32/%.o: ALL_CPPFLAGS += -Itests/gen
 # The float tests: float objects, the float tables, the float runtime, and
 # of the test support only the closeness check (no offline code).
