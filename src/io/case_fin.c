@@ -335,7 +335,7 @@ aef_status_t aef_case_fin_load(const char *path, aef_case_fin_t *out, char *err,
     aef_fin_params_t *p;
     const double pi = 3.14159265358979323846;
     size_t i;
-    int rc;
+    int rc, bm, bx, by; /* [ballast] mass, x, y given */
     aef_status_t st = AEF_OK;
     if (path == NULL || out == NULL || err == NULL) {
         return AEF_ERR_NULL;
@@ -420,6 +420,9 @@ aef_status_t aef_case_fin_load(const char *path, aef_case_fin_t *out, char *err,
         }
     }
     /* combinations of keys */
+    bm = c->given[key_index("ballast", "mass")];
+    bx = c->given[key_index("ballast", "x")];
+    by = c->given[key_index("ballast", "y")];
     if (!(p->y_fold < p->span)) {
         st = combo_error(path, "planform", "y_fold", "must be below span", err, err_len);
     } else if (!(p->x_pitch > p->root_le_x && p->x_pitch < p->root_le_x + p->root_chord)) {
@@ -428,13 +431,11 @@ aef_status_t aef_case_fin_load(const char *path, aef_case_fin_t *out, char *err,
     } else if (!(p->x_pitch > p->fold_le_x && p->x_pitch < p->fold_le_x + p->fold_chord)) {
         st = combo_error(path, "shaft", "x", "pitch axis outside the fold chord", err,
                          err_len);
-    } else if (c->given[key_index("ballast", "mass")] &&
-               !(c->given[key_index("ballast", "x")] && c->given[key_index("ballast", "y")])) {
+    } else if (bm && !(bx && by)) {
         st = combo_error(path, "ballast", "mass", "needs its place: [ballast] x and y", err,
                          err_len);
-    } else if (!c->given[key_index("ballast", "mass")] &&
-               (c->given[key_index("ballast", "x")] || c->given[key_index("ballast", "y")])) {
-        st = combo_error(path, "ballast", c->given[key_index("ballast", "x")] ? "x" : "y",
+    } else if (!bm && (bx || by)) {
+        st = combo_error(path, "ballast", bx ? "x" : "y",
                          "a place without a mass: give [ballast] mass", err, err_len);
     } else if (p->ballast_mass > 0.0 && !aef_fin_on_planform(p, p->ballast_x, p->ballast_y)) {
         st = combo_error(path, "ballast", "x", "the point (x, y) is off the fin's planform",

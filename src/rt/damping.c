@@ -6,12 +6,6 @@
 
 #include "aefin/rt/eig.h"
 
-/* x - x is 0 for finite x, NaN for NaN and infinities */
-static int finite(aef_real_t x)
-{
-    return x - x == AEF_R(0.0);
-}
-
 aef_status_t aef_damping_init_cfg(unsigned long signature, size_t size, aef_damping_t *d,
                                   unsigned p, unsigned L, aef_real_t ts, aef_real_t lambda,
                                   aef_real_t f_lo, aef_real_t f_hi)
@@ -23,9 +17,9 @@ aef_status_t aef_damping_init_cfg(unsigned long signature, size_t size, aef_damp
     if (d == NULL) {
         return AEF_ERR_NULL;
     }
-    if (p < 2 || p > AEF_MAX_AR_ORDER || L < p + 2 || L > AEF_MAX_CORR_LAGS || !finite(ts) ||
-        !(ts > AEF_R(0.0)) || !finite(lambda) || !(lambda > AEF_R(0.0) && lambda <= AEF_R(1.0)) ||
-        !finite(f_lo) || !finite(f_hi) || !(f_lo >= AEF_R(0.0) && f_lo < f_hi) ||
+    if (p < 2 || p > AEF_MAX_AR_ORDER || L < p + 2 || L > AEF_MAX_CORR_LAGS || !isfinite(ts) ||
+        !(ts > AEF_R(0.0)) || !isfinite(lambda) || !(lambda > AEF_R(0.0) && lambda <= AEF_R(1.0)) ||
+        !isfinite(f_lo) || !isfinite(f_hi) || !(f_lo >= AEF_R(0.0) && f_lo < f_hi) ||
         !(f_hi * ts <= AEF_R(0.5))) {
         return AEF_ERR_RANGE;
     }
@@ -46,21 +40,23 @@ aef_status_t aef_damping_update(aef_damping_t *d, aef_real_t y)
     if (d == NULL) {
         return AEF_ERR_NULL;
     }
-    if (!finite(y)) {
+    if (!isfinite(y)) {
         d->n = 0; /* no product across the gap */
         return AEF_ERR_NONFINITE;
     }
     c = y;
     d->head = d->head == d->L ? 0u : d->head + 1u;
     d->hist[d->head] = c;
+    /* r(tau) = lambda r(tau) + y_k y_{k-tau}, one pass; lags the history
+     * does not reach yet (after a start or a gap) only decay */
     top = d->n < d->L ? (unsigned)d->n : d->L;
-    for (tau = 0; tau <= d->L; ++tau) {
-        d->r[tau] *= d->lambda;
-    }
     i = d->head;
     for (tau = 0; tau <= top; ++tau) {
-        d->r[tau] = AEF_MAC(d->r[tau], c, d->hist[i]);
+        d->r[tau] = AEF_MAC(d->lambda * d->r[tau], c, d->hist[i]);
         i = i == 0 ? d->L : i - 1u;
+    }
+    for (; tau <= d->L; ++tau) {
+        d->r[tau] *= d->lambda;
     }
     ++d->n;
     return AEF_OK;
