@@ -49,8 +49,9 @@ static void section_q(double k, double a, double mu, double complex *Q)
 }
 
 /* The section's GAF table (k from 0.02 to 3, denser at low k) and the
- * 300 reduced frequencies the k-method sweeps. */
-static void section_table(aef_gaf_interp_t *gi, double *ks)
+ * 300 reduced frequencies the k-method sweeps, for the axis a and the
+ * mass ratio mu. */
+static void section_table_of(aef_gaf_interp_t *gi, double *ks, double a, double mu)
 {
     enum { NT = 60 };
     double kt[NT];
@@ -58,12 +59,18 @@ static void section_table(aef_gaf_interp_t *gi, double *ks)
     unsigned i;
     for (i = 0; i < NT; ++i) {
         kt[i] = 0.02 * pow(150.0, (double)i / (NT - 1));
-        section_q(kt[i], -0.5, 100.0, Q + 4 * i);
+        section_q(kt[i], a, mu, Q + 4 * i);
     }
     assert_int_equal(aef_gaf_interp_init(gi, NT, 2, kt, Q), AEF_OK);
     for (i = 0; i < 300; ++i) {
         ks[i] = 0.03 * pow(90.0, (double)i / 299.0);
     }
+}
+
+/* The published section's table (a = -0.5, mu = 100). */
+static void section_table(aef_gaf_interp_t *gi, double *ks)
+{
+    section_table_of(gi, ks, -0.5, 100.0);
 }
 
 /* The section's problem with stiffness K (M and the table shared). */
@@ -416,11 +423,77 @@ static void test_atmosphere(void **state)
     assert_int_equal(aef_atmosphere(-1.0, &at), AEF_ERR_RANGE);
 }
 
+/*
+ * How close a bending-torsion pair's k-method branches come at flutter,
+ * measured as the report measures the fold and the pitch branches (its
+ * Fig. 7 row, tools/run_paper.c): the unstable branch at the flutter
+ * frequency, the other read at U_f at its first crossing (from high k
+ * down), their gap over the gap in vacuo. The section has the reference
+ * paper's frequency ratio (fold / pitch 48.12 / 159.0, 0.30) and the
+ * inertial coupling its Table 2 allows: fitting a fold and a pitch
+ * rotation with inertial coupling c = S^2 / (M_fold I_pitch) to the
+ * three root stiffnesses' fold and pitch frequencies keeps the uncoupled
+ * fold frequency the same (within 0.03 Hz) only near c = 0.12
+ * (data/fin/README.md), so x_alpha = sqrt(0.12) r_alpha with r_alpha 0.5.
+ * The statement checked (the README's reason why Fig. 7's merge is not
+ * reached): up to a mass ratio of 100 the gap stays above 10 % for every
+ * axis from 0.2 semichords ahead of midchord to 0.6 behind; a merge
+ * (under 10 %) takes a mass ratio of 400 with the axis 0.6 semichords
+ * behind midchord (80 % chord) and the centre of gravity behind that.
+ */
+static double section_gap(double a, double mu, double *speed)
+{
+    const double ra = 0.5, xa = sqrt(0.12) * ra, wh = 48.12 / 159.0;
+    const double M[4] = {1.0, xa, xa, ra * ra};
+    const double complex K[4] = {wh * wh, 0.0, 0.0, ra * ra};
+    /* in vacuo: (r^2 - x^2) l^2 - (w_h^2 r^2 + r^2) l + w_h^2 r^2 = 0, l = w^2 */
+    const double qa = ra * ra - xa * xa, qb = -(wh * wh + 1.0) * ra * ra, qc = wh * wh * ra * ra;
+    const double disc = sqrt(qb * qb - 4.0 * qa * qc);
+    const double w1 = sqrt((-qb - disc) / (2.0 * qa)), w2 = sqrt((-qb + disc) / (2.0 * qa));
+    double ks[300], wo = NAN;
+    aef_vg_point_t out[2 * 300], fl;
+    aef_gaf_interp_t gi;
+    aef_vg_problem_t p;
+    unsigned j, branch, other;
+    section_table_of(&gi, ks, a, mu);
+    p = section_problem(M, K, &gi);
+    assert_int_equal(aef_vg_flutter(&p, 300, ks, out, &branch, &fl), AEF_OK);
+    other = 1u - branch;
+    for (j = 0; j + 1 < 300; ++j) {
+        const aef_vg_point_t *u0 = out + other * 300 + j, *u1 = u0 + 1;
+        if ((u0->U - fl.U) * (u1->U - fl.U) <= 0.0 && u1->U != u0->U) {
+            wo = u0->omega + (fl.U - u0->U) / (u1->U - u0->U) * (u1->omega - u0->omega);
+            break;
+        }
+    }
+    aef_gaf_interp_free(&gi);
+    *speed = fl.U;
+    return fabs(fl.omega - wo) / (w2 - w1);
+}
+
+static void test_section_merge(void **state)
+{
+    static const double as[5] = {-0.2, 0.0, 0.2, 0.4, 0.6};
+    double U, gap, lowest = 1.0;
+    unsigned i;
+    (void)state;
+    for (i = 0; i < 5; ++i) {
+        gap = section_gap(as[i], 100.0, &U);
+        print_message("mu 100, a %+.1f: U/(b w_a) %.3f, gap %.3f\n", as[i], U, gap);
+        lowest = fmin(lowest, gap);
+    }
+    assert_true(lowest > 0.10); /* the report's merge rule: 10 % */
+    gap = section_gap(0.6, 400.0, &U);
+    print_message("mu 400, a +0.6: U/(b w_a) %.3f, gap %.3f\n", U, gap);
+    assert_true(gap < 0.10);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_section_flutter),
         cmocka_unit_test(test_section_flutter_mode),
+        cmocka_unit_test(test_section_merge),
         cmocka_unit_test(test_interp),
         cmocka_unit_test(test_iterative_vg),
         cmocka_unit_test(test_dyn_table),
