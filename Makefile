@@ -272,6 +272,10 @@ $(BUILD)/obj/tests/gen/accuracy.o: $(GEN_STAMPS)
 # every float test may include the generated float tables (real_tables.h)
 $(BUILD)/obj-f32/tests/gen/accuracy.o $(patsubst tests/unit_f32/%.c,$(BUILD)/obj-f32/tests/unit_f32/%.o,$(wildcard tests/unit_f32/test_*.c)): $(GEN_STAMPS_f32)
 $(BUILD)/obj-f32/tests/unit_f32/%.o: ALL_CPPFLAGS += -Itests/gen
+# the estimator's freeplay scenario (tests/gen/est_track.c), in either type
+$(BUILD)/obj/tests/unit/test_estimator.o: ALL_CPPFLAGS += -Itests/gen
+$(BUILD)/tests/test_estimator: $(BUILD)/obj/tests/gen/est_track.o
+$(BUILD)/tests/test_estimator_f32: $(BUILD)/obj-f32/tests/gen/est_track.o
 # The float tests: float objects, the float tables, the float runtime, and
 # of the test support only the closeness check (no offline code).
 $(TESTS_F32): $(BUILD)/tests/%: $(BUILD)/obj-f32/tests/unit_f32/%.o \

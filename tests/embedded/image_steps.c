@@ -56,6 +56,14 @@
  * median and maximum of each call, the mode's instructions and those of
  * one of the flutter search's evaluations.
  *
+ * Then the state estimator (aefin/rt/estimator.h) on those monitored
+ * steps' samples, from their first state: aef_est_init (the gains at
+ * once), STEPS_MONITOR aef_est_step, each timed, and the gains again in
+ * slices of one normal step's work (aef_est_gains_run), each timed.
+ * Compared with the host: the joint estimate every STEPS_PRINT_MONITOR
+ * steps ("xe" lines) and the doubling steps, slices and work ("pe"
+ * lines). Figures: the monitor-summary line's last five fields.
+ *
  * Last, the change of Mach (case root_mach): the root case's table as a
  * schedule over Mach (aefin/rt/schedule.h; Mach 0.5 and 0.7 of one fit),
  * flown from the root case's settled state at Mach 0.7, then changed to
@@ -66,6 +74,7 @@
 #include <stdio.h>
 
 #include "aefin/rt/damping.h"
+#include "aefin/rt/estimator.h"
 #include "aefin/rt/margin.h"
 #include "aefin/rt/schedule.h"
 #include "aefin/rt/sensors.h"
@@ -603,23 +612,99 @@ static aef_status_t change(const steps_case_t *c, uint32_t empty, steps_change_t
 
 #define STEPS_MONITOR 1000u
 #define STEPS_PRINT_MONITOR 100u
-static uint32_t mon_sens[STEPS_MONITOR], mon_upd[STEPS_MONITOR];
+static uint32_t mon_sens[STEPS_MONITOR], mon_upd[STEPS_MONITOR], mon_est[STEPS_MONITOR];
+static aef_real_t mon_y[STEPS_MONITOR][AEF_MAX_SENSORS];
+static aef_real_t mon_x0[AEF_MAX_STATES];
 static aef_damping_t dmp;
 static aef_margin_ws_t mws;
+static aef_est_t est;
+static aef_est_ws_t ews;
+
+/* The state estimator on the samples y of the monitored steps (above),
+ * from their first state: its gains at once (aef_est_init), then
+ * STEPS_MONITOR aef_est_step, then the gains again in slices of one normal
+ * step's work; the joint estimate every STEPS_PRINT_MONITOR steps ("xe"
+ * lines). Its figures go to *init, the step's median and maximum, the
+ * slices' count and largest (instructions on the target, ticks on the
+ * host). Every measured output but the joint is used: noise variances of
+ * 1e-2 (m/s^2)^2 and 1e-6 rad^2, qacc 1e-2. */
+static aef_status_t estimate(const steps_case_t *c, uint32_t empty, uint32_t *init,
+                             uint32_t *smed, uint32_t *smax, unsigned long *slices,
+                             uint32_t *slice_max)
+{
+    const aef_model_t *m = aef_sim_active(&sim)->ssm.model;
+    aef_real_t r[AEF_MAX_SENSORS];
+    uint32_t a, b;
+    unsigned k, mask = 0u;
+    int done = 0;
+    aef_status_t st = aef_sim_set_state(&sim, mon_x0, sim.t);
+    for (k = 0; k < m->n_y; ++k) {
+        r[k] = (int)m->sensor_kind[k] == AEF_SENSOR_ACCEL ? AEF_R(1e-2) : AEF_R(1e-6);
+        mask |= (int)m->sensor_kind[k] == AEF_SENSOR_ESTIMATE ? 0u : 1u << k;
+    }
+    a = timer_now();
+    if (st == AEF_OK) {
+        st = aef_est_init(&est, &sim, mask, r, NULL, AEF_R(1e-2), &ews);
+    }
+    b = timer_now();
+    *init = net_ticks(a, b, empty);
+    for (k = 0; k < STEPS_MONITOR && st == AEF_OK; ++k) {
+        aef_real_t e = AEF_R(0.0);
+        a = timer_now();
+        st = aef_est_step(&est, NULL, mon_y[k]);
+        b = timer_now();
+        mon_est[k] = net_ticks(a, b, empty);
+        if (st == AEF_OK && k % STEPS_PRINT_MONITOR == 0u) {
+            st = aef_est_joint(&est, 0, &e, NULL);
+            printf("xe%s %u %.17g\n", c->name, k, (double)e);
+        }
+    }
+    if (st == AEF_OK) {
+        st = aef_est_gains_begin(&est, &ews);
+    }
+    *slices = 0;
+    *slice_max = 0;
+    while (st == AEF_OK && !done) {
+        uint32_t t;
+        a = timer_now();
+        st = aef_est_gains_run(&est, &ews, aef_sim_step_work(&sim), &done);
+        b = timer_now();
+        t = net_ticks(a, b, empty);
+        *slice_max = t > *slice_max ? t : *slice_max;
+        ++*slices;
+    }
+    if (st != AEF_OK) {
+        printf("error %s: %s in the estimator\n", c->name, aef_status_str(st));
+        return st;
+    }
+    printf("pe%s %u %u %lu %lu\n", c->name, est.iters[0], est.iters[est.nconf - 1], *slices,
+           ews.work);
+#ifdef __arm__
+    med_max(mon_est, STEPS_MONITOR, smed, smax);
+#else
+    *smed = *smax = 0u;
+#endif
+    return AEF_OK;
+}
 
 /* The monitoring calls after the change (above); prints the figures. */
 static aef_status_t monitor(const steps_case_t *c, uint32_t empty)
 {
     aef_real_t y[AEF_MAX_SENSORS], f = 0, z = 0;
     const aef_model_t *m = aef_sim_active(&sim)->ssm.model;
-    uint32_t a, b, mode_ticks, eval_ticks;
+    uint32_t a, b, mode_ticks, eval_ticks, est_init, est_med, est_max, est_slice;
+    unsigned long est_slices;
     unsigned k;
     aef_status_t st = aef_damping_init(&dmp, 8, 64, c->h, AEF_R(1.0), AEF_R(20.0), AEF_R(400.0));
     if (st == AEF_OK && m->n_y == 0) {
         printf("error %s: the table has no sensor outputs\n", c->name);
         st = AEF_ERR_RANGE;
     }
+    for (k = 0; k < aef_sim_active(&sim)->ssm.nx; ++k) {
+        mon_x0[k] = aef_sim_state(&sim)[k];
+    }
     for (k = 0; k < STEPS_MONITOR && st == AEF_OK; ++k) {
+        unsigned i;
         st = aef_sim_step(&sim, NULL);
         if (st != AEF_OK) {
             break;
@@ -628,6 +713,9 @@ static aef_status_t monitor(const steps_case_t *c, uint32_t empty)
         st = aef_sensors_eval(&aef_sim_active(&sim)->ssm, aef_sim_state(&sim), NULL, y);
         b = timer_now();
         mon_sens[k] = net_ticks(a, b, empty);
+        for (i = 0; i < m->n_y; ++i) {
+            mon_y[k][i] = y[i];
+        }
         a = timer_now();
         (void)aef_damping_update(&dmp, y[0]);
         b = timer_now();
@@ -658,20 +746,31 @@ static aef_status_t monitor(const steps_case_t *c, uint32_t empty)
         }
         st = AEF_OK;
     }
+    st = estimate(c, empty, &est_init, &est_med, &est_max, &est_slices, &est_slice);
+    if (st != AEF_OK) {
+        return st;
+    }
 #ifdef __arm__
     {
         uint32_t ms, xs, mu, xu;
         med_max(mon_sens, STEPS_MONITOR, &ms, &xs);
         med_max(mon_upd, STEPS_MONITOR, &mu, &xu);
         /* run.sh: name n_y sensors-median sensors-max update-median update-max mode
-         * flutter-evaluation */
-        printf("# monitor-summary %s %u %lu %lu %lu %lu %lu %lu\n", c->name, m->n_y,
-               instructions(ms), instructions(xs), instructions(mu), instructions(xu),
-               instructions(mode_ticks), instructions(eval_ticks));
+         * flutter-evaluation estimator-median estimator-max gains-at-once
+         * gain-slices largest-gain-slice */
+        printf("# monitor-summary %s %u %lu %lu %lu %lu %lu %lu %lu %lu %lu %lu %lu\n", c->name,
+               m->n_y, instructions(ms), instructions(xs), instructions(mu), instructions(xu),
+               instructions(mode_ticks), instructions(eval_ticks), instructions(est_med),
+               instructions(est_max), instructions(est_init), est_slices,
+               instructions(est_slice));
     }
 #else
     (void)mode_ticks;
     (void)eval_ticks;
+    (void)est_med;
+    (void)est_max;
+    (void)est_init;
+    (void)est_slice;
     printf("# monitor %s: %u sensor outputs, host build (no instruction counts)\n", c->name,
            m->n_y);
 #endif

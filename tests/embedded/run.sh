@@ -184,6 +184,15 @@ if [ $bench -eq 0 ]; then
     echo "(sens: aef_sensors_eval of the table's outputs; upd: aef_damping_update, order 8," \
          "64 lags; mode: one aef_damping_mode; flutter-ev: one evaluation of" \
          "aef_flutter_speed's search, a state-space build and eigenvalue solve)"
+    echo "state estimator on those steps' samples (every measured output), instructions"
+    printf '%-11s %-6s %-11s %9s %9s %11s %7s %10s %9s\n' target real table est-med est-max \
+        gains-once slices slice-max max/step
+    sums monitor | awk '{ printf "%-11s %-6s %-11s %9d %9d %11d %7d %10d %9.2f\n",
+        $1, $2, $3, $11, $12, $13, $14, $15, $15 / $11 }'
+    echo "(est: aef_est_step, a step, the sensors and the correction; gains-once: aef_est_init," \
+         "every configuration's Riccati equation at once; slices: aef_est_gains_run of one" \
+         "normal step's work per tick after a condition change; max/step: the largest slice" \
+         "/ the estimator's median step)"
     # The 2 kHz loop of a 168 MHz M4F: 84000 cycles a tick. Instructions
     # are taken as the cycle estimate (qemu counts instructions, not
     # cycles: an M4F's FPU and load/store instructions mostly take one or
