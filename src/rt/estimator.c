@@ -228,8 +228,10 @@ static aef_real_t memory_factor(const aef_model_t *m, aef_real_t h)
 /* Copy the finished job's results into the estimator. */
 static void publish(aef_est_t *e, const aef_est_ws_t *ws)
 {
-    const size_t nl = (size_t)e->nx * e->nm;
+    const size_t nl = (size_t)e->nx * ws->nm;
     unsigned c;
+    e->nm = ws->nm;
+    memcpy(e->meas, ws->meas, sizeof e->meas);
     for (c = 0; c < ws->nconf; ++c) {
         memcpy(e->gain[c], ws->gain[c], nl * sizeof e->gain[0][0]);
         memcpy(e->var_y[c], ws->var_y[c], e->ny * sizeof e->var_y[0][0]);
@@ -245,7 +247,7 @@ static void publish(aef_est_t *e, const aef_est_ws_t *ws)
 static unsigned long unit(aef_est_t *e, aef_est_ws_t *ws)
 {
     const aef_sim_bank_t *b = ws->bank;
-    const unsigned nx = e->nx, n = e->n, nm = e->nm, c = ws->c;
+    const unsigned nx = e->nx, n = e->n, nm = ws->nm, c = ws->c;
     const unsigned long sq = (unsigned long)nx * nx;
     const double h = (double)b->h;
     unsigned i = ws->i, k;
@@ -264,7 +266,7 @@ static unsigned long unit(aef_est_t *e, aef_est_ws_t *ws)
         return nx;
     }
     case J_SETC:
-        output_row_wide(e, ws, c, e->meas[i]);
+        output_row_wide(e, ws, c, ws->meas[i]);
         memcpy(ws->c_rows + (size_t)i * nx, ws->v, nx * sizeof ws->v[0]);
         if (++ws->i == nm) {
             ws->i = 0;
@@ -276,7 +278,7 @@ static unsigned long unit(aef_est_t *e, aef_est_ws_t *ws)
             double s = 0.0;
             unsigned l;
             for (l = 0; l < nm; ++l) {
-                s += ws->c_rows[l * nx + i] * ws->c_rows[l * nx + k] / (double)e->r[e->meas[l]];
+                s += ws->c_rows[l * nx + i] * ws->c_rows[l * nx + k] / (double)e->r[ws->meas[l]];
             }
             ws->g[i * nx + k] = s;
         }
@@ -387,7 +389,7 @@ static unsigned long unit(aef_est_t *e, aef_est_ws_t *ws)
         unsigned j, l;
         for (k = 0; k < nm; ++k) {
             for (j = 0; j < nm; ++j) {
-                double s = k == j ? (double)e->r[e->meas[k]] : 0.0;
+                double s = k == j ? (double)e->r[ws->meas[k]] : 0.0;
                 for (l = 0; l < nx; ++l) {
                     s += ws->c_rows[k * nx + l] * ws->pc[l * nm + j];
                 }
@@ -490,6 +492,7 @@ static unsigned long unit(aef_est_t *e, aef_est_ws_t *ws)
 aef_status_t aef_est_gains_begin(aef_est_t *est, aef_est_ws_t *ws)
 {
     const aef_sim_bank_t *b;
+    unsigned c;
     if (est == NULL || ws == NULL || est->sim == NULL) {
         return AEF_ERR_NULL;
     }
@@ -497,6 +500,15 @@ aef_status_t aef_est_gains_begin(aef_est_t *est, aef_est_ws_t *ws)
         return AEF_ERR_RANGE;
     }
     b = aef_sim_active(est->sim);
+    ws->nm = 0;
+    for (c = 0; c < est->ny; ++c) {
+        if (((est->mask & ~est->exclude) >> c) & 1u) {
+            ws->meas[ws->nm++] = c;
+        }
+    }
+    if (ws->nm == 0) {
+        return AEF_ERR_RANGE;
+    }
     memset(ws->var_j, 0, sizeof ws->var_j);
     ws->bank = b;
     ws->nconf = b->nconf;
@@ -538,6 +550,25 @@ aef_status_t aef_est_gains_run(aef_est_t *est, aef_est_ws_t *ws, unsigned long b
         }
     }
     return AEF_OK;
+}
+
+aef_status_t aef_est_exclude(aef_est_t *est, aef_est_ws_t *ws, unsigned exclude)
+{
+    unsigned old;
+    aef_status_t st;
+    if (est == NULL || ws == NULL) {
+        return AEF_ERR_NULL;
+    }
+    if ((est->mask & ~exclude) == 0u) {
+        return AEF_ERR_RANGE;
+    }
+    old = est->exclude;
+    est->exclude = exclude;
+    st = aef_est_gains_begin(est, ws);
+    if (st != AEF_OK) {
+        est->exclude = old;
+    }
+    return st;
 }
 
 aef_status_t aef_est_gains(aef_est_t *est, aef_est_ws_t *ws)
@@ -601,7 +632,7 @@ aef_status_t aef_est_init_cfg(unsigned long signature, size_t size, aef_est_t *e
         est->r[i] = r[i];
         est->ymax[i] = ymax != NULL ? ymax[i] : AEF_R(0.0);
         if (((mask >> i) & 1u) && (int)m->sensor_kind[i] != AEF_SENSOR_ESTIMATE) {
-            est->meas[est->nm++] = i;
+            est->mask |= 1u << i;
         }
     }
     return aef_est_gains(est, ws);
@@ -633,6 +664,9 @@ aef_status_t aef_est_step(aef_est_t *est, const aef_real_t *u, const aef_real_t 
     for (k = 0; k < est->nm; ++k) {
         const unsigned j = est->meas[k];
         est->innov[j] = AEF_R(0.0);
+        if ((est->exclude >> j) & 1u) {
+            continue; /* excluded: its gains are being recomputed without it */
+        }
         if (!isfinite(y[j])) {
             out = AEF_ERR_NONFINITE;
         } else if (est->ymax[j] > AEF_R(0.0) && AEF_FABS(y[j]) > est->ymax[j]) {

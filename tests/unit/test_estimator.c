@@ -349,6 +349,37 @@ static void test_gains_in_slices(void **state)
     assert_int_equal(aef_est_gains_begin(NULL, &ws), AEF_ERR_NULL);
 }
 
+/* A failed sensor left out: aef_est_exclude skips its samples at once
+ * (no status) and the gains without it equal, to the bit, those of an
+ * estimator made without it; taking it back restores the first gains. */
+static void test_exclude(void **state)
+{
+    static aef_est_t ref;
+    const double r[3] = {0.01, 1e-6, 1.0};
+    double y[3] = {0.0, (double)NAN, 0.0};
+    (void)state;
+    aef_test_section(&sec, 0.01);
+    assert_int_equal(aef_sim_init(&fsim, &sec.model, 0.5 * 6.2851 * 25.0, RHO, H), AEF_OK);
+    assert_int_equal(aef_est_init(&ref, &fsim, 1u, r, NULL, 1.0, &ws), AEF_OK);
+    assert_int_equal(aef_est_init(&est, &fsim, 3u, r, NULL, 1.0, &ws), AEF_OK);
+    assert_int_equal(est.nm, 2u);
+    assert_int_equal(aef_est_step(&est, NULL, y), AEF_ERR_NONFINITE); /* the encoder's NaN */
+    assert_int_equal(aef_est_exclude(&est, &ws, 2u), AEF_OK);
+    assert_int_equal(aef_est_step(&est, NULL, y), AEF_OK); /* excluded: not a bad sample */
+    assert_int_equal(est.nm, 2u);                           /* until the gains are done */
+    assert_int_equal(aef_est_gains(&est, &ws), AEF_OK);
+    assert_int_equal(est.nm, 1u);
+    assert_memory_equal(est.gain[0], ref.gain[0], est.nx * sizeof est.gain[0][0]);
+    assert_memory_equal(est.gain[1], ref.gain[1], est.nx * sizeof est.gain[0][0]);
+    assert_int_equal(aef_est_step(&est, NULL, y), AEF_OK);
+    assert_int_equal(aef_est_exclude(&est, &ws, 3u), AEF_ERR_RANGE); /* nothing left */
+    assert_int_equal(est.exclude, 2u);
+    assert_int_equal(aef_est_exclude(&est, &ws, 0u), AEF_OK);
+    assert_int_equal(aef_est_gains(&est, &ws), AEF_OK);
+    assert_int_equal(est.nm, 2u);
+    assert_int_equal(aef_est_exclude(NULL, &ws, 0u), AEF_ERR_NULL);
+}
+
 static void test_bad_arguments(void **state)
 {
     const double r[3] = {0.01, 1.0, 1.0}, bad_r[3] = {0.0, 1.0, 1.0},
@@ -398,6 +429,7 @@ int main(void)
         cmocka_unit_test(test_linear_consistency),
         cmocka_unit_test(test_freeplay_tracking),
         cmocka_unit_test(test_gains_in_slices),
+        cmocka_unit_test(test_exclude),
         cmocka_unit_test(test_bad_arguments),
     };
     return cmocka_run_group_tests_name("estimator", tests, NULL, NULL);

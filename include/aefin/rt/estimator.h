@@ -89,8 +89,10 @@ extern "C" {
 typedef struct aef_est {
     aef_sim_t *sim;      /* the model's propagator; its state is the estimate */
     unsigned nx, n, ny;  /* states, DOFs, the table's outputs */
-    unsigned nm;         /* measured outputs used */
+    unsigned nm;         /* measured outputs the gains use */
     unsigned meas[AEF_MAX_SENSORS]; /* their indices among the ny */
+    unsigned mask;       /* the measured outputs given to init, bit i for output i */
+    unsigned exclude;    /* outputs excluded since (aef_est_exclude) */
     aef_real_t r[AEF_MAX_SENSORS];    /* measurement noise variance per output (units^2) */
     aef_real_t ymax[AEF_MAX_SENSORS]; /* |y| above it is out of range; 0: no limit */
     aef_real_t qacc;     /* process noise spectral density, (modal unit)^2 / s^3 */
@@ -139,6 +141,7 @@ typedef struct aef_est_ws {
     aef_real_t var_y[AEF_MAX_CONFIGS][AEF_MAX_SENSORS];
     aef_real_t var_j[AEF_MAX_CONFIGS][AEF_MAX_JOINTS];
     unsigned iters[AEF_MAX_CONFIGS];
+    unsigned nm, meas[AEF_MAX_SENSORS]; /* the measured outputs it is for */
     const aef_sim_bank_t *bank; /* the condition it is for (the active bank at begin) */
     aef_real_t rho;
     double change, hmax;
@@ -207,6 +210,18 @@ aef_status_t aef_est_init_cfg(unsigned long signature, size_t size, aef_est_t *e
  */
 aef_status_t aef_est_gains(aef_est_t *est, aef_est_ws_t *ws);
 aef_status_t aef_est_gains_begin(aef_est_t *est, aef_est_ws_t *ws);
+
+/*
+ * aef_est_exclude: leave out the outputs whose bit is set in exclude (a
+ * failed sensor: aefin/rt/lco_watch.h's faults; 0 takes every output of
+ * init back): from the next step their samples are not used (no status),
+ * and a gains' computation without them begins (aef_est_gains_begin; run
+ * it with aef_est_gains_run, or at once with aef_est_gains). Until it
+ * completes the previous gains serve the remaining outputs. AEF_ERR_NULL,
+ * AEF_ERR_RANGE (nothing measured would remain: nothing changed), and
+ * aef_est_gains_begin's statuses.
+ */
+aef_status_t aef_est_exclude(aef_est_t *est, aef_est_ws_t *ws, unsigned exclude);
 aef_status_t aef_est_gains_run(aef_est_t *est, aef_est_ws_t *ws, unsigned long budget,
                                int *done);
 
