@@ -37,6 +37,9 @@ static const subcommand_t subcommands[] = {
      "out/sim"},
     {"sweep", aef_cmd_sweep, "airspeed sweeps up and down in the time domain: bifurcation diagram",
      "out/sweep"},
+    {"monitor", aef_cmd_monitor,
+     "a recording replayed through the runtime's estimator, LCO watch and alarms",
+     "out/monitor"},
     {"run", aef_cmd_run, "the whole analysis of a fin case, stage by stage, and its report",
      NULL},
 };

@@ -51,6 +51,7 @@
 #include "aefin/rt/sim.h"
 #include "cli.h"
 #include "commands.h"
+#include "sim_record.h"
 
 static const char cmd[] = "sim";
 
@@ -74,14 +75,24 @@ static void usage(FILE *fp)
             "  --integrator I   runtime, cvode or both (default runtime)\n"
             "  --transient F    fraction of the record rejected before the classification\n"
             "                   (default 0.5)\n"
+            "  --record FILE    a recording for aefin monitor: the sensors' outputs at each\n"
+            "                   dt with noise, and the joints' true deflection (from CVODE\n"
+            "                   when it runs, else the runtime)\n"
+            "  --moment-noise S a random root moment of sd S N m, flat up to --noise-band\n"
+            "  --noise-band F   its bandwidth, Hz (default 200)\n"
+            "  --accel-noise A  accelerometer noise sd, m/s^2 (default 0)\n"
+            "  --angle-noise R  position outputs' noise sd, rad or m (default 0)\n"
+            "  --seed N         the noises' seed (default 1)\n"
             "  -o DIR           output directory (default out/sim; created)\n");
 }
 
-/* One run's record: n samples of [signal, pitch, q (n)]. */
+/* One run's record: n samples of [signal, pitch, q (n)], and of the
+ * whole state (nx) for a recording. */
 typedef struct rec {
     const aef_model_t *m;
-    unsigned nq, ns, cap;
-    double *v; /* ns x (2 + nq) */
+    unsigned nq, ns, cap, nx;
+    double *v;  /* ns x (2 + nq) */
+    double *xs; /* ns x nx, or NULL */
 } rec_t;
 
 static void rec_add(rec_t *r, const double *x)
@@ -99,6 +110,9 @@ static void rec_add(rec_t *r, const double *x)
     }
     row[0] = aef_model_signal(r->m, x);
     row[1] = p;
+    if (r->xs != NULL) {
+        memcpy(r->xs + (size_t)r->ns * r->nx, x, r->nx * sizeof *x);
+    }
     ++r->ns;
 }
 
@@ -230,7 +244,9 @@ int aef_cmd_sim(int argc, char **argv)
                                        "bias", "frequency", "h2", "h3", "steps"};
     static const char *const su[10] = {"-", "-", "-", "-", "signal", "signal", "Hz", "-", "-",
                                        "-"};
-    const char *blob_path = NULL, *dir = "out/sim", *input = NULL;
+    const char *blob_path = NULL, *dir = "out/sim", *input = NULL, *record = NULL;
+    aef_record_opts_t ro = {0.0, 200.0, 0.0, 0.0, 1ul};
+    int have_in;
     aef_input_series_t in;
     double U = 0.0, rho = 1.225, T = 10.0, dt = 1e-3, A = 2.0, transient = 0.5, impulse = 0.0;
     double mode_a = 0.0;
@@ -258,6 +274,25 @@ int aef_cmd_sim(int argc, char **argv)
             bdf = 1;
         } else if (strcmp(o, "--input") == 0 && a + 1 < argc) {
             input = argv[++a];
+        } else if (strcmp(o, "--record") == 0 && a + 1 < argc) {
+            record = argv[++a];
+        } else if (strcmp(o, "--seed") == 0 && a + 1 < argc) {
+            long sd;
+            if (aef_cli_int(cmd, o, argv[++a], 0, 2147483647L, &sd) != 0) {
+                return 2;
+            }
+            ro.seed = (unsigned long)sd;
+        } else if (strcmp(o, "--noise-band") == 0 && a + 1 < argc) {
+            if (aef_cli_double(cmd, o, argv[++a], 0.0, 1e9, &ro.band) != 0) {
+                return 2;
+            }
+        } else if (a + 1 < argc && (strcmp(o, "--moment-noise") == 0 ||
+                                    strcmp(o, "--accel-noise") == 0 ||
+                                    strcmp(o, "--angle-noise") == 0)) {
+            double *dst = o[2] == 'm' ? &ro.moment_sd : o[3] == 'c' ? &ro.accel_sd : &ro.angle_sd;
+            if (aef_cli_double(cmd, o, argv[++a], 0.0, 1e9, dst) != 0) {
+                return 2;
+            }
         } else if (strcmp(o, "--mode") == 0 && a + 1 < argc) {
             if (sscanf(argv[++a], "%ld:%lf", &mode_k, &mode_a) != 2 || mode_k < 1 ||
                 !isfinite(mode_a)) {
@@ -306,6 +341,12 @@ int aef_cmd_sim(int argc, char **argv)
             return 1;
         }
     }
+    if (ro.moment_sd > 0.0 && aef_record_noise(&in, T, dt, &ro) != AEF_OK) {
+        aef_cli_error(cmd, "%s", aef_status_str(AEF_ERR_NOMEM));
+        aef_input_free(&in);
+        return 1;
+    }
+    have_in = in.n > 0;
     st = aef_table_read_blob(blob_path, &blob, &m);
     if (st != AEF_OK) {
         aef_cli_error(cmd, "%s: %s (a blob of aefin tables?)", blob_path, aef_status_str(st));
@@ -315,6 +356,7 @@ int aef_cmd_sim(int argc, char **argv)
     {
         /* the start: along the joint's (root's) row, at rest */
         const unsigned n = m.nm + m.na;
+        unsigned j;
         if (mode_k > 0) {
             if ((unsigned long)mode_k > n) {
                 aef_cli_error(cmd, "--mode: the table has %u coordinates", n);
@@ -340,10 +382,16 @@ int aef_cmd_sim(int argc, char **argv)
             rec[k].nq = n;
             rec[k].ns = 0;
             rec[k].cap = (unsigned)(T / dt) + 2;
+            rec[k].nx = 2 * n + m.nl;
             rec[k].v = malloc((size_t)rec[k].cap * (2 + n) * sizeof(double));
-            if (rec[k].v == NULL) {
+            rec[k].xs = record != NULL ? malloc((size_t)rec[k].cap * rec[k].nx * sizeof(double))
+                                       : NULL;
+            if (rec[k].v == NULL || (record != NULL && rec[k].xs == NULL)) {
                 aef_cli_error(cmd, "%s", aef_status_str(AEF_ERR_NOMEM));
-                free(rec[0].v);
+                for (j = 0; j <= k; ++j) {
+                    free(rec[j].v);
+                    free(rec[j].xs);
+                }
                 free(blob);
                 aef_input_free(&in);
                 return 1;
@@ -375,10 +423,10 @@ int aef_cmd_sim(int argc, char **argv)
             rec_add(&rec[0], x0);
             while (st == AEF_OK && rec[0].ns < (unsigned)(T / dt) + 1) {
                 double u[AEF_MAX_INPUTS];
-                if (input != NULL) {
+                if (have_in) {
                     aef_input_at(sim.t + 0.5 * dt, u, &in);
                 }
-                st = aef_sim_step(&sim, input != NULL ? u : NULL);
+                st = aef_sim_step(&sim, have_in ? u : NULL);
                 rec_add(&rec[0], aef_sim_state(&sim));
             }
             if (st == AEF_DIVERGED) {
@@ -392,7 +440,7 @@ int aef_cmd_sim(int argc, char **argv)
             aef_cvode_opts_default(&co);
             co.dt_out = dt;
             co.bdf = bdf;
-            if (input != NULL) {
+            if (have_in) {
                 co.input = aef_input_at;
                 co.input_ctx = &in;
             }
@@ -478,6 +526,13 @@ int aef_cmd_sim(int argc, char **argv)
         if (st == AEF_OK) {
             st = write_rec(dir, k == 0 ? "runtime.csv" : "cvode.csv", &rec[k], dt);
         }
+        if (st == AEF_OK && record != NULL && (k == 1 || !run[1])) {
+            st = aef_record_write(record, &m, U, rho, rec[k].xs, rec[k].ns, dt, &in, &ro);
+            if (st == AEF_OK) {
+                aef_cli_progress(cmd, "wrote the recording %s (%s, %u samples)", record,
+                                 k == 0 ? "runtime" : "CVODE", rec[k].ns);
+            }
+        }
     }
     if (st == AEF_OK) {
         char *path = aef_cli_join(dir, "summary.csv");
@@ -503,6 +558,8 @@ int aef_cmd_sim(int argc, char **argv)
     }
     free(rec[0].v);
     free(rec[1].v);
+    free(rec[0].xs);
+    free(rec[1].xs);
     free(blob);
     aef_input_free(&in);
     return rc;

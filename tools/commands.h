@@ -16,6 +16,7 @@ int aef_cmd_rfa(int argc, char **argv);
 int aef_cmd_tables(int argc, char **argv);
 int aef_cmd_sim(int argc, char **argv);
 int aef_cmd_sweep(int argc, char **argv);
+int aef_cmd_monitor(int argc, char **argv);
 int aef_cmd_run(int argc, char **argv);
 
 #endif /* AEFIN_TOOLS_COMMANDS_H */

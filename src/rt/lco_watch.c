@@ -15,24 +15,27 @@ void aef_watch_params_default(aef_watch_params_t *p)
     p->quiet = AEF_R(1.0);
     p->band = AEF_R(0.1);
     p->lco_tol = AEF_R(0.03);
-    p->n_cycles = 4u;
+    p->n_cycles = 8u;
     p->t_quiet = AEF_R(1.0);
     p->stuck_samples = 200u;
+    p->band_ratio = AEF_R(0.25);
+    p->f_max = AEF_R(0.0);
 }
 
 static int params_ok(const aef_watch_params_t *p)
 {
-    const aef_real_t v[10] = {p->quiet,     p->band,     p->lco_tol,      p->t_quiet,
-                              p->amp_limit, p->amp_hyst, p->acc_limit,    p->acc_hyst,
-                              p->margin_limit, p->margin_hyst};
+    const aef_real_t v[12] = {p->quiet,        p->band,        p->lco_tol,   p->t_quiet,
+                              p->amp_limit,    p->amp_hyst,    p->acc_limit, p->acc_hyst,
+                              p->margin_limit, p->margin_hyst, p->band_ratio, p->f_max};
     unsigned i;
-    for (i = 0; i < 10; ++i) {
+    for (i = 0; i < 12; ++i) {
         if (!isfinite(v[i]) || v[i] < AEF_R(0.0)) {
             return 0;
         }
     }
-    return p->band > AEF_R(0.0) && p->lco_tol > AEF_R(0.0) && p->t_quiet > AEF_R(0.0) &&
-           p->n_cycles >= 2u && p->n_cycles <= AEF_WATCH_CYCLES && p->stuck_samples >= 2u;
+    return p->band > AEF_R(0.0) && p->band_ratio < AEF_R(1.0) && p->lco_tol > AEF_R(0.0) &&
+           p->t_quiet > AEF_R(0.0) &&
+           p->n_cycles >= 3u && p->n_cycles <= AEF_WATCH_CYCLES && p->stuck_samples >= 2u;
 }
 
 aef_status_t aef_watch_init_cfg(unsigned long signature, size_t size, aef_watch_t *w,
@@ -181,39 +184,48 @@ static void cycle_end(aef_watch_t *w, aef_real_t tc)
     if (w->peak < w->p.quiet) {
         quiet(w);
     } else if (w->ncyc >= nc) {
-        aef_real_t g = AEF_R(0.0), per = AEF_R(0.0);
-        for (k = 0; k + 1 < nc; ++k) { /* the newest nc cycles: nc - 1 ratios */
-            const unsigned a = (w->head + 2u * AEF_WATCH_CYCLES - 1u - k) % AEF_WATCH_CYCLES;
-            const unsigned b = (w->head + 2u * AEF_WATCH_CYCLES - 2u - k) % AEF_WATCH_CYCLES;
-            g += AEF_LOG(w->amp[a] / w->amp[b]);
-        }
+        /* the least-squares slope of ln a over the newest nc cycles, k = 0
+         * the newest: growth = -slope */
+        aef_real_t sx = AEF_R(0.0), sxx = AEF_R(0.0), sy = AEF_R(0.0), sxy = AEF_R(0.0),
+                   per = AEF_R(0.0);
         for (k = 0; k < nc; ++k) {
-            per += w->period[(w->head + 2u * AEF_WATCH_CYCLES - 1u - k) % AEF_WATCH_CYCLES];
+            const unsigned a = (w->head + 2u * AEF_WATCH_CYCLES - 1u - k) % AEF_WATCH_CYCLES;
+            const aef_real_t x = (aef_real_t)k, y = AEF_LOG(w->amp[a]);
+            sx += x;
+            sxx += x * x;
+            sy += y;
+            sxy += x * y;
+            per += w->period[a];
         }
-        w->growth = g / (aef_real_t)(nc - 1u);
+        w->growth = -((aef_real_t)nc * sxy - sx * sy) / ((aef_real_t)nc * sxx - sx * sx);
         w->frequency = per > AEF_R(0.0) ? (aef_real_t)nc / per : AEF_R(0.0);
         if (w->growth < -w->p.lco_tol) {
             w->motion = AEF_WATCH_DECAYING;
         } else if (w->growth <= w->p.lco_tol) {
             w->motion = AEF_WATCH_LCO;
-        } else if ((isfinite(w->margin) && w->margin < AEF_R(0.0)) ||
-                   !(isfinite(w->uf) && stable_above(w->model, w->U / w->uf, w->peak))) {
+        } else if (isfinite(w->margin) && w->margin < AEF_R(0.0) &&
+                   !stable_above(w->model, w->U / w->uf, w->peak)) {
             w->motion = AEF_WATCH_DIVERGING;
         } else {
             w->motion = AEF_WATCH_GROWING;
         }
     }
-    switch (w->motion) {
-    case AEF_WATCH_LCO:
-    case AEF_WATCH_GROWING:
-        w->alarms = (w->alarms | AEF_ALARM_LCO) & ~AEF_ALARM_DIVERGING;
-        break;
-    case AEF_WATCH_DIVERGING:
-        w->alarms |= AEF_ALARM_LCO | AEF_ALARM_DIVERGING;
-        break;
-    default:
-        w->alarms &= ~(AEF_ALARM_LCO | AEF_ALARM_DIVERGING);
-        break;
+    /* set at once; cleared after n_cycles judgements in a row without
+     * (QUIET clears at once: quiet() above) */
+    w->calm = w->motion == AEF_WATCH_LCO || w->motion == AEF_WATCH_GROWING ||
+                      w->motion == AEF_WATCH_DIVERGING
+                  ? 0u
+                  : w->calm + 1u;
+    w->steady = w->motion == AEF_WATCH_DIVERGING ? 0u : w->steady + 1u;
+    if (w->calm == 0u) {
+        w->alarms |= AEF_ALARM_LCO;
+    } else if (w->calm >= nc) {
+        w->alarms &= ~AEF_ALARM_LCO;
+    }
+    if (w->steady == 0u) {
+        w->alarms |= AEF_ALARM_DIVERGING;
+    } else if (w->steady >= nc) {
+        w->alarms &= ~AEF_ALARM_DIVERGING;
     }
     if (w->p.amp_limit > AEF_R(0.0) && w->motion != AEF_WATCH_QUIET) {
         if (w->peak > w->p.amp_limit) {
@@ -260,6 +272,13 @@ static void samples(aef_watch_t *w, const aef_real_t *y)
     }
 }
 
+/* The highest cycle frequency: the parameter's, else twice the flutter
+ * frequency given, else none (0). */
+static aef_real_t fmax_of(const aef_watch_t *w)
+{
+    return w->p.f_max > AEF_R(0.0) ? w->p.f_max : AEF_R(2.0) * w->ff;
+}
+
 /* A new cycle's accelerometer extremes. */
 static void reset_extremes(aef_watch_t *w)
 {
@@ -288,7 +307,8 @@ aef_status_t aef_watch_update(aef_watch_t *w, aef_real_t t, aef_real_t eps,
         w->started = 1;
         w->t_cross = t;
         reset_extremes(w);
-    } else if (s > AEF_R(0.0) && w->s_prev <= AEF_R(0.0) && w->below) {
+    } else if (s > AEF_R(0.0) && w->s_prev <= AEF_R(0.0) && w->below &&
+               (fmax_of(w) <= AEF_R(0.0) || (t - w->t_cross) * fmax_of(w) >= AEF_R(1.0))) {
         const aef_real_t tc = w->t_prev + (t - w->t_prev) * (-w->s_prev) / (s - w->s_prev);
         if (w->crossed) {
             cycle_end(w, tc);
@@ -299,7 +319,7 @@ aef_status_t aef_watch_update(aef_watch_t *w, aef_real_t t, aef_real_t eps,
         w->t_cross = tc;
         reset_extremes(w);
     }
-    if (s < -w->p.band) {
+    if (s < -AEF_FMAX(w->p.band, w->p.band_ratio * w->amplitude)) {
         w->below = 1;
     }
     w->peak = AEF_FMAX(w->peak, AEF_FABS(s));

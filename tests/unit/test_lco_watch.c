@@ -68,7 +68,7 @@ static void test_classes(void **state)
     section_with_branch();
     assert_int_equal(aef_watch_init(&w, &sec.model, 0, NULL), AEF_OK);
     assert_int_equal(aef_watch_set_condition(&w, 100.0, 120.0, 8.0), AEF_OK); /* sigma 0.833 */
-    t = feed(0.0, 0.25, 5e-4, 4.0, 0.0, 10.0, 20.0); /* 2.5 cycles: no class yet */
+    t = feed(0.0, 0.5, 5e-4, 4.0, 0.0, 10.0, 20.0); /* 4 cycles: no class yet */
     assert_int_equal(w.motion, AEF_WATCH_QUIET);
     t = feed(t, 1.0, 5e-4, 4.0, 0.0, 10.0, 20.0);
     print_message("steady: %s, amplitude %.5f, %.6f Hz, growth %.2e, accel %.5f g\n",
@@ -87,32 +87,34 @@ static void test_classes(void **state)
     aef_assert_close(w.pred_freq, 8.0 * (0.65 + (100.0 / 120.0 - 0.75) / 0.10 * 0.15), 1e-12, 0.0);
     aef_assert_close(w.ratio, w.amplitude / w.predicted, 1e-12, 0.0);
     aef_assert_close(w.margin, 20.0, 1e-12, 0.0);
-    /* decaying: 0.1 per cycle */
+    /* decaying: 0.1 per cycle, judged from the 8th cycle (0.9 s) on */
     assert_int_equal(aef_watch_init(&w, &sec.model, 0, NULL), AEF_OK);
     assert_int_equal(aef_watch_set_condition(&w, 100.0, 120.0, 8.0), AEF_OK);
-    (void)feed(0.0, 0.6, 5e-4, 6.0, -0.1, 10.0, 20.0);
+    (void)feed(0.0, 1.0, 5e-4, 6.0, -0.1, 10.0, 20.0);
     print_message("decaying: %s, growth %.5f\n", aef_watch_class_name(w.motion), w.growth);
     assert_int_equal(w.motion, AEF_WATCH_DECAYING);
     aef_assert_close(w.growth, -0.1, 0.0, 1e-3);
     assert_false(w.alarms & AEF_ALARM_LCO);
-    /* growing at 0.1 per cycle from 1.7 half-gaps: a stable cycle is
-     * predicted above (2.73), so growing; past it, diverging */
+    /* growing at 0.1 per cycle below the flutter speed: growing, past the
+     * stable cycle predicted (2.77 half-gaps) too: it cannot diverge */
     assert_int_equal(aef_watch_init(&w, &sec.model, 0, NULL), AEF_OK);
     assert_int_equal(aef_watch_set_condition(&w, 100.0, 120.0, 8.0), AEF_OK);
-    t = feed(0.0, 0.6, 5e-4, 1.6, 0.1, 10.0, 20.0); /* 4 cycles end by 0.5 s */
-    print_message("growing: %s at %.3f, growth %.5f\n", aef_watch_class_name(w.motion), w.amplitude,
-                  w.growth);
+    t = feed(0.0, 1.0, 5e-4, 1.2, 0.1, 10.0, 20.0);
+    print_message("growing: %s at %.3f, growth %.5f\n", aef_watch_class_name(w.motion),
+                  w.amplitude, w.growth);
     assert_int_equal(w.motion, AEF_WATCH_GROWING);
     aef_assert_close(w.growth, 0.1, 0.0, 1e-3);
-    t = feed(t, 1.0, 5e-4, 1.6, 0.1, 10.0, 20.0);
+    assert_true(w.alarms & AEF_ALARM_LCO);
+    t = feed(t, 1.5, 5e-4, 1.2, 0.1, 10.0, 20.0);
     assert_true(w.amplitude > 2.8);
-    assert_int_equal(w.motion, AEF_WATCH_DIVERGING);
-    assert_true(w.alarms & AEF_ALARM_DIVERGING);
-    /* above the flutter speed: diverging at once */
+    assert_int_equal(w.motion, AEF_WATCH_GROWING);
+    assert_false(w.alarms & AEF_ALARM_DIVERGING);
+    /* above the flutter speed, no stable branch point above: diverging */
     assert_int_equal(aef_watch_init(&w, &sec.model, 0, NULL), AEF_OK);
     assert_int_equal(aef_watch_set_condition(&w, 130.0, 120.0, 8.0), AEF_OK);
-    (void)feed(0.0, 0.6, 5e-4, 1.6, 0.1, 10.0, 20.0);
+    (void)feed(0.0, 1.0, 5e-4, 1.2, 0.1, 10.0, 20.0);
     assert_int_equal(w.motion, AEF_WATCH_DIVERGING);
+    assert_true(w.alarms & AEF_ALARM_DIVERGING);
     assert_true(isnan(w.predicted)); /* no branch point at sigma 1.08 */
     /* inside the gap: quiet; and a motion that stops is quiet after t_quiet */
     assert_int_equal(aef_watch_init(&w, &sec.model, 0, NULL), AEF_OK);
@@ -230,7 +232,7 @@ static void test_bad_arguments(void **state)
     assert_int_equal(aef_watch_init(&w, NULL, 0, NULL), AEF_ERR_NULL);
     assert_int_equal(aef_watch_init(&w, &sec.model, 1, NULL), AEF_ERR_RANGE);
     aef_watch_params_default(&p);
-    p.n_cycles = 1;
+    p.n_cycles = 2;
     assert_int_equal(aef_watch_init(&w, &sec.model, 0, &p), AEF_ERR_RANGE);
     aef_watch_params_default(&p);
     p.band = 0.0;

@@ -4,26 +4,37 @@
  * aefin/rt/estimator.h, or a simulator's) and the measured samples.
  *
  * Cycles. The joint's deflection from its gap centre in half-gaps, s =
- * eps / delta, is cut into cycles at its upward crossings of zero (a
- * crossing counts once s has been below -band since the last one; its
- * time interpolated between the two samples). Each complete cycle gives
+ * eps / delta, is cut into cycles at its upward crossings of zero (its
+ * time interpolated between the two samples). A crossing counts once s
+ * has been below -max(band, band_ratio A) since the last one (A the last
+ * cycle's amplitude: ripple of higher modes riding on the cycle does not
+ * cut it), and no sooner than 1 / f_max s after it (the highest cycle
+ * frequency watched: the parameter, or when it is 0 twice the flutter
+ * frequency given to aef_watch_set_condition, where the limit cycles of
+ * freeplay lie below; none while neither is known). Each complete cycle gives
  * the joint amplitude max |s| over it and the period; each accelerometer
  * output (sensor kind AEF_SENSOR_ACCEL) its amplitude (max - min) / 2 over
  * the same cycle, in g (9.80665 m/s^2).
  *
  * Motion class, judged at each cycle's end from the last n_cycles cycles
- * (growth: the mean of ln(a_k / a_k-1) per cycle):
+ * (growth per cycle: the least-squares slope of ln a_k over them, which
+ * random forcing's cycle-to-cycle scatter disturbs less than the end
+ * points' ratio):
  *   QUIET     the last amplitude under `quiet` half-gaps (inside the gap:
  *             no contact), or no crossing for t_quiet s;
  *   DECAYING  growth < -lco_tol;
  *   LCO       |growth| <= lco_tol: a limit cycle of that amplitude and
  *             frequency (the judged cycles' mean);
- *   GROWING   growth > lco_tol, with a stable limit cycle predicted above
- *             the present amplitude (below);
+ *   GROWING   growth > lco_tol, and something predicted to stop it;
  *   DIVERGING growth > lco_tol and nothing predicted to stop it: the
- *             speed above the flutter speed, or no stable branch point of
- *             the table's describing-function branch above the present
- *             amplitude at the present speed.
+ *             speed above the flutter speed, and no stable point of the
+ *             table's describing-function branch (below) above the present
+ *             amplitude at the present speed. Below the flutter speed a
+ *             freeplay joint's motion cannot diverge: at large amplitude
+ *             the joint is in contact nearly always, and the system with
+ *             the joint in contact is stable there; so it is GROWING
+ *             (toward a stable cycle, or forced), as it is while no
+ *             flutter speed is known.
  * Until n_cycles cycles have been seen since init (or since the motion
  * was last quiet), the class stays what it was: a class from fewer cycles
  * is no class.
@@ -45,9 +56,11 @@
  * Margin: U_f - U (m/s), NaN until a flutter speed is given.
  *
  * Alarms (bits of alarms), each with a threshold and a hysteresis from
- * the parameters (a limit of 0 disables it): AEF_ALARM_LCO while the
- * motion is LCO, GROWING or DIVERGING (cleared when it is QUIET or
- * DECAYING); AEF_ALARM_DIVERGING while DIVERGING (cleared likewise);
+ * the parameters (a limit of 0 disables it): AEF_ALARM_LCO when the
+ * motion is judged LCO, GROWING or DIVERGING, cleared when it is QUIET or
+ * after n_cycles judgements in a row of DECAYING; AEF_ALARM_DIVERGING
+ * when DIVERGING, cleared when QUIET or after n_cycles judgements in a
+ * row of another class;
  * AEF_ALARM_AMPLITUDE when the joint amplitude of a cycle exceeds
  * amp_limit (cleared under amp_limit - amp_hyst, or when QUIET);
  * AEF_ALARM_ACCEL when an accelerometer's amplitude exceeds acc_limit
@@ -75,7 +88,7 @@ extern "C" {
 #endif
 
 /* cycles kept for the judgement */
-#define AEF_WATCH_CYCLES 8
+#define AEF_WATCH_CYCLES 16
 
 typedef enum aef_watch_class {
     AEF_WATCH_QUIET = 0,
@@ -97,12 +110,14 @@ typedef struct aef_watch_params {
     aef_real_t quiet;        /* half-gaps, >= 0: below it the motion is quiet (1) */
     aef_real_t band;         /* half-gaps, > 0: the crossings' hysteresis (0.1) */
     aef_real_t lco_tol;      /* > 0: |growth| per cycle of a steady cycle (0.03) */
-    unsigned n_cycles;       /* 2..AEF_WATCH_CYCLES: cycles judged (4) */
+    unsigned n_cycles;       /* 3..AEF_WATCH_CYCLES: cycles judged (8) */
     aef_real_t t_quiet;      /* s, > 0: no crossing this long is quiet (1) */
     unsigned stuck_samples;  /* >= 2: samples of a failed output (200) */
     aef_real_t amp_limit, amp_hyst;       /* half-gaps (0, 0: off) */
     aef_real_t acc_limit, acc_hyst;       /* g (0, 0: off) */
     aef_real_t margin_limit, margin_hyst; /* m/s (0, 0: off) */
+    aef_real_t band_ratio;   /* [0, 1): the crossings' hysteresis per amplitude (0.25) */
+    aef_real_t f_max;        /* Hz, >= 0: the highest cycle frequency (0: 2 f_f) */
 } aef_watch_params_t;
 
 typedef struct aef_watch {
@@ -118,6 +133,7 @@ typedef struct aef_watch {
     /* complete cycles, newest at [(head + AEF_WATCH_CYCLES - 1) % AEF_WATCH_CYCLES] */
     aef_real_t amp[AEF_WATCH_CYCLES], period[AEF_WATCH_CYCLES];
     unsigned head, ncyc;
+    unsigned calm, steady;           /* judgements in a row without LCO, without DIVERGING */
     unsigned long cycles;            /* complete cycles since init */
     /* sensor faults */
     aef_real_t last_y[AEF_MAX_SENSORS];
