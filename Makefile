@@ -183,13 +183,17 @@ $(FIN_TAB)/.stamp: $(AEFIN) data/fin/fin.ini
 	@$(AEFIN) --quiet aero data/fin/fin.ini --modes $(GEN_DIR)/fin/modes/fm_basis.bin \
 	  -o $(GEN_DIR)/fin/aero
 	@$(AEFIN) --quiet rfa data/fin/fin.ini --gaf $(GEN_DIR)/fin/aero/gaf.bin -o $(GEN_DIR)/fin/rfa
+	@$(AEFIN) --quiet lco data/fin/fin.ini --modes $(GEN_DIR)/fin/modes/fm_basis.bin \
+	  --gaf $(GEN_DIR)/fin/aero/gaf.bin -o $(GEN_DIR)/fin/lco
 	@$(AEFIN) --quiet tables data/fin/fin.ini --modes $(GEN_DIR)/fin/modes/fm_basis.bin \
 	  --rfa $(GEN_DIR)/fin/rfa/rfa.bin --actuator -o $(FIN_TAB)
 	@touch $@
 
 # Its root-spring table from the same modes and fit, as aefin run makes
 # tables/root/: the root spring with freeplay, the half-gap [run] freeplay,
-# else the [actuator] freeplay, else 1 mrad; C symbol aef_table_fin_root.
+# else the [actuator] freeplay, else 1 mrad, with the describing-function
+# branch of aefin lco's set 1 (K_theta with freeplay); C symbol
+# aef_table_fin_root.
 # The steps image (tests/embedded/image_steps.c) flies both. And both for
 # the float runtime (--real float: aef_table_fin_f32, aef_table_fin_root_f32,
 # in folders of their own), for the float test and images.
@@ -197,10 +201,15 @@ FIN_ROOT := $(GEN_DIR)/fin/root
 FIN_ROOT_f32 := $(GEN_DIR)/fin/root_f32
 ini_value = $(strip $(shell sed -n '/^\[$(1)\]/,/^\[/s/^$(2)[[:space:]]*=[[:space:]]*\([^;]*\).*/\1/p' $(3)))
 FIN_ROOT_FREEPLAY := $(or $(call ini_value,run,freeplay,data/fin/fin.ini),$(call ini_value,actuator,freeplay,data/fin/fin.ini),1 mrad)
-FIN_OPTS_root := --freeplay '$(FIN_ROOT_FREEPLAY)' --symbol aef_table_fin_root
-FIN_OPTS_root_f32 := --freeplay '$(FIN_ROOT_FREEPLAY)' --real float --symbol aef_table_fin_root_f32
+FIN_LCO := --lco $(GEN_DIR)/fin/lco/lco.csv --lco-set 1
+FIN_OPTS_root := --freeplay '$(FIN_ROOT_FREEPLAY)' $(FIN_LCO) --symbol aef_table_fin_root
+FIN_OPTS_root_f32 := --freeplay '$(FIN_ROOT_FREEPLAY)' $(FIN_LCO) --real float \
+                     --symbol aef_table_fin_root_f32
 FIN_OPTS_tables_f32 := --actuator --real float --symbol aef_table_fin_f32
 FIN_MORE := $(FIN_ROOT) $(FIN_ROOT_f32) $(FIN_TAB_f32)
+# aefin monitor on the root table (tests/unit/test_cmd_monitor.c)
+$(BUILD)/tests/test_cmd_monitor.args: $(FIN_ROOT)/.stamp $(AEFIN)
+	@echo "$(AEFIN) $(GEN_DIR)" > $@
 $(addsuffix /.stamp,$(FIN_MORE)): %/.stamp: $(FIN_TAB)/.stamp $(AEFIN) data/fin/fin.ini
 	@mkdir -p $(@D)
 	@$(AEFIN) --quiet tables data/fin/fin.ini --modes $(GEN_DIR)/fin/modes/fm_basis.bin \
@@ -441,7 +450,7 @@ TEST_ARGS = $(BUILD)/tests/test_cmd_df.args $(BUILD)/tests/test_cmd_modes.args \
             $(BUILD)/tests/test_cmd_sim.args $(BUILD)/tests/test_cmd_run.args \
             $(BUILD)/tests/test_model.args $(BUILD)/tests/test_example_firmware.args \
             $(BUILD)/tests/test_f32_accuracy.args $(BUILD)/tests/test_cmd_mach.args \
-            $(BUILD)/tests/test_bad_inputs.args
+            $(BUILD)/tests/test_bad_inputs.args $(BUILD)/tests/test_cmd_monitor.args
 test: deps
 	@$(MAKE) --no-print-directory test-run
 test-run: deps-check all $(TESTS) $(TESTS_F32) $(BUILD)/tests/test_symbols.args $(TEST_ARGS)

@@ -178,8 +178,12 @@ static int case_key(void *user, const char *section, const char *name, const cha
 }
 
 /* The model's critical damping at U, rho (every joint in contact): the
- * least damped oscillatory eigenvalue's zeta and frequency (Hz). */
-static void model_damping(const aef_model_t *m, double U, double rho, double *zeta, double *f)
+ * least damped oscillatory eigenvalue's zeta and frequency (Hz) in the
+ * band [f_lo, f_hi] the damping estimator watches, among the modes the
+ * air touches (zeta > 1e-4: an in-plane mode has none, and no flight
+ * measurement sees it move toward flutter). */
+static void model_damping(const aef_model_t *m, double U, double rho, double f_lo, double f_hi,
+                          double *zeta, double *f)
 {
     static aef_ssm_t s;
     static double a[AEF_MAX_STATES * AEF_MAX_STATES];
@@ -195,7 +199,8 @@ static void model_damping(const aef_model_t *m, double U, double rho, double *ze
     }
     for (i = 0; i < s.nx; ++i) {
         const double z = -wr[i] / sqrt(wr[i] * wr[i] + wi[i] * wi[i]);
-        if (wi[i] > 0.0 && wi[i] * m->b_ref / U <= 1.1 * m->k_max && !(z >= *zeta)) {
+        const double fi = wi[i] / 6.283185307179586;
+        if (wi[i] > 0.0 && fi >= f_lo && fi <= f_hi && z > 1e-4 && !(z >= *zeta)) {
             *zeta = z;
             *f = wi[i] / 6.283185307179586;
         }
@@ -258,9 +263,9 @@ int aef_cmd_monitor(int argc, char **argv)
     long ct, cu, crho, ctrue, cy[AEF_MAX_SENSORS];
     double r[AEF_MAX_SENSORS], dt, U, rho, uf = (double)NAN, ff = 0.0, zm = (double)NAN,
                                           fm = (double)NAN, zd = (double)NAN, fd = (double)NAN;
-    double t_lco = -1.0, err2 = 0.0;
+    double t_lco = -1.0, t_onset = -1.0, err2 = 0.0;
     unsigned long k, nbad = 0, nerr = 0;
-    unsigned i, mask = 0u, prev_alarms = 0u, nalarm_events = 0u, excluded = 0u, acc0 = 0u;
+    unsigned i, mask = 0u, measured = 0u, prev_alarms = 0u, nalarm_events = 0u, excluded = 0u, acc0 = 0u;
     int a, have_acc = 0, rc = 1;
     aef_status_t st;
     memset(&s, 0, sizeof s);
@@ -369,9 +374,8 @@ int aef_cmd_monitor(int argc, char **argv)
         char name[16];
         snprintf(name, sizeof name, "y%u", i + 1);
         cy[i] = aef_csv_column(&rec, name);
-        if ((int)m.sensor_kind[i] != AEF_SENSOR_ESTIMATE && cy[i] >= 0 &&
-            (s.use == 0u || ((s.use >> i) & 1u))) {
-            mask |= 1u << i;
+        if ((int)m.sensor_kind[i] != AEF_SENSOR_ESTIMATE && cy[i] >= 0) {
+            measured |= 1u << i;
         }
         r[i] = (int)m.sensor_kind[i] == AEF_SENSOR_ACCEL ? s.accel_sd * s.accel_sd
                                                           : s.angle_sd * s.angle_sd;
@@ -380,13 +384,14 @@ int aef_cmd_monitor(int argc, char **argv)
             acc0 = i;
         }
     }
-    if (ct < 0 || rec.nrow < 2 || mask == 0u || (cu < 0 && !(s.U > 0.0)) ||
-        (s.use & ~mask) != 0u) {
+    mask = s.use != 0u ? s.use & measured : measured;
+    if (ct < 0 || rec.nrow < 2 || (s.use & ~measured) != 0u || mask == 0u ||
+        (cu < 0 && !(s.U > 0.0))) {
         aef_cli_error(cmd, "%s: %s", rec_path,
-                      ct < 0 || rec.nrow < 2   ? "want a column t and two rows at least"
-                      : mask == 0u             ? "no measured output of the table (y1..yN)"
-                      : (s.use & ~mask) != 0u  ? "--use names an output not measured there"
-                                               : "no U column: give --speed");
+                      ct < 0 || rec.nrow < 2       ? "want a column t and two rows at least"
+                      : (s.use & ~measured) != 0u ? "--use names an output not measured there"
+                      : mask == 0u ? "no measured output of the table (y1..yN)"
+                                   : "no U column: give --speed");
         aef_csv_table_free(&rec);
         free(blob);
         return 2;
@@ -484,7 +489,7 @@ int aef_cmd_monitor(int argc, char **argv)
         if (k == 0 || fabs(Uk - watch.U) > 1e-6 * Uk) {
             (void)aef_watch_set_condition(&watch, Uk, uf, ff);
             (void)aef_watch_set_condition(&truth_watch, Uk, uf, ff);
-            model_damping(&m, Uk, rk, &zm, &fm);
+            model_damping(&m, Uk, rk, dmp.f_lo, dmp.f_hi, &zm, &fm);
         }
         for (i = 0; i < m.n_y; ++i) {
             y[i] = cy[i] >= 0 ? row[cy[i]] : (double)NAN;
@@ -513,7 +518,11 @@ int aef_cmd_monitor(int argc, char **argv)
         }
         if (ctrue >= 0 && isfinite(row[ctrue])) {
             const double te = row[ctrue] * m.joint_delta[0];
+            const unsigned long c0 = truth_watch.cycles;
             (void)aef_watch_update(&truth_watch, t, te, NULL);
+            if (t_onset < 0.0 && truth_watch.cycles > c0 && truth_watch.amplitude > s.quiet) {
+                t_onset = t; /* the end of the truth's first cycle above quiet */
+            }
             if (k >= rec.nrow / 2) {
                 err2 += (eps - te) * (eps - te);
                 ++nerr;
@@ -578,13 +587,16 @@ int aef_cmd_monitor(int argc, char **argv)
         aef_csv_abort(&alarms);
     }
     if (st == AEF_OK) {
-        static const char *const sn[12] = {"samples", "skipped", "class", "amplitude",
-                                           "frequency", "predicted", "margin", "first_lco_alarm",
-                                           "alarm_changes", "true_amplitude", "eps_rms_error",
-                                           "damping"};
-        static const char *const su[12] = {"-", "-", "-", "half-gap", "Hz", "half-gap", "m/s",
-                                           "s", "-", "half-gap", "half-gap", "-"};
-        double sv[12];
+        static const char *const sn[17] = {"samples",      "skipped",        "class",
+                                           "amplitude",    "frequency",      "predicted",
+                                           "margin",       "first_lco_alarm", "alarm_changes",
+                                           "true_amplitude", "eps_rms_error", "damping",
+                                           "model_damping", "true_onset",    "latency_cycles",
+                                           "excluded", "true_class"};
+        static const char *const su[17] = {"-", "-", "-", "half-gap", "Hz", "half-gap", "m/s",
+                                           "s", "-", "half-gap", "half-gap", "-", "-", "s",
+                                           "cycles", "-", "-"};
+        double sv[17];
         char *p = aef_cli_join(dir, "summary.csv");
         sv[0] = (double)rec.nrow;
         sv[1] = (double)nbad;
@@ -598,7 +610,13 @@ int aef_cmd_monitor(int argc, char **argv)
         sv[9] = ctrue >= 0 ? truth_watch.amplitude : (double)NAN;
         sv[10] = nerr > 0 ? sqrt(err2 / (double)nerr) / m.joint_delta[0] : (double)NAN;
         sv[11] = zd;
-        st = p != NULL ? aef_csv_write_table(p, "what the monitor found", 12, sn, su, 1, sv)
+        sv[12] = zm;
+        sv[13] = t_onset;
+        sv[14] = t_onset >= 0.0 && t_lco >= 0.0 ? (t_lco - t_onset) * watch.frequency
+                                                : (double)NAN;
+        sv[15] = (double)excluded;
+        sv[16] = ctrue >= 0 ? (double)truth_watch.motion : (double)NAN;
+        st = p != NULL ? aef_csv_write_table(p, "what the monitor found", 17, sn, su, 1, sv)
                        : AEF_ERR_NOMEM;
         free(p);
         aef_cli_progress(cmd, "end: %s, joint amplitude %.4g half-gaps at %.4g Hz (predicted "
@@ -609,10 +627,11 @@ int aef_cmd_monitor(int argc, char **argv)
         if (ctrue >= 0) {
             aef_cli_progress(cmd, "against the truth: its amplitude %.4g half-gaps (%s), the "
                                   "estimate's %+.2f %%; rms error of the joint estimate %.3g "
-                                  "half-gaps over the second half",
+                                  "half-gaps over the second half; the limit-cycle alarm %.3g "
+                                  "cycles after the truth's first cycle above quiet",
                              truth_watch.amplitude, aef_watch_class_name(truth_watch.motion),
-                             100.0 * (watch.amplitude / truth_watch.amplitude - 1.0),
-                             sv[10]);
+                             100.0 * (watch.amplitude / truth_watch.amplitude - 1.0), sv[10],
+                             sv[14]);
         }
         aef_cli_progress(cmd, "critical mode: model zeta %.4f at %.4g Hz, data %.4f at %.4g Hz",
                          zm, fm, zd, fd);

@@ -15,7 +15,7 @@ void aef_watch_params_default(aef_watch_params_t *p)
     p->quiet = AEF_R(1.0);
     p->band = AEF_R(0.1);
     p->lco_tol = AEF_R(0.03);
-    p->n_cycles = 8u;
+    p->n_cycles = 6u;
     p->t_quiet = AEF_R(1.0);
     p->stuck_samples = 200u;
     p->band_ratio = AEF_R(0.25);

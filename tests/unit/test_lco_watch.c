@@ -87,7 +87,7 @@ static void test_classes(void **state)
     aef_assert_close(w.pred_freq, 8.0 * (0.65 + (100.0 / 120.0 - 0.75) / 0.10 * 0.15), 1e-12, 0.0);
     aef_assert_close(w.ratio, w.amplitude / w.predicted, 1e-12, 0.0);
     aef_assert_close(w.margin, 20.0, 1e-12, 0.0);
-    /* decaying: 0.1 per cycle, judged from the 8th cycle (0.9 s) on */
+    /* decaying: 0.1 per cycle, judged from the 6th cycle (0.7 s) on */
     assert_int_equal(aef_watch_init(&w, &sec.model, 0, NULL), AEF_OK);
     assert_int_equal(aef_watch_set_condition(&w, 100.0, 120.0, 8.0), AEF_OK);
     (void)feed(0.0, 1.0, 5e-4, 6.0, -0.1, 10.0, 20.0);

@@ -110,7 +110,7 @@ typedef struct aef_watch_params {
     aef_real_t quiet;        /* half-gaps, >= 0: below it the motion is quiet (1) */
     aef_real_t band;         /* half-gaps, > 0: the crossings' hysteresis (0.1) */
     aef_real_t lco_tol;      /* > 0: |growth| per cycle of a steady cycle (0.03) */
-    unsigned n_cycles;       /* 3..AEF_WATCH_CYCLES: cycles judged (8) */
+    unsigned n_cycles;       /* 3..AEF_WATCH_CYCLES: cycles judged (6) */
     aef_real_t t_quiet;      /* s, > 0: no crossing this long is quiet (1) */
     unsigned stuck_samples;  /* >= 2: samples of a failed output (200) */
     aef_real_t amp_limit, amp_hyst;       /* half-gaps (0, 0: off) */
