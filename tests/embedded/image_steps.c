@@ -59,7 +59,9 @@
  * Then the state estimator (aefin/rt/estimator.h) on those monitored
  * steps' samples, from their first state: aef_est_init (the gains at
  * once), STEPS_MONITOR aef_est_step, each timed, and the gains again in
- * slices of one normal step's work (aef_est_gains_run), each timed.
+ * slices of one normal step's work (aef_est_gains_run), each timed; the
+ * limit-cycle watch (aefin/rt/lco_watch.h) fed the estimate and the
+ * samples each step, timed (its flutter speed set at 1.4 U, 130 Hz).
  * Compared with the host: the joint estimate every STEPS_PRINT_MONITOR
  * steps ("xe" lines) and the doubling steps, slices and work ("pe"
  * lines). Figures: the monitor-summary line's last five fields.
@@ -75,6 +77,7 @@
 
 #include "aefin/rt/damping.h"
 #include "aefin/rt/estimator.h"
+#include "aefin/rt/lco_watch.h"
 #include "aefin/rt/margin.h"
 #include "aefin/rt/schedule.h"
 #include "aefin/rt/sensors.h"
@@ -613,12 +616,14 @@ static aef_status_t change(const steps_case_t *c, uint32_t empty, steps_change_t
 #define STEPS_MONITOR 1000u
 #define STEPS_PRINT_MONITOR 100u
 static uint32_t mon_sens[STEPS_MONITOR], mon_upd[STEPS_MONITOR], mon_est[STEPS_MONITOR];
+static uint32_t mon_watch[STEPS_MONITOR];
 static aef_real_t mon_y[STEPS_MONITOR][AEF_MAX_SENSORS];
 static aef_real_t mon_x0[AEF_MAX_STATES];
 static aef_damping_t dmp;
 static aef_margin_ws_t mws;
 static aef_est_t est;
 static aef_est_ws_t ews;
+static aef_watch_t watch;
 
 /* The state estimator on the samples y of the monitored steps (above),
  * from their first state: its gains at once (aef_est_init), then
@@ -630,7 +635,7 @@ static aef_est_ws_t ews;
  * 1e-2 (m/s^2)^2 and 1e-6 rad^2, qacc 1e-2. */
 static aef_status_t estimate(const steps_case_t *c, uint32_t empty, uint32_t *init,
                              uint32_t *smed, uint32_t *smax, unsigned long *slices,
-                             uint32_t *slice_max)
+                             uint32_t *slice_max, uint32_t *wmed, uint32_t *wmax)
 {
     const aef_model_t *m = aef_sim_active(&sim)->ssm.model;
     aef_real_t r[AEF_MAX_SENSORS];
@@ -648,12 +653,26 @@ static aef_status_t estimate(const steps_case_t *c, uint32_t empty, uint32_t *in
     }
     b = timer_now();
     *init = net_ticks(a, b, empty);
+    if (st == AEF_OK) {
+        st = aef_watch_init(&watch, m, 0, NULL);
+    }
+    if (st == AEF_OK) {
+        st = aef_watch_set_condition(&watch, (aef_real_t)c->U, (aef_real_t)(1.4 * c->U),
+                                     AEF_R(130.0));
+    }
     for (k = 0; k < STEPS_MONITOR && st == AEF_OK; ++k) {
         aef_real_t e = AEF_R(0.0);
         a = timer_now();
         st = aef_est_step(&est, NULL, mon_y[k]);
         b = timer_now();
         mon_est[k] = net_ticks(a, b, empty);
+        if (st == AEF_OK) {
+            (void)aef_est_joint(&est, 0, &e, NULL);
+            a = timer_now();
+            st = aef_watch_update(&watch, sim.t, e, mon_y[k]);
+            b = timer_now();
+            mon_watch[k] = net_ticks(a, b, empty);
+        }
         if (st == AEF_OK && k % STEPS_PRINT_MONITOR == 0u) {
             st = aef_est_joint(&est, 0, &e, NULL);
             printf("xe%s %u %.17g\n", c->name, k, (double)e);
@@ -681,8 +700,9 @@ static aef_status_t estimate(const steps_case_t *c, uint32_t empty, uint32_t *in
            ews.work);
 #ifdef __arm__
     med_max(mon_est, STEPS_MONITOR, smed, smax);
+    med_max(mon_watch, STEPS_MONITOR, wmed, wmax);
 #else
-    *smed = *smax = 0u;
+    *smed = *smax = *wmed = *wmax = 0u;
 #endif
     return AEF_OK;
 }
@@ -692,7 +712,7 @@ static aef_status_t monitor(const steps_case_t *c, uint32_t empty)
 {
     aef_real_t y[AEF_MAX_SENSORS], f = 0, z = 0;
     const aef_model_t *m = aef_sim_active(&sim)->ssm.model;
-    uint32_t a, b, mode_ticks, eval_ticks, est_init, est_med, est_max, est_slice;
+    uint32_t a, b, mode_ticks, eval_ticks, est_init, est_med, est_max, est_slice, w_med, w_max;
     unsigned long est_slices;
     unsigned k;
     aef_status_t st = aef_damping_init(&dmp, 8, 64, c->h, AEF_R(1.0), AEF_R(20.0), AEF_R(400.0));
@@ -746,7 +766,8 @@ static aef_status_t monitor(const steps_case_t *c, uint32_t empty)
         }
         st = AEF_OK;
     }
-    st = estimate(c, empty, &est_init, &est_med, &est_max, &est_slices, &est_slice);
+    st = estimate(c, empty, &est_init, &est_med, &est_max, &est_slices, &est_slice, &w_med,
+                  &w_max);
     if (st != AEF_OK) {
         return st;
     }
@@ -757,12 +778,12 @@ static aef_status_t monitor(const steps_case_t *c, uint32_t empty)
         med_max(mon_upd, STEPS_MONITOR, &mu, &xu);
         /* run.sh: name n_y sensors-median sensors-max update-median update-max mode
          * flutter-evaluation estimator-median estimator-max gains-at-once
-         * gain-slices largest-gain-slice */
-        printf("# monitor-summary %s %u %lu %lu %lu %lu %lu %lu %lu %lu %lu %lu %lu\n", c->name,
-               m->n_y, instructions(ms), instructions(xs), instructions(mu), instructions(xu),
-               instructions(mode_ticks), instructions(eval_ticks), instructions(est_med),
-               instructions(est_max), instructions(est_init), est_slices,
-               instructions(est_slice));
+         * gain-slices largest-gain-slice watch-median watch-max */
+        printf("# monitor-summary %s %u %lu %lu %lu %lu %lu %lu %lu %lu %lu %lu %lu %lu %lu\n",
+               c->name, m->n_y, instructions(ms), instructions(xs), instructions(mu),
+               instructions(xu), instructions(mode_ticks), instructions(eval_ticks),
+               instructions(est_med), instructions(est_max), instructions(est_init), est_slices,
+               instructions(est_slice), instructions(w_med), instructions(w_max));
     }
 #else
     (void)mode_ticks;
@@ -771,6 +792,8 @@ static aef_status_t monitor(const steps_case_t *c, uint32_t empty)
     (void)est_max;
     (void)est_init;
     (void)est_slice;
+    (void)w_med;
+    (void)w_max;
     printf("# monitor %s: %u sensor outputs, host build (no instruction counts)\n", c->name,
            m->n_y);
 #endif

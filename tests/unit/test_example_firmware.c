@@ -56,6 +56,25 @@ static void test_limit_cycle_against_cvode(void **state)
     assert_int_equal(system(args), 0);
 }
 
+/* The monitoring part: from the accelerometers and the encoder alone,
+ * the watch finds the limit cycle, with the joint amplitude of the fin's
+ * own (the plant's windowed extremes) within the issue's 5 %. */
+static void test_monitor(void **state)
+{
+    double amp = 0.0, true_amp = 0.0;
+    int motion = -1;
+    (void)state;
+    assert_int_equal(fin_monitor(380.0, 1.206, 2.0, 0.05, &motion, &amp, &true_amp), AEF_OK);
+    print_message("firmware monitor at 380 m/s: %s, %.5f half-gaps from the sensors, the fin's "
+                  "%.5f (%+.2e)\n",
+                  aef_watch_class_name((aef_watch_class_t)motion), amp, true_amp,
+                  amp / true_amp - 1.0);
+    assert_int_equal(motion, AEF_WATCH_LCO);
+    aef_assert_close(amp, true_amp, 0.05, 0.0);
+    assert_int_equal(fin_monitor(-1.0, 1.206, 1.0, 0.05, &motion, &amp, &true_amp),
+                     AEF_ERR_RANGE);
+}
+
 static void test_decay_and_errors(void **state)
 {
     double amp = 1.0;
@@ -73,6 +92,7 @@ int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_limit_cycle_against_cvode),
+        cmocka_unit_test(test_monitor),
         cmocka_unit_test(test_decay_and_errors),
     };
     if (argc != 3) {

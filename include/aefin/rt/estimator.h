@@ -113,11 +113,14 @@ typedef struct aef_est {
 /* The weight of one of the gains' double multiply-adds in a slice's
  * budget, which counts the step's multiply-adds: 1 in the double build; in
  * float, what a double multiply-add costs against a float one on a
- * processor that does double in software. On Cortex-M4F (make
- * test-embedded), weight 16 gave slices of 10.5 to 11.6 times the
- * estimator's median step, so 96 brings them to about 2; on a processor
- * with double in hardware (Cortex-M7), build with -DAEF_EST_WEIGHT=16ul
- * (slices of 1.1 to 1.2 steps at 16). */
+ * processor that does double in software (Cortex-M4F: about 100
+ * instructions against a few). A unit (at most AEF_EST_UNIT_MAX) is never
+ * split, so where one unit's weighted work passes the budget a slice is
+ * that one unit: on Cortex-M4F in float, with one normal step's work as
+ * the budget, 57500 to 81400 instructions, 10.5 to 11.5 of the
+ * estimator's median steps (make test-embedded). That fits a 2 kHz tick
+ * of a 168 MHz M4F beside the step, not a 10 kHz one. On Cortex-M7
+ * (double in hardware) a float build's slices are 1.1 to 1.2 steps. */
 #ifndef AEF_EST_WEIGHT
 #ifdef AEF_REAL_FLOAT
 #define AEF_EST_WEIGHT 96ul
