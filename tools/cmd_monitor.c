@@ -38,7 +38,10 @@
  *                damping and damped_freq (the online estimate of the first
  *                accelerometer's critical mode; NaN until one)
  *   alarms.csv   t, alarm (bit), on (1) or off (0): every change
- *   summary.csv  the figures printed at the end
+ *   summary.csv  the figures printed at the end (-1 for a time that did not
+ *                come: first_lco_alarm, first_diverging_alarm, true_onset, the
+ *                truth's first cycle above quiet, true_past_5, when it first
+ *                passed 5 half-gaps)
  *   monitor.png  the joint estimate against the truth, the amplitudes, the class
  */
 #include <math.h>
@@ -263,7 +266,8 @@ int aef_cmd_monitor(int argc, char **argv)
     long ct, cu, crho, ctrue, cy[AEF_MAX_SENSORS];
     double r[AEF_MAX_SENSORS], dt, U, rho, uf = (double)NAN, ff = 0.0, zm = (double)NAN,
                                           fm = (double)NAN, zd = (double)NAN, fd = (double)NAN;
-    double t_lco = -1.0, t_onset = -1.0, err2 = 0.0;
+    double t_lco = -1.0, t_onset = -1.0, t_div = -1.0, t_true5 = -1.0, err2 = 0.0,
+           u_damp = 0.0;
     unsigned long k, nbad = 0, nerr = 0;
     unsigned i, mask = 0u, measured = 0u, prev_alarms = 0u, nalarm_events = 0u, excluded = 0u, acc0 = 0u;
     int a, have_acc = 0, rc = 1;
@@ -489,6 +493,9 @@ int aef_cmd_monitor(int argc, char **argv)
         if (k == 0 || fabs(Uk - watch.U) > 1e-6 * Uk) {
             (void)aef_watch_set_condition(&watch, Uk, uf, ff);
             (void)aef_watch_set_condition(&truth_watch, Uk, uf, ff);
+        }
+        if (k == 0 || fabs(Uk - u_damp) > 1e-3 * Uk) {
+            u_damp = Uk;
             model_damping(&m, Uk, rk, dmp.f_lo, dmp.f_hi, &zm, &fm);
         }
         for (i = 0; i < m.n_y; ++i) {
@@ -516,6 +523,9 @@ int aef_cmd_monitor(int argc, char **argv)
                                  excluded);
             }
         }
+        if (ctrue >= 0 && isfinite(row[ctrue]) && t_true5 < 0.0 && fabs(row[ctrue]) > 5.0) {
+            t_true5 = t;
+        }
         if (ctrue >= 0 && isfinite(row[ctrue])) {
             const double te = row[ctrue] * m.joint_delta[0];
             const unsigned long c0 = truth_watch.cycles;
@@ -540,6 +550,9 @@ int aef_cmd_monitor(int argc, char **argv)
         }
         if ((watch.alarms & AEF_ALARM_LCO) && t_lco < 0.0) {
             t_lco = t;
+        }
+        if ((watch.alarms & AEF_ALARM_DIVERGING) && t_div < 0.0) {
+            t_div = t;
         }
         if (watch.alarms != prev_alarms) {
             for (i = 0; i < 6 && st == AEF_OK; ++i) {
@@ -587,16 +600,17 @@ int aef_cmd_monitor(int argc, char **argv)
         aef_csv_abort(&alarms);
     }
     if (st == AEF_OK) {
-        static const char *const sn[17] = {"samples",      "skipped",        "class",
+        static const char *const sn[19] = {"samples",      "skipped",        "class",
                                            "amplitude",    "frequency",      "predicted",
                                            "margin",       "first_lco_alarm", "alarm_changes",
                                            "true_amplitude", "eps_rms_error", "damping",
                                            "model_damping", "true_onset",    "latency_cycles",
-                                           "excluded", "true_class"};
-        static const char *const su[17] = {"-", "-", "-", "half-gap", "Hz", "half-gap", "m/s",
+                                           "excluded", "true_class", "first_diverging_alarm",
+                                           "true_past_5"};
+        static const char *const su[19] = {"-", "-", "-", "half-gap", "Hz", "half-gap", "m/s",
                                            "s", "-", "half-gap", "half-gap", "-", "-", "s",
-                                           "cycles", "-", "-"};
-        double sv[17];
+                                           "cycles", "-", "-", "s", "s"};
+        double sv[19];
         char *p = aef_cli_join(dir, "summary.csv");
         sv[0] = (double)rec.nrow;
         sv[1] = (double)nbad;
@@ -616,7 +630,9 @@ int aef_cmd_monitor(int argc, char **argv)
                                                 : (double)NAN;
         sv[15] = (double)excluded;
         sv[16] = ctrue >= 0 ? (double)truth_watch.motion : (double)NAN;
-        st = p != NULL ? aef_csv_write_table(p, "what the monitor found", 17, sn, su, 1, sv)
+        sv[17] = t_div;
+        sv[18] = t_true5;
+        st = p != NULL ? aef_csv_write_table(p, "what the monitor found", 19, sn, su, 1, sv)
                        : AEF_ERR_NOMEM;
         free(p);
         aef_cli_progress(cmd, "end: %s, joint amplitude %.4g half-gaps at %.4g Hz (predicted "

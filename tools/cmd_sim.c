@@ -83,6 +83,8 @@ static void usage(FILE *fp)
             "  --accel-noise A  accelerometer noise sd, m/s^2 (default 0)\n"
             "  --angle-noise R  position outputs' noise sd, rad or m (default 0)\n"
             "  --seed N         the noises' seed (default 1)\n"
+            "  --ramp U1        the speed from --speed at t = 0 to U1 at the end, set\n"
+            "                   every --ramp-step s (default 0.01; runtime only)\n"
             "  -o DIR           output directory (default out/sim; created)\n");
 }
 
@@ -93,6 +95,8 @@ typedef struct rec {
     unsigned nq, ns, cap, nx;
     double *v;  /* ns x (2 + nq) */
     double *xs; /* ns x nx, or NULL */
+    double *us; /* ns speeds (m/s) with xs, or NULL */
+    double u_now;
 } rec_t;
 
 static void rec_add(rec_t *r, const double *x)
@@ -112,6 +116,7 @@ static void rec_add(rec_t *r, const double *x)
     row[1] = p;
     if (r->xs != NULL) {
         memcpy(r->xs + (size_t)r->ns * r->nx, x, r->nx * sizeof *x);
+        r->us[r->ns] = r->u_now;
     }
     ++r->ns;
 }
@@ -246,6 +251,7 @@ int aef_cmd_sim(int argc, char **argv)
                                        "-"};
     const char *blob_path = NULL, *dir = "out/sim", *input = NULL, *record = NULL;
     aef_record_opts_t ro = {0.0, 200.0, 0.0, 0.0, 1ul};
+    double ramp = 0.0, ramp_step = 0.01;
     int have_in;
     aef_input_series_t in;
     double U = 0.0, rho = 1.225, T = 10.0, dt = 1e-3, A = 2.0, transient = 0.5, impulse = 0.0;
@@ -282,6 +288,11 @@ int aef_cmd_sim(int argc, char **argv)
                 return 2;
             }
             ro.seed = (unsigned long)sd;
+        } else if ((strcmp(o, "--ramp") == 0 || strcmp(o, "--ramp-step") == 0) && a + 1 < argc) {
+            if (aef_cli_double(cmd, o, argv[++a], 1e-9, 1e9, o[6] == '\0' ? &ramp : &ramp_step) !=
+                0) {
+                return 2;
+            }
         } else if (strcmp(o, "--noise-band") == 0 && a + 1 < argc) {
             if (aef_cli_double(cmd, o, argv[++a], 0.0, 1e9, &ro.band) != 0) {
                 return 2;
@@ -330,6 +341,10 @@ int aef_cmd_sim(int argc, char **argv)
     if (blob_path == NULL || !(U > 0.0)) {
         aef_cli_error(cmd, "%s", blob_path == NULL ? "no table" : "--speed is required");
         usage(stderr);
+        return 2;
+    }
+    if (ramp > 0.0 && run[1]) {
+        aef_cli_error(cmd, "--ramp: the runtime's integrator only (--integrator runtime)");
         return 2;
     }
     memset(&in, 0, sizeof in);
@@ -386,11 +401,15 @@ int aef_cmd_sim(int argc, char **argv)
             rec[k].v = malloc((size_t)rec[k].cap * (2 + n) * sizeof(double));
             rec[k].xs = record != NULL ? malloc((size_t)rec[k].cap * rec[k].nx * sizeof(double))
                                        : NULL;
-            if (rec[k].v == NULL || (record != NULL && rec[k].xs == NULL)) {
+            rec[k].us = record != NULL ? malloc((size_t)rec[k].cap * sizeof(double)) : NULL;
+            rec[k].u_now = U;
+            if (rec[k].v == NULL ||
+                (record != NULL && (rec[k].xs == NULL || rec[k].us == NULL))) {
                 aef_cli_error(cmd, "%s", aef_status_str(AEF_ERR_NOMEM));
                 for (j = 0; j <= k; ++j) {
                     free(rec[j].v);
                     free(rec[j].xs);
+                    free(rec[j].us);
                 }
                 free(blob);
                 aef_input_free(&in);
@@ -423,6 +442,15 @@ int aef_cmd_sim(int argc, char **argv)
             rec_add(&rec[0], x0);
             while (st == AEF_OK && rec[0].ns < (unsigned)(T / dt) + 1) {
                 double u[AEF_MAX_INPUTS];
+                if (ramp > 0.0 &&
+                    floor((sim.t + 0.5 * dt) / ramp_step) != floor((sim.t - 0.5 * dt) / ramp_step)) {
+                    /* the ramp's next speed, at once (the host's; firmware slices it) */
+                    rec[0].u_now = U + (ramp - U) * sim.t / T;
+                    st = aef_sim_set_condition(&sim, rec[0].u_now, rho, dt);
+                    if (st != AEF_OK) {
+                        break;
+                    }
+                }
                 if (have_in) {
                     aef_input_at(sim.t + 0.5 * dt, u, &in);
                 }
@@ -527,7 +555,8 @@ int aef_cmd_sim(int argc, char **argv)
             st = write_rec(dir, k == 0 ? "runtime.csv" : "cvode.csv", &rec[k], dt);
         }
         if (st == AEF_OK && record != NULL && (k == 1 || !run[1])) {
-            st = aef_record_write(record, &m, U, rho, rec[k].xs, rec[k].ns, dt, &in, &ro);
+            st = aef_record_write(record, &m, rec[k].us, rho, rec[k].xs, rec[k].ns, dt, &in,
+                                  &ro);
             if (st == AEF_OK) {
                 aef_cli_progress(cmd, "wrote the recording %s (%s, %u samples)", record,
                                  k == 0 ? "runtime" : "CVODE", rec[k].ns);
@@ -560,6 +589,8 @@ int aef_cmd_sim(int argc, char **argv)
     free(rec[1].v);
     free(rec[0].xs);
     free(rec[1].xs);
+    free(rec[0].us);
+    free(rec[1].us);
     free(blob);
     aef_input_free(&in);
     return rc;

@@ -74,7 +74,7 @@ aef_status_t aef_record_noise(aef_input_series_t *in, double T, double dt,
     return AEF_OK;
 }
 
-aef_status_t aef_record_write(const char *path, const aef_model_t *m, double U, double rho,
+aef_status_t aef_record_write(const char *path, const aef_model_t *m, const double *U, double rho,
                               const double *x, unsigned ns, double dt, aef_input_series_t *in,
                               const aef_record_opts_t *o)
 {
@@ -87,7 +87,8 @@ aef_status_t aef_record_write(const char *path, const aef_model_t *m, double U, 
     aef_csv_t csv;
     unsigned i, k;
     size_t len = 0;
-    aef_status_t st = aef_ssm_build(&ssm, m, U, rho);
+    double u_ssm = U[0];
+    aef_status_t st = aef_ssm_build(&ssm, m, u_ssm, rho);
     if (st != AEF_OK) {
         return st;
     }
@@ -135,9 +136,15 @@ aef_status_t aef_record_write(const char *path, const aef_model_t *m, double U, 
         if (in != NULL && in->n > 0) {
             aef_input_at(t, u, in);
         }
-        st = aef_sensors_eval(&ssm, xk, u, y);
+        if (U[k] != u_ssm) { /* a ramp's new speed: the outputs' state space at it */
+            u_ssm = U[k];
+            st = aef_ssm_build(&ssm, m, u_ssm, rho);
+        }
+        if (st == AEF_OK) {
+            st = aef_sensors_eval(&ssm, xk, u, y);
+        }
         row[0] = t;
-        row[1] = U;
+        row[1] = U[k];
         row[2] = rho;
         row[3] = m->mach;
         for (i = 0; i < ny; ++i) {

@@ -59,10 +59,11 @@ aef_status_t aef_record_noise(aef_input_series_t *in, double T, double dt,
 /*
  * aef_record_write: the recording at path of ns states x (ns x nx,
  * row-major, the state space's of aefin/rt/ssm.h) at t = k dt, of model m
- * flown at U, rho with the inputs in (NULL or n = 0: none; not changed). AEF_OK, AEF_ERR_NOMEM,
+ * flown at U[k] (m/s, ns entries: a ramp's speeds), rho with the inputs in
+ * (NULL or n = 0: none; not changed). AEF_OK, AEF_ERR_NOMEM,
  * aef_ssm_build's and the CSV's statuses.
  */
-aef_status_t aef_record_write(const char *path, const aef_model_t *m, double U, double rho,
+aef_status_t aef_record_write(const char *path, const aef_model_t *m, const double *U, double rho,
                               const double *x, unsigned ns, double dt, aef_input_series_t *in,
                               const aef_record_opts_t *o);
 
