@@ -58,6 +58,36 @@ aef_status_t aef_flutter_speed(const aef_model_t *m, aef_real_t rho, aef_real_t 
                                aef_real_t u_hi, unsigned n_scan, aef_real_t rtol,
                                aef_margin_ws_t *ws, aef_real_t *U, aef_real_t *omega);
 
+/*
+ * The same search a piece at a time, for a background task or a slow
+ * loop: aef_margin_begin(s, m, rho, u_lo, u_hi, n_scan, rtol) with the
+ * arguments of aef_flutter_speed (statuses AEF_ERR_NULL, AEF_ERR_RANGE),
+ * then each aef_margin_run(s, ws, &done) does one evaluation (one
+ * state-space build and eigenvalue solve: 270 to 440 thousand
+ * instructions on Cortex-M7 for the bundled fin's tables, make
+ * test-embedded) and sets *done when the search ends: AEF_OK with s->U
+ * (m/s) and s->omega (rad/s), or AEF_ERR_NOCONV when nothing crosses in
+ * the range, or an evaluation's failing status. AEF_ERR_RANGE when none is
+ * in progress, AEF_ERR_NULL. aef_flutter_speed is this loop, so the two
+ * give the same bits. An evaluation is the smallest piece (the eigenvalue
+ * solve is not cut further): it is far longer than a control tick's step,
+ * and belongs to a lower-priority task or to one call every few hundred
+ * ticks. s is the caller's; it keeps a pointer to m.
+ */
+typedef struct aef_margin_search {
+    const aef_model_t *m;
+    aef_real_t rho, u_lo, u_hi, rtol;
+    unsigned n_scan, j, it;
+    int phase; /* 0 none, 1 scan, 2 bisection, 3 the last evaluation, 4 done */
+    aef_real_t gprev, uprev, lo, hi;
+    aef_real_t U, omega;   /* the result */
+    unsigned long evals;   /* evaluations so far */
+} aef_margin_search_t;
+
+aef_status_t aef_margin_begin(aef_margin_search_t *s, const aef_model_t *m, aef_real_t rho,
+                              aef_real_t u_lo, aef_real_t u_hi, unsigned n_scan, aef_real_t rtol);
+aef_status_t aef_margin_run(aef_margin_search_t *s, aef_margin_ws_t *ws, int *done);
+
 #ifdef __cplusplus
 }
 #endif
