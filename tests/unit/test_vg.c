@@ -450,7 +450,7 @@ static double section_gap(double a, double mu, double *speed)
     const double qa = ra * ra - xa * xa, qb = -(wh * wh + 1.0) * ra * ra, qc = wh * wh * ra * ra;
     const double disc = sqrt(qb * qb - 4.0 * qa * qc);
     const double w1 = sqrt((-qb - disc) / (2.0 * qa)), w2 = sqrt((-qb + disc) / (2.0 * qa));
-    double ks[300], wo = NAN;
+    double ks[300], wo = (double)NAN;
     aef_vg_point_t out[2 * 300], fl;
     aef_gaf_interp_t gi;
     aef_vg_problem_t p;
