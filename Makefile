@@ -207,9 +207,12 @@ FIN_OPTS_root_f32 := --freeplay '$(FIN_ROOT_FREEPLAY)' $(FIN_LCO) --real float \
                      --symbol aef_table_fin_root_f32
 FIN_OPTS_tables_f32 := --actuator --real float --symbol aef_table_fin_f32
 FIN_MORE := $(FIN_ROOT) $(FIN_ROOT_f32) $(FIN_TAB_f32)
-# aefin monitor on the root table (tests/unit/test_cmd_monitor.c)
+# aefin monitor on the root table (tests/unit/test_cmd_monitor.c), and
+# the damping estimator on it (tests/unit/test_damping.c)
 $(BUILD)/tests/test_cmd_monitor.args: $(FIN_ROOT)/.stamp $(AEFIN)
 	@echo "$(AEFIN) $(GEN_DIR)" > $@
+$(BUILD)/tests/test_damping.args: $(FIN_ROOT)/.stamp
+	@echo "$(GEN_DIR)" > $@
 $(addsuffix /.stamp,$(FIN_MORE)): %/.stamp: $(FIN_TAB)/.stamp $(AEFIN) data/fin/fin.ini
 	@mkdir -p $(@D)
 	@$(AEFIN) --quiet tables data/fin/fin.ini --modes $(GEN_DIR)/fin/modes/fm_basis.bin \
@@ -450,7 +453,8 @@ TEST_ARGS = $(BUILD)/tests/test_cmd_df.args $(BUILD)/tests/test_cmd_modes.args \
             $(BUILD)/tests/test_cmd_sim.args $(BUILD)/tests/test_cmd_run.args \
             $(BUILD)/tests/test_model.args $(BUILD)/tests/test_example_firmware.args \
             $(BUILD)/tests/test_f32_accuracy.args $(BUILD)/tests/test_cmd_mach.args \
-            $(BUILD)/tests/test_bad_inputs.args $(BUILD)/tests/test_cmd_monitor.args
+            $(BUILD)/tests/test_bad_inputs.args $(BUILD)/tests/test_cmd_monitor.args \
+            $(BUILD)/tests/test_damping.args
 test: deps
 	@$(MAKE) --no-print-directory test-run
 test-run: deps-check all $(TESTS) $(TESTS_F32) $(BUILD)/tests/test_symbols.args $(TEST_ARGS)

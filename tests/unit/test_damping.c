@@ -9,12 +9,15 @@
 #include "aef_test.h"
 
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "aefin/rt/damping.h"
 #include "aefin/rt/eig.h"
 #include "aefin/rt/sensors.h"
 #include "aefin/rt/sim.h"
+#include "aefin/table.h"
 #include "aefin/typical_section.h"
 #include "section_case.h"
 
@@ -61,10 +64,10 @@ static void test_free_decay_exact(void **state)
     aef_assert_close(z, 0.08, 1e-6, 0.0);
 }
 
-/* Uniform in [-1, 1), deterministic. */
+/* Uniform in (-1, 1), deterministic (the tests' generator's own range). */
 static double noise(unsigned long *s)
 {
-    return 2.0 * aef_test_uniform(s) - 1.0;
+    return aef_test_uniform(s);
 }
 
 static aef_section_t sec;
@@ -139,6 +142,90 @@ static void test_section_against_model(void **state)
     }
 }
 
+static const char *gen; /* the generated tables' folder (argument) */
+
+/* A standard normal deviate from the tests' uniform. */
+static double gauss(unsigned long *s)
+{
+    const double u1 = 0.5 * (1.0 + aef_test_uniform(s)), u2 = 0.5 * (1.0 + aef_test_uniform(s));
+    return sqrt(-2.0 * log(u1)) * cos(2.0 * pi * u2);
+}
+
+/* The bundled fin's root table with its joint held in contact (half-gap
+ * 0: the linear fin whose damping the model gives exactly) at 0.5 and 0.8
+ * of its flutter speed (385.3 m/s at 1.206 kg/m^3), 60 s of turbulence: a
+ * random root moment (sd 5 N m, white samples every 1.6 ms interpolated
+ * linearly: flat to about 300 Hz), flown by the integrator at 1e-4 s; the
+ * first accelerometer, with noise of sd 0.5 m/s^2, decimated to 8e-4 s
+ * (Nyquist 625 Hz, above every mode of the fit) into the estimator, order
+ * 10, 128 lags (0.1 s, more than the decay time 1 / (zeta omega) of the
+ * mode watched), band 100 to 250 Hz around the flutter mode (133.7 Hz at
+ * U_f). Against the model's least damped mode in the band, the issue's
+ * 0.005 in zeta; three seeds at each speed. */
+static void test_fin_against_model(void **state)
+{
+    static const double frac[2] = {0.5, 0.8};
+    static aef_ssm_t ss;
+    static double a[AEF_MAX_STATES * AEF_MAX_STATES];
+    const double zero[1] = {0.0}, h = 1e-4, rho = 1.206;
+    char path[512];
+    void *blob = NULL;
+    aef_model_t m;
+    unsigned i, k;
+    (void)state;
+    if (gen == NULL) {
+        skip();
+    }
+    snprintf(path, sizeof path, "%s/fin/root/model.blob", gen);
+    assert_int_equal(aef_table_read_blob(path, &blob, &m), AEF_OK);
+    m.joint_delta = zero;
+    assert_int_equal(aef_model_seal(&m), AEF_OK);
+    for (i = 0; i < 2; ++i) {
+        const double U = frac[i] * 385.3;
+        double wr[AEF_MAX_STATES], wi[AEF_MAX_STATES], zm = 1.0, fm = 0.0;
+        unsigned long seed;
+        assert_int_equal(aef_ssm_build(&ss, &m, U, rho), AEF_OK);
+        aef_ssm_dense(&ss, 1, a);
+        assert_int_equal(aef_eig_real(a, ss.nx, wr, wi), AEF_OK);
+        for (k = 0; k < ss.nx; ++k) {
+            const double f = wi[k] / (2.0 * pi), z = -wr[k] / sqrt(wr[k] * wr[k] + wi[k] * wi[k]);
+            if (wi[k] > 0.0 && f >= 100.0 && f <= 250.0 && z < zm) {
+                zm = z;
+                fm = f;
+            }
+        }
+        for (seed = 1; seed <= 3; ++seed) {
+            double y[AEF_MAX_SENSORS], u[2] = {0.0, 0.0}, g0 = 0.0, g1, f, z;
+            unsigned long s = 977ul * seed, n;
+            const unsigned hold = 16u; /* the moment's samples every 16 h = 1.6 ms */
+            g1 = gauss(&s);
+            assert_int_equal(aef_sim_init(&sim, &m, U, rho, h), AEF_OK);
+            assert_int_equal(aef_damping_init(&dm, 10, 128, 8.0 * h, 1.0, 100.0, 250.0), AEF_OK);
+            for (n = 0; n < 600000ul; ++n) {
+                if (n % hold == 0u) {
+                    g0 = g1;
+                    g1 = gauss(&s);
+                }
+                u[1] = 5.0 * (g0 + (g1 - g0) * (double)(n % hold) / hold);
+                assert_int_equal(aef_sim_step(&sim, u), AEF_OK);
+                if (n % 8u == 0u) {
+                    assert_int_equal(aef_sensors_eval(&aef_sim_active(&sim)->ssm,
+                                                      aef_sim_state(&sim), u, y),
+                                     AEF_OK);
+                    assert_int_equal(aef_damping_update(&dm, y[0] + 0.5 * gauss(&s)), AEF_OK);
+                }
+            }
+            assert_int_equal(aef_damping_mode(&dm, &f, &z), AEF_OK);
+            print_message("fin at %.1f U_f, seed %lu: estimated %.2f Hz zeta %.5f; model %.2f Hz "
+                          "zeta %.5f (%+.4f)\n",
+                          frac[i], seed, f, z, fm, zm, z - zm);
+            aef_assert_close(z, zm, 0.0, 0.005);
+            aef_assert_close(f, fm, 0.01, 0.0);
+        }
+    }
+    free(blob);
+}
+
 static void test_bad_samples_and_arguments(void **state)
 {
     const double ts = 0.004;
@@ -179,12 +266,14 @@ static void test_bad_samples_and_arguments(void **state)
     assert_int_equal(aef_damping_mode(NULL, &f, &z), AEF_ERR_NULL);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_free_decay_exact),
         cmocka_unit_test(test_section_against_model),
+        cmocka_unit_test(test_fin_against_model),
         cmocka_unit_test(test_bad_samples_and_arguments),
     };
+    gen = argc > 1 ? argv[1] : NULL; /* test_damping.args: the generated tables */
     return cmocka_run_group_tests_name("damping", tests, NULL, NULL);
 }
