@@ -211,7 +211,7 @@ FIN_MORE := $(FIN_ROOT) $(FIN_ROOT_f32) $(FIN_TAB_f32)
 # the damping estimator on it (tests/unit/test_damping.c)
 $(BUILD)/tests/test_cmd_monitor.args: $(FIN_ROOT)/.stamp $(AEFIN)
 	@echo "$(AEFIN) $(GEN_DIR)" > $@
-$(BUILD)/tests/test_damping.args: $(FIN_ROOT)/.stamp
+$(BUILD)/tests/test_damping.args $(BUILD)/tests/test_monitor_fin.args: $(FIN_ROOT)/.stamp
 	@echo "$(GEN_DIR)" > $@
 $(addsuffix /.stamp,$(FIN_MORE)): %/.stamp: $(FIN_TAB)/.stamp $(AEFIN) data/fin/fin.ini
 	@mkdir -p $(@D)
@@ -287,6 +287,8 @@ $(BUILD)/obj-f32/tests/unit_f32/%.o: ALL_CPPFLAGS += -Itests/gen
 # the estimator's freeplay scenario (tests/gen/est_track.c), in either type
 $(BUILD)/obj/tests/unit/test_estimator.o: ALL_CPPFLAGS += -Itests/gen
 $(BUILD)/tests/test_estimator: $(BUILD)/obj/tests/gen/est_track.o
+$(BUILD)/obj/tests/unit/test_monitor_fin.o: ALL_CPPFLAGS += -Itests/gen
+$(BUILD)/tests/test_monitor_fin: $(BUILD)/obj/tests/gen/est_track.o
 $(BUILD)/tests/test_estimator_f32: $(BUILD)/obj-f32/tests/gen/est_track.o
 # The float tests: float objects, the float tables, the float runtime, and
 # of the test support only the closeness check (no offline code).
@@ -454,7 +456,7 @@ TEST_ARGS = $(BUILD)/tests/test_cmd_df.args $(BUILD)/tests/test_cmd_modes.args \
             $(BUILD)/tests/test_model.args $(BUILD)/tests/test_example_firmware.args \
             $(BUILD)/tests/test_f32_accuracy.args $(BUILD)/tests/test_cmd_mach.args \
             $(BUILD)/tests/test_bad_inputs.args $(BUILD)/tests/test_cmd_monitor.args \
-            $(BUILD)/tests/test_damping.args
+            $(BUILD)/tests/test_damping.args $(BUILD)/tests/test_monitor_fin.args
 test: deps
 	@$(MAKE) --no-print-directory test-run
 test-run: deps-check all $(TESTS) $(TESTS_F32) $(BUILD)/tests/test_symbols.args $(TEST_ARGS)

@@ -9,9 +9,7 @@
 
 #define H 0.005
 
-/* A standard normal deviate (Box-Muller on the tests' uniform, which is
- * in (-1, 1)). */
-static double gauss(unsigned long *seed)
+double est_track_gauss(unsigned long *seed)
 {
     const double u1 = 0.5 * (1.0 + aef_test_uniform(seed)),
                  u2 = 0.5 * (1.0 + aef_test_uniform(seed));
@@ -27,7 +25,7 @@ aef_status_t est_track_kick(aef_sim_t *s, double qacc, double h, unsigned long *
     unsigned i;
     memcpy(x, aef_sim_state(s), ssm->nx * sizeof x[0]);
     for (i = 0; i < ssm->n; ++i) {
-        const double g1 = gauss(seed), g2 = gauss(seed);
+        const double g1 = est_track_gauss(seed), g2 = est_track_gauss(seed);
         x[i] += (aef_real_t)(l11 * g1);
         x[ssm->n + i] += (aef_real_t)(l21 * g1 + l22 * g2);
     }
@@ -41,7 +39,7 @@ aef_status_t est_track_measure(const aef_sim_t *s, const double *sd, unsigned lo
     const aef_status_t st = aef_sensors_eval(ssm, aef_sim_state(s), NULL, y);
     unsigned i;
     for (i = 0; i < ssm->model->n_y; ++i) {
-        y[i] += (aef_real_t)(sd[i] * gauss(seed));
+        y[i] += (aef_real_t)(sd[i] * est_track_gauss(seed));
     }
     return st;
 }

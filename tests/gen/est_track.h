@@ -30,6 +30,10 @@ typedef struct est_track {
     unsigned long fed_bad; /* NaN and out-of-range samples fed */
 } est_track_t;
 
+/* A standard normal deviate (Box-Muller on the tests' uniform, which is
+ * in (-1, 1)), from the generator's state *seed. */
+double est_track_gauss(unsigned long *seed);
+
 /* Add to s's state a draw of the filter's process noise over a step h
  * (s): per DOF i, (q_i, q'_i) ~ N(0, qacc [[h^3/3, h^2/2], [h^2/2, h]]),
  * from the tests' generator at *seed. aef_sim_set_state's status. */
