@@ -7,8 +7,9 @@
  * only:
  * - at 0.71 U_f, where the fin has a stable limit cycle: the limit-cycle
  *   alarm within 10 cycles of the truth's first cycle above quiet, the
- *   joint amplitude within 5 % of the true one (the issue's figures), no
- *   diverging alarm below the flutter speed;
+ *   joint amplitude within 5 % of the true one (the issue's figures), the
+ *   truth's class, no diverging alarm below the flutter speed; flown by
+ *   the runtime's integrator and by CVODE;
  * - the same flight with accelerometer 1 stuck at a constant from 1 s and
  *   NaN from 2 s: a fault alarm, the output left out, the amplitude still
  *   within 5 %, no diverging alarm;
@@ -39,15 +40,20 @@ static char out[1 << 16];
 /* A recording of the root table at U (m/s), T s at 1e-4 s, the joint
  * starting at `joint` half-gaps, a root moment of sd 0.5 N m (flat to 200
  * Hz), accelerometer noise 0.5 m/s^2, encoder noise 1e-5 rad, seed 7. */
-static void record(double U, double T, double joint, const char *name)
+static void record_with(double U, double T, double joint, const char *name, const char *integ)
 {
     char args[1024];
     snprintf(args, sizeof args,
              "--quiet sim %s --speed %.17g --density 1.206 --time %g --dt 1e-4 --joint %g "
              "--moment-noise 0.5 --accel-noise 0.5 --angle-noise 1e-5 --seed 7 --record %s/%s "
-             "-o %s/sim_%s",
-             blob, U, T, joint, dir, name, dir, name);
+             "--integrator %s -o %s/sim_%s",
+             blob, U, T, joint, dir, name, integ, dir, name);
     assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 0);
+}
+
+static void record(double U, double T, double joint, const char *name)
+{
+    record_with(U, T, joint, name, "runtime");
 }
 
 /* aefin monitor of recording `name` into DIR/mon_NAME, its summary's
@@ -84,13 +90,12 @@ static int alarm_ever(const char *name, unsigned bit)
     return alarm_first(name, bit) >= 0.0;
 }
 
-static void test_limit_cycle(void **state)
+/* The limit cycle's checks on a recording of name. */
+static void limit_cycle_checks(const char *name)
 {
     char sum[256];
     double amp, tamp, lat;
-    (void)state;
-    record(274.874, 3.0, 2.0, "lco.csv");
-    monitor("lco.csv", "", sum, sizeof sum);
+    monitor(name, "", sum, sizeof sum);
     amp = aef_test_csv_cell(sum, "amplitude", 0);
     tamp = aef_test_csv_cell(sum, "true_amplitude", 0);
     lat = aef_test_csv_cell(sum, "latency_cycles", 0);
@@ -98,11 +103,29 @@ static void test_limit_cycle(void **state)
                   "alarm %.2f cycles after onset, predicted %.4f\n",
                   amp, tamp, 100.0 * (amp / tamp - 1.0), lat,
                   aef_test_csv_cell(sum, "predicted", 0));
-    assert_int_equal((int)aef_test_csv_cell(sum, "class", 0), 2); /* lco */
-    aef_assert_close(amp, tamp, 0.05, 0.0);                     /* the 5 % */
-    assert_true(lat >= 0.0 && lat <= 10.0);                     /* the 10 cycles */
-    assert_false(alarm_ever("lco.csv", 2u)); /* below U_f: never diverging */
+    assert_int_equal((int)aef_test_csv_cell(sum, "class", 0),
+                     (int)aef_test_csv_cell(sum, "true_class", 0));
+    aef_assert_close(amp, tamp, 0.05, 0.0); /* the 5 % */
+    assert_true(lat >= 0.0 && lat <= 10.0); /* the 10 cycles */
+    assert_false(alarm_ever(name, 2u));     /* below U_f: never diverging */
     assert_true(aef_test_csv_cell(sum, "margin", 0) > 100.0);
+}
+
+static void test_limit_cycle(void **state)
+{
+    (void)state;
+    record(274.874, 3.0, 2.0, "lco.csv");
+    limit_cycle_checks("lco.csv");
+}
+
+/* The same flight by the reference integrator (CVODE, the input followed
+ * continuously): the motion is sensitive to it (a forced limit cycle with
+ * impacts), the checks are the same. */
+static void test_limit_cycle_cvode(void **state)
+{
+    (void)state;
+    record_with(274.874, 3.0, 2.0, "lco_cvode.csv", "cvode");
+    limit_cycle_checks("lco_cvode.csv");
 }
 
 /* The recording with output `col` (y1..) stuck from t1 at its value
@@ -310,6 +333,7 @@ int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_limit_cycle),
+        cmocka_unit_test(test_limit_cycle_cvode),
         cmocka_unit_test(test_failed_accelerometer),
         cmocka_unit_test(test_half_flutter_speed),
         cmocka_unit_test(test_ramp_through_flutter),
