@@ -2,8 +2,9 @@
  * aefin runtime: the switched steady-state Kalman filter (estimator.h).
  *
  * The gains' computation is a job in the workspace, cut into units of at
- * most AEF_EST_UNIT_MAX multiply-adds (a row or a column of an nx x nx
- * product, a step of the LU factorization, a solve's column), so that the
+ * most AEF_EST_UNIT_MAX multiply-adds (an entry of an nx x nx product, a
+ * row's elimination in the LU factorization, a step of a column's solve,
+ * an output's row), so that the
  * same code forms them at once (aef_est_gains) or a slice per tick
  * (aef_est_gains_begin, aef_est_gains_run). Per configuration c:
  *   setup   A0 = rho Phi_c^T, the measured rows C, G0 = C^T R^-1 C, H0 = Q;
@@ -29,24 +30,26 @@
 enum {
     J_NONE,
     J_SETA,  /* row i of A0 = rho Phi^T */
-    J_SETC,  /* measured row k of C */
-    J_SETG,  /* row i of G0, and H0 with the last */
-    J_W,     /* row i of W = I + G H */
-    J_LU,    /* elimination step k of W's LU */
-    J_X1,    /* column i of X1 = W^-1 A */
-    J_X2,    /* column i of X2 = W^-1 G */
-    J_GT,    /* row i of T = A X2 */
-    J_GU,    /* row i of G += T A^T */
-    J_HT,    /* row i of T = H X1 */
-    J_HU,    /* row i of H += A^T T, the change measured */
-    J_AN,    /* row i of W = A X1 (the new A) */
-    J_ACOPY, /* A = W, G and H symmetrized, the convergence test */
-    J_PC,    /* row i of PC = H C^T */
-    J_S,     /* S = C PC + R and its Cholesky factor */
+    J_SETC,  /* measured row i of C */
+    J_SETG,  /* entry (i, j) of G0, and H0 after the last */
+    J_W,     /* entry (i, j) of W = I + G H */
+    J_LU,    /* elimination step i of W's LU, part j */
+    J_X1,    /* column i of X1 = W^-1 A, part j */
+    J_X2,    /* column i of X2 = W^-1 G, part j */
+    J_GT,    /* entry (i, j) of T = A X2 */
+    J_GU,    /* entry (i, j) of G += T A^T */
+    J_HT,    /* entry (i, j) of T = H X1 */
+    J_HU,    /* entry (i, j) of H += A^T T, the change measured */
+    J_AN,    /* entry (i, j) of W = A X1 (the new A) */
+    J_ACOPY, /* row i: A = W, G and H symmetrized; the convergence test */
+    J_PC,    /* entry (i, j) of PC = H C^T */
+    J_S,     /* entry (i, j) of S = C PC + R */
+    J_CHOL,  /* S's Cholesky factor */
     J_L,     /* row i of L = PC S^-1 */
-    J_PP,    /* row i of T = P+ = H - L PC^T */
-    J_VY,    /* output i's variance */
-    J_VJ,    /* joint i's variance, then the next configuration */
+    J_PP,    /* entry (i, j) of T = P+ = H - L PC^T */
+    J_PSYM,  /* row i of P+ symmetrized */
+    J_VY,    /* output i's variance, part j */
+    J_VJ,    /* joint i's variance, part j; then the next configuration */
     J_DONE
 };
 
@@ -73,22 +76,18 @@ static void output_row(const aef_est_t *e, const aef_ssm_t *ssm, unsigned c, uns
     }
 }
 
-/* v P v^T for a state row v (nx) and P (nx x nx). */
-static double quad(unsigned nx, const double *v, const double *p)
+/* Row r's term of v P v^T (nx, P nx x nx): v_r (P_r . v); 0 where v_r = 0. */
+static double quad_row(unsigned nx, unsigned r, const double *v, const double *p)
 {
-    double s = 0.0;
-    unsigned i, j;
-    for (i = 0; i < nx; ++i) {
-        double t = 0.0;
-        if (v[i] == 0.0) {
-            continue;
-        }
-        for (j = 0; j < nx; ++j) {
-            t += p[i * nx + j] * v[j];
-        }
-        s += v[i] * t;
+    double t = 0.0;
+    unsigned j;
+    if (v[r] == 0.0) {
+        return 0.0;
     }
-    return s;
+    for (j = 0; j < nx; ++j) {
+        t += p[r * nx + j] * v[j];
+    }
+    return v[r] * t;
 }
 
 /* Output i's row in configuration c into ws->v, in double. */
@@ -101,67 +100,67 @@ static void output_row_wide(const aef_est_t *e, aef_est_ws_t *ws, unsigned c, un
     }
 }
 
-/* Row i of C = A B (n x n, row-major); ta: A transposed; tb: B transposed;
- * acc: add to C's row instead. Returns the largest |entry| added. */
-static double mul_row(unsigned n, unsigned i, const double *a, int ta, const double *b, int tb,
-                      double *c, int acc)
+/* Entry (i, j) of A B (n x n, row-major); ta: A transposed; tb: B
+ * transposed. */
+static double mul_entry(unsigned n, unsigned i, unsigned j, const double *a, int ta,
+                        const double *b, int tb)
 {
-    double big = 0.0;
-    unsigned j, k;
-    for (j = 0; j < n; ++j) {
-        double s = 0.0;
-        for (k = 0; k < n; ++k) {
-            const double x = ta ? a[k * n + i] : a[i * n + k];
-            const double y = tb ? b[j * n + k] : b[k * n + j];
-            s += x * y;
-        }
-        big = fmax(big, fabs(s));
-        c[i * n + j] = acc ? c[i * n + j] + s : s;
+    double s = 0.0;
+    unsigned k;
+    for (k = 0; k < n; ++k) {
+        const double x = ta ? a[k * n + i] : a[i * n + k];
+        const double y = tb ? b[j * n + k] : b[k * n + j];
+        s += x * y;
     }
-    return big;
+    return s;
 }
 
-static void symmetrize(unsigned n, double *a)
+/* Row i of a symmetric matrix made so: the mean with its transpose above
+ * the diagonal (rows in order make the whole). */
+static void symmetrize_row(unsigned n, unsigned i, double *a)
 {
-    unsigned i, j;
-    for (i = 0; i < n; ++i) {
-        for (j = i + 1; j < n; ++j) {
-            const double m = 0.5 * (a[i * n + j] + a[j * n + i]);
-            a[i * n + j] = m;
-            a[j * n + i] = m;
-        }
+    unsigned j;
+    for (j = i + 1; j < n; ++j) {
+        const double m = 0.5 * (a[i * n + j] + a[j * n + i]);
+        a[i * n + j] = m;
+        a[j * n + i] = m;
     }
 }
 
 /* Step k of the LU factorization with partial pivoting of w (n x n) in
- * place, whole rows exchanged; 0, or -1 for a zero or non-finite pivot.
- * W = I + G H is never singular in exact arithmetic (G and H are
- * symmetric positive semi-definite, so the eigenvalues of G H are real and
- * not negative), but it is badly scaled: G, the observability part, grows
- * to 1e18 and more for a lightly damped mode while the lag states' rows
- * stay near the identity's, so that a pivot small against its row is
- * normal. Rounding shows up as a non-finite result, which the doubling's
- * test catches. */
-static int lu_step(unsigned n, unsigned k, double *w, unsigned *piv)
+ * place, whole rows exchanged, part `part`: 0 the pivot and the exchange
+ * (-1 for a zero or non-finite pivot), then 1..n-k-1 the elimination of
+ * row k + part. W = I + G H is never singular in exact arithmetic (G and
+ * H are symmetric positive semi-definite, so the eigenvalues of G H are
+ * real and not negative), but it is badly scaled: G, the observability
+ * part, grows to 1e18 and more for a lightly damped mode while the lag
+ * states' rows stay near the identity's, so that a pivot small against its
+ * row is normal. Rounding shows up as a non-finite result, which the
+ * doubling's test catches. */
+static int lu_part(unsigned n, unsigned k, unsigned part, double *w, unsigned *piv)
 {
     unsigned i, j, p = k;
-    for (i = k + 1; i < n; ++i) {
-        if (fabs(w[i * n + k]) > fabs(w[p * n + k])) {
-            p = i;
+    if (part == 0u) {
+        for (i = k + 1; i < n; ++i) {
+            if (fabs(w[i * n + k]) > fabs(w[p * n + k])) {
+                p = i;
+            }
         }
-    }
-    if (!(fabs(w[p * n + k]) > 0.0) || !isfinite(w[p * n + k])) {
-        return -1;
-    }
-    piv[k] = p;
-    if (p != k) {
-        for (j = 0; j < n; ++j) {
-            const double t = w[k * n + j];
-            w[k * n + j] = w[p * n + j];
-            w[p * n + j] = t;
+        if (!(fabs(w[p * n + k]) > 0.0) || !isfinite(w[p * n + k])) {
+            return -1;
         }
+        piv[k] = p;
+        if (p != k) {
+            for (j = 0; j < n; ++j) {
+                const double t = w[k * n + j];
+                w[k * n + j] = w[p * n + j];
+                w[p * n + j] = t;
+            }
+        }
+        return 0;
     }
-    for (i = k + 1; i < n; ++i) {
+    i = k + part;
+    {
         const double f = w[i * n + k] / w[k * n + k];
         w[i * n + k] = f;
         for (j = k + 1; j < n; ++j) {
@@ -171,28 +170,34 @@ static int lu_step(unsigned n, unsigned k, double *w, unsigned *piv)
     return 0;
 }
 
-/* Column j of X = W^-1 B (n x n) from lu_step's factors. */
-static void lu_solve_col(unsigned n, unsigned j, const double *w, const unsigned *piv,
-                         const double *b, double *x)
+/* Part `part` of column j of X = W^-1 B (n x n) from the factors: 0 the
+ * column copied and its rows exchanged in their order (lu_part exchanges
+ * whole rows, L's part too); 1..n forward, step part - 1 of L; n+1..2n
+ * back, step 2n - part of U. */
+static void solve_part(unsigned n, unsigned j, unsigned part, const double *w,
+                       const unsigned *piv, const double *b, double *x)
 {
     unsigned i, k;
-    for (i = 0; i < n; ++i) {
-        x[i * n + j] = b[i * n + j];
-    }
-    for (k = 0; k < n; ++k) { /* the exchanges in their order: L's rows moved too */
-        if (piv[k] != k) {
-            const double t = x[k * n + j];
-            x[k * n + j] = x[piv[k] * n + j];
-            x[piv[k] * n + j] = t;
+    if (part == 0u) {
+        for (i = 0; i < n; ++i) {
+            x[i * n + j] = b[i * n + j];
         }
-    }
-    for (k = 0; k < n; ++k) {
+        for (k = 0; k < n; ++k) {
+            if (piv[k] != k) {
+                const double t = x[k * n + j];
+                x[k * n + j] = x[piv[k] * n + j];
+                x[piv[k] * n + j] = t;
+            }
+        }
+    } else if (part <= n) {
+        k = part - 1u;
         for (i = k + 1; i < n; ++i) {
             x[i * n + j] -= w[i * n + k] * x[k * n + j];
         }
-    }
-    for (k = n; k-- > 0;) {
-        double s = x[k * n + j];
+    } else {
+        double s;
+        k = 2u * n - part;
+        s = x[k * n + j];
         for (i = k + 1; i < n; ++i) {
             s -= w[k * n + i] * x[i * n + j];
         }
@@ -243,123 +248,133 @@ static void publish(aef_est_t *e, const aef_est_ws_t *ws)
     e->ready = 1;
 }
 
-/* One unit of the job; its multiply-adds (an estimate from above). */
+/* The next row (or column, step, output) of a phase with `count` of them
+ * whose parts run 0..last: advance (j, then i); 1 when the phase is done. */
+static int advance(aef_est_ws_t *ws, unsigned last, unsigned count)
+{
+    if (ws->j < last) {
+        ++ws->j;
+        return 0;
+    }
+    ws->j = 0;
+    if (++ws->i < count) {
+        return 0;
+    }
+    ws->i = 0;
+    return 1;
+}
+
+/* One unit of the job; its multiply-adds (at most nx, or n nx for an
+ * output's row (in the build's type), or nm^3 for S's factor). */
 static unsigned long unit(aef_est_t *e, aef_est_ws_t *ws)
 {
     const aef_sim_bank_t *b = ws->bank;
     const unsigned nx = e->nx, n = e->n, nm = ws->nm, c = ws->c;
-    const unsigned long sq = (unsigned long)nx * nx;
     const double h = (double)b->h;
-    unsigned i = ws->i, k;
+    const unsigned i = ws->i, j = ws->j;
+    unsigned k;
     double *L = ws->x2; /* the gain in double, once the doubling is done */
     switch (ws->phase) {
-    case J_SETA: {
+    case J_SETA: { /* row i of A0 = rho Phi^T */
         const aef_real_t *pg = b->conf[c].pg[b->ngrid - 1];
         const unsigned cols = nx + b->ssm.nv;
         for (k = 0; k < nx; ++k) {
             ws->a[k * nx + i] = (double)ws->rho * (double)pg[aef_sim_blk(i, k, cols)];
         }
-        if (++ws->i == nx) {
-            ws->i = 0;
+        if (advance(ws, 0, nx)) {
             ws->phase = J_SETC;
         }
         return nx;
     }
-    case J_SETC:
+    case J_SETC: /* measured row i of C */
         output_row_wide(e, ws, c, ws->meas[i]);
         memcpy(ws->c_rows + (size_t)i * nx, ws->v, nx * sizeof ws->v[0]);
-        if (++ws->i == nm) {
-            ws->i = 0;
+        if (advance(ws, 0, nm)) {
             ws->phase = J_SETG;
         }
         return (unsigned long)n * nx;
-    case J_SETG:
-        for (k = 0; k < nx; ++k) {
-            double s = 0.0;
-            unsigned l;
-            for (l = 0; l < nm; ++l) {
-                s += ws->c_rows[l * nx + i] * ws->c_rows[l * nx + k] / (double)e->r[ws->meas[l]];
-            }
-            ws->g[i * nx + k] = s;
+    case J_SETG: { /* entry (i, j) of G0 = C^T R^-1 C; H0 = Q after the last */
+        double sum = 0.0;
+        unsigned l;
+        for (l = 0; l < nm; ++l) {
+            sum += ws->c_rows[l * nx + i] * ws->c_rows[l * nx + j] / (double)e->r[ws->meas[l]];
         }
-        if (++ws->i == nx) {
+        ws->g[i * nx + j] = sum;
+        if (advance(ws, nx - 1u, nx)) {
             const double q = (double)e->qacc;
-            memset(ws->h, 0, (size_t)sq * sizeof ws->h[0]);
+            memset(ws->h, 0, (size_t)nx * nx * sizeof ws->h[0]);
             for (k = 0; k < n; ++k) {
                 ws->h[k * nx + k] = q * h * h * h / 3.0;
                 ws->h[k * nx + n + k] = ws->h[(n + k) * nx + k] = q * h * h / 2.0;
                 ws->h[(n + k) * nx + n + k] = q * h;
             }
-            ws->i = 0;
             ws->it = 1;
             ws->phase = J_W;
+            return (unsigned long)nm + 3ul * n;
         }
-        return (unsigned long)nx * nm + nx;
-    case J_W:
-        (void)mul_row(nx, i, ws->g, 0, ws->h, 0, ws->w, 0);
-        ws->w[i * nx + i] += 1.0;
-        if (++ws->i == nx) {
-            ws->i = 0;
+        return nm;
+    }
+    case J_W: /* W = I + G H, entry (i, j) */
+        ws->w[i * nx + j] = mul_entry(nx, i, j, ws->g, 0, ws->h, 0) + (i == j ? 1.0 : 0.0);
+        if (advance(ws, nx - 1u, nx)) {
             ws->phase = J_LU;
         }
-        return sq;
-    case J_LU:
-        if (lu_step(nx, i, ws->w, ws->piv) != 0) {
+        return nx;
+    case J_LU: /* step i, part j */
+        if (lu_part(nx, i, j, ws->w, ws->piv) != 0) {
             ws->status = AEF_ERR_SINGULAR;
             return 0;
         }
-        if (++ws->i == nx) {
-            ws->i = 0;
+        if (advance(ws, nx - 1u - i, nx)) {
             ws->phase = J_X1;
         }
-        return sq;
-    case J_X1:
-    case J_X2:
-        lu_solve_col(nx, i, ws->w, ws->piv, ws->phase == J_X1 ? ws->a : ws->g,
-                     ws->phase == J_X1 ? ws->x1 : ws->x2);
-        if (++ws->i == nx) {
-            ws->i = 0;
+        return nx;
+    case J_X1: /* X1 = W^-1 A, column i, part j */
+    case J_X2: /* X2 = W^-1 G */
+        solve_part(nx, i, j, ws->w, ws->piv, ws->phase == J_X1 ? ws->a : ws->g,
+                   ws->phase == J_X1 ? ws->x1 : ws->x2);
+        if (advance(ws, 2u * nx, nx)) {
             ws->phase = ws->phase == J_X1 ? J_X2 : J_GT;
         }
-        return sq;
-    case J_GT:
-    case J_HT:
-        (void)mul_row(nx, i, ws->phase == J_GT ? ws->a : ws->h, 0,
-                      ws->phase == J_GT ? ws->x2 : ws->x1, 0, ws->t, 0);
-        if (++ws->i == nx) {
-            ws->i = 0;
+        return nx;
+    case J_GT: /* T = A X2 */
+    case J_HT: /* T = H X1 */
+        ws->t[i * nx + j] = ws->phase == J_GT ? mul_entry(nx, i, j, ws->a, 0, ws->x2, 0)
+                                              : mul_entry(nx, i, j, ws->h, 0, ws->x1, 0);
+        if (advance(ws, nx - 1u, nx)) {
             ws->phase = ws->phase == J_GT ? J_GU : J_HU;
             ws->change = ws->hmax = 0.0;
         }
-        return sq;
-    case J_GU:
-        (void)mul_row(nx, i, ws->t, 0, ws->a, 1, ws->g, 1);
-        if (++ws->i == nx) {
-            ws->i = 0;
+        return nx;
+    case J_GU: /* G += T A^T */
+        ws->g[i * nx + j] += mul_entry(nx, i, j, ws->t, 0, ws->a, 1);
+        if (advance(ws, nx - 1u, nx)) {
             ws->phase = J_HT;
         }
-        return sq;
-    case J_HU:
-        ws->change = fmax(ws->change, mul_row(nx, i, ws->a, 1, ws->t, 0, ws->h, 1));
-        for (k = 0; k < nx; ++k) {
-            ws->hmax = fmax(ws->hmax, fabs(ws->h[i * nx + k]));
-        }
-        if (++ws->i == nx) {
-            ws->i = 0;
+        return nx;
+    case J_HU: { /* H += A^T T, the change measured */
+        const double d = mul_entry(nx, i, j, ws->a, 1, ws->t, 0);
+        ws->change = fmax(ws->change, fabs(d));
+        ws->h[i * nx + j] += d;
+        ws->hmax = fmax(ws->hmax, fabs(ws->h[i * nx + j]));
+        if (advance(ws, nx - 1u, nx)) {
             ws->phase = J_AN;
         }
-        return sq;
-    case J_AN:
-        (void)mul_row(nx, i, ws->a, 0, ws->x1, 0, ws->w, 0);
-        if (++ws->i == nx) {
-            ws->i = 0;
+        return nx;
+    }
+    case J_AN: /* the new A = A X1, into W */
+        ws->w[i * nx + j] = mul_entry(nx, i, j, ws->a, 0, ws->x1, 0);
+        if (advance(ws, nx - 1u, nx)) {
             ws->phase = J_ACOPY;
         }
-        return sq;
-    case J_ACOPY:
-        memcpy(ws->a, ws->w, (size_t)sq * sizeof ws->a[0]);
-        symmetrize(nx, ws->g);
-        symmetrize(nx, ws->h);
+        return nx;
+    case J_ACOPY: /* row i: A = W, G and H symmetrized; then the convergence test */
+        memcpy(ws->a + (size_t)i * nx, ws->w + (size_t)i * nx, nx * sizeof ws->a[0]);
+        symmetrize_row(nx, i, ws->g);
+        symmetrize_row(nx, i, ws->h);
+        if (!advance(ws, 0, nx)) {
+            return nx;
+        }
         if (!isfinite(ws->hmax)) {
             ws->status = AEF_ERR_NONFINITE;
         } else if (ws->change <= AEF_EST_TOL * ws->hmax) {
@@ -370,33 +385,34 @@ static unsigned long unit(aef_est_t *e, aef_est_ws_t *ws)
         } else {
             ws->phase = J_W;
         }
-        return sq;
-    case J_PC:
-        for (k = 0; k < nm; ++k) {
-            double s = 0.0;
-            unsigned j;
-            for (j = 0; j < nx; ++j) {
-                s += ws->h[i * nx + j] * ws->c_rows[k * nx + j];
-            }
-            ws->pc[i * nm + k] = s;
+        return nx;
+    case J_PC: { /* entry (i, j) of PC = P- C^T, P- = H */
+        double sum = 0.0;
+        for (k = 0; k < nx; ++k) {
+            sum += ws->h[i * nx + k] * ws->c_rows[j * nx + k];
         }
-        if (++ws->i == nx) {
-            ws->i = 0;
+        ws->pc[i * nm + j] = sum;
+        if (advance(ws, nm - 1u, nx)) {
             ws->phase = J_S;
         }
-        return (unsigned long)nx * nm;
-    case J_S: { /* S, then its Cholesky factor S = U^T U in the upper triangle */
-        unsigned j, l;
-        for (k = 0; k < nm; ++k) {
-            for (j = 0; j < nm; ++j) {
-                double s = k == j ? (double)e->r[ws->meas[k]] : 0.0;
-                for (l = 0; l < nx; ++l) {
-                    s += ws->c_rows[k * nx + l] * ws->pc[l * nm + j];
-                }
-                ws->s[k * nm + j] = s;
-            }
+        return nx;
+    }
+    case J_S: { /* entry (i, j) of S = C PC + R */
+        double sum = i == j ? (double)e->r[ws->meas[i]] : 0.0;
+        for (k = 0; k < nx; ++k) {
+            sum += ws->c_rows[i * nx + k] * ws->pc[k * nm + j];
         }
-        symmetrize(nm, ws->s);
+        ws->s[i * nm + j] = sum;
+        if (advance(ws, nm - 1u, nm)) {
+            ws->phase = J_CHOL;
+        }
+        return nx;
+    }
+    case J_CHOL: { /* S symmetrized, then S = U^T U, U in the upper triangle */
+        unsigned l, m2;
+        for (k = 0; k < nm; ++k) {
+            symmetrize_row(nm, k, ws->s);
+        }
         for (k = 0; k < nm; ++k) {
             double d = ws->s[k * nm + k];
             for (l = 0; l < k; ++l) {
@@ -408,82 +424,92 @@ static unsigned long unit(aef_est_t *e, aef_est_ws_t *ws)
             }
             d = sqrt(d);
             ws->s[k * nm + k] = d;
-            for (j = k + 1; j < nm; ++j) {
-                double s = ws->s[k * nm + j];
+            for (m2 = k + 1; m2 < nm; ++m2) {
+                double sum = ws->s[k * nm + m2];
                 for (l = 0; l < k; ++l) {
-                    s -= ws->s[l * nm + k] * ws->s[l * nm + j];
+                    sum -= ws->s[l * nm + k] * ws->s[l * nm + m2];
                 }
-                ws->s[k * nm + j] = s / d;
+                ws->s[k * nm + m2] = sum / d;
             }
         }
         ws->phase = J_L;
-        return (unsigned long)nm * nm * (nx + nm);
+        return (unsigned long)nm * nm * nm;
     }
     case J_L: { /* row i of L: U^T U z = PC row i */
         double *z = L + (size_t)i * nm;
-        unsigned j;
+        unsigned l;
         for (k = 0; k < nm; ++k) {
-            double s = ws->pc[i * nm + k];
-            for (j = 0; j < k; ++j) {
-                s -= ws->s[j * nm + k] * z[j];
+            double sum = ws->pc[i * nm + k];
+            for (l = 0; l < k; ++l) {
+                sum -= ws->s[l * nm + k] * z[l];
             }
-            z[k] = s / ws->s[k * nm + k];
+            z[k] = sum / ws->s[k * nm + k];
         }
         for (k = nm; k-- > 0;) {
-            double s = z[k];
-            for (j = k + 1; j < nm; ++j) {
-                s -= ws->s[k * nm + j] * z[j];
+            double sum = z[k];
+            for (l = k + 1; l < nm; ++l) {
+                sum -= ws->s[k * nm + l] * z[l];
             }
-            z[k] = s / ws->s[k * nm + k];
+            z[k] = sum / ws->s[k * nm + k];
             ws->gain[c][i * nm + k] = (aef_real_t)z[k];
             if (!isfinite(ws->gain[c][i * nm + k])) {
                 ws->status = AEF_ERR_NONFINITE;
             }
         }
-        if (++ws->i == nx) {
-            ws->i = 0;
+        if (advance(ws, 0, nx)) {
             ws->phase = J_PP;
         }
         return (unsigned long)nm * nm;
     }
-    case J_PP:
-        for (k = 0; k < nx; ++k) {
-            double s = ws->h[i * nx + k];
-            unsigned l;
-            for (l = 0; l < nm; ++l) {
-                s -= L[i * nm + l] * ws->pc[k * nm + l];
-            }
-            ws->t[i * nx + k] = s;
+    case J_PP: { /* entry (i, j) of T = P+ = P- - L PC^T */
+        double sum = ws->h[i * nx + j];
+        for (k = 0; k < nm; ++k) {
+            sum -= L[i * nm + k] * ws->pc[j * nm + k];
         }
-        if (++ws->i == nx) {
-            symmetrize(nx, ws->t);
-            ws->i = 0;
+        ws->t[i * nx + j] = sum;
+        if (advance(ws, nx - 1u, nx)) {
+            ws->phase = J_PSYM;
+        }
+        return nm;
+    }
+    case J_PSYM: /* P+ symmetrized, row i */
+        symmetrize_row(nx, i, ws->t);
+        if (advance(ws, 0, nx)) {
             ws->phase = J_VY;
         }
-        return (unsigned long)nx * nm + nx;
-    case J_VY:
-        output_row_wide(e, ws, c, i);
-        ws->var_y[c][i] = (aef_real_t)quad(nx, ws->v, ws->t);
-        if (++ws->i == e->ny) {
-            ws->i = 0;
-            ws->phase = J_VJ;
-        }
-        return (unsigned long)n * nx + sq;
-    case J_VJ:
-        if (i < b->ssm.nj) {
-            for (k = 0; k < nx; ++k) {
-                ws->v[k] = k < n ? (double)b->ssm.model->joint_c[(size_t)i * n + k] : 0.0;
+        return nx;
+    case J_VY: /* output i: its row (part 0), then its variance row by row */
+    case J_VJ: /* joint i: likewise */
+        if (j == 0u) {
+            if (ws->phase == J_VY) {
+                output_row_wide(e, ws, c, i);
+            } else {
+                for (k = 0; k < nx; ++k) {
+                    ws->v[k] = k < n ? (double)b->ssm.model->joint_c[(size_t)i * n + k] : 0.0;
+                }
             }
-            ws->var_j[c][i] = (aef_real_t)quad(nx, ws->v, ws->t);
+            ws->acc = 0.0;
+        } else {
+            ws->acc += quad_row(nx, j - 1u, ws->v, ws->t);
         }
-        if (++ws->i >= b->ssm.nj) {
-            ws->i = 0;
-            ws->phase = J_SETA;
-            if (++ws->c == ws->nconf) {
-                ws->phase = J_DONE;
+        if (j == nx) {
+            if (ws->phase == J_VY) {
+                ws->var_y[c][i] = (aef_real_t)ws->acc;
+            } else {
+                ws->var_j[c][i] = (aef_real_t)ws->acc;
             }
         }
-        return sq;
+        if (advance(ws, nx, ws->phase == J_VY ? e->ny : b->ssm.nj)) {
+            if (ws->phase == J_VY && b->ssm.nj > 0) {
+                ws->phase = J_VJ;
+            } else {
+                ws->phase = J_SETA;
+                if (++ws->c == ws->nconf) {
+                    ws->phase = J_DONE;
+                }
+            }
+        }
+        return j == 0u ? (unsigned long)n * nx : nx;
     default:
         return 0;
     }
@@ -513,7 +539,7 @@ aef_status_t aef_est_gains_begin(aef_est_t *est, aef_est_ws_t *ws)
     ws->bank = b;
     ws->nconf = b->nconf;
     ws->rho = memory_factor(b->ssm.model, b->h);
-    ws->c = ws->i = ws->it = 0;
+    ws->c = ws->i = ws->j = ws->it = 0;
     ws->status = AEF_OK;
     ws->work = 0;
     ws->phase = J_SETA;

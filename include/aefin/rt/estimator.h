@@ -111,21 +111,20 @@ typedef struct aef_est {
 } aef_est_t;
 
 /* The weight of one of the gains' double multiply-adds in a slice's
- * budget, which counts the step's multiply-adds: 1 in the double build; in
- * float, what a double multiply-add costs against a float one on a
- * processor that does double in software (Cortex-M4F: about 100
- * instructions against a few). A unit (at most AEF_EST_UNIT_MAX) is never
- * split, so where one unit's weighted work passes the budget a slice is
- * that one unit: on Cortex-M4F in float, with one normal step's work as
- * the budget, 57500 to 81400 instructions, 10.5 to 11.5 of the
- * estimator's median steps (make test-embedded). That fits a 2 kHz tick
- * of a 168 MHz M4F beside the step, not a 10 kHz one. On Cortex-M7
- * (double in hardware) a float build's slices are 1.1 to 1.2 steps. */
+ * budget, which counts the integrator's step's multiply-adds
+ * (aef_sim_step_work): what a gains multiply-add costs against a step's.
+ * Measured by make test-embedded, the largest slice against the
+ * estimator's median step: in double on Cortex-M7, 2 (strided products
+ * against the step's blocked ones) gives slices of about 1.3 to 1.5 steps
+ * (2.5 to 2.6 at 1); in float on Cortex-M4F, where double is done in
+ * software, 96 gives 1.7 to 2.0; a float build on a processor with double
+ * in hardware (Cortex-M7) takes -DAEF_EST_WEIGHT=32ul (0.55 to 0.61 steps
+ * at 96). */
 #ifndef AEF_EST_WEIGHT
 #ifdef AEF_REAL_FLOAT
 #define AEF_EST_WEIGHT 96ul
 #else
-#define AEF_EST_WEIGHT 1ul
+#define AEF_EST_WEIGHT 2ul
 #endif
 #endif
 
@@ -148,19 +147,22 @@ typedef struct aef_est_ws {
     const aef_sim_bank_t *bank; /* the condition it is for (the active bank at begin) */
     aef_real_t rho;
     double change, hmax;
-    unsigned nconf, c, i, it;   /* configurations; the present one, index, iteration */
+    unsigned nconf, c, i, j, it; /* configurations; the present one, indices, iteration */
+    double acc;                 /* a variance being summed */
     int phase;                  /* 0: none in progress */
     aef_status_t status;
     unsigned long work;         /* multiply-adds spent since begin */
 } aef_est_ws_t;
 
-/* The largest unit of the gains' computation, in multiply-adds: nx^2 +
- * nx n for n DOFs (at most 2 nx^2), or nm^2 (nx + nm) for nm measured
- * outputs, whichever is larger; times AEF_EST_WEIGHT in the budget. */
+/* The largest unit of the gains' computation, in weighted multiply-adds:
+ * nx n <= nx^2 / 2 (an output's row, n DOFs; it runs in the build's type
+ * but is counted as the rest) or nm^3 (S's Cholesky factor), whichever is
+ * larger, times AEF_EST_WEIGHT. The doubling itself is made of entries of
+ * products and rows of eliminations and solves, nx multiply-adds each. */
 #define AEF_EST_UNIT_MAX(nx, nm) \
-    (AEF_EST_WEIGHT * (2ul * (nx) * (nx) > (unsigned long)(nm) * (nm) * ((nx) + (nm)) \
-                           ? 2ul * (nx) * (nx) \
-                           : (unsigned long)(nm) * (nm) * ((nx) + (nm))))
+    (AEF_EST_WEIGHT * ((unsigned long)(nx) * ((nx) / 2ul) > (unsigned long)(nm) * (nm) * (nm) \
+                           ? (unsigned long)(nx) * ((nx) / 2ul) \
+                           : (unsigned long)(nm) * (nm) * (nm)))
 
 /*
  * aef_est_init: an estimator on sim (initialized, aefin/rt/sim.h; its
@@ -190,7 +192,9 @@ aef_status_t aef_est_init_cfg(unsigned long signature, size_t size, aef_est_t *e
  * again after aef_sim_set_condition. Until it succeeds, aef_est_step
  * returns AEF_ERR_RANGE. Work per configuration: about 8 nx^3
  * multiply-adds per doubling step, at most AEF_EST_MAX_ITERS of them (10
- * to 30 are typical: est->iters), and O(nx^2 (n + nm)). AEF_ERR_NULL,
+ * to 30 are typical: est->iters), and O(nx^2 (n + nm)): on the bundled
+ * fin's tables 19.8 to 31.8 million instructions on Cortex-M7 in double,
+ * 215 to 335 million on M4F in float (make test-embedded). AEF_ERR_NULL,
  * AEF_ERR_RANGE (the simulator not initialized), AEF_ERR_NOCONV (a
  * configuration whose Riccati equation the doubling did not solve: a
  * mode the sensors cannot see that does not decay, one the noise does not
