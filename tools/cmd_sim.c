@@ -82,6 +82,8 @@ static void usage(FILE *fp)
             "  --noise-band F   its bandwidth, Hz (default 200)\n"
             "  --accel-noise A  accelerometer noise sd, m/s^2 (default 0)\n"
             "  --angle-noise R  position outputs' noise sd, rad or m (default 0)\n"
+            "  --noise-corner F the sensor noise a first-order process of corner F Hz\n"
+            "                   (default 0: white)\n"
             "  --seed N         the noises' seed (default 1)\n"
             "  --ramp U1        the speed from --speed at t = 0 to U1 at the end, set\n"
             "                   every --ramp-step s (default 0.01; runtime only)\n"
@@ -250,7 +252,7 @@ int aef_cmd_sim(int argc, char **argv)
     static const char *const su[10] = {"-", "-", "-", "-", "signal", "signal", "Hz", "-", "-",
                                        "-"};
     const char *blob_path = NULL, *dir = "out/sim", *input = NULL, *record = NULL;
-    aef_record_opts_t ro = {0.0, 200.0, 0.0, 0.0, 1ul};
+    aef_record_opts_t ro = {0.0, 200.0, 0.0, 0.0, 0.0, 1ul};
     double ramp = 0.0, ramp_step = 0.01;
     int have_in;
     aef_input_series_t in;
@@ -293,8 +295,10 @@ int aef_cmd_sim(int argc, char **argv)
                 0) {
                 return 2;
             }
-        } else if (strcmp(o, "--noise-band") == 0 && a + 1 < argc) {
-            if (aef_cli_double(cmd, o, argv[++a], 0.0, 1e9, &ro.band) != 0) {
+        } else if ((strcmp(o, "--noise-band") == 0 || strcmp(o, "--noise-corner") == 0) &&
+                   a + 1 < argc) {
+            if (aef_cli_double(cmd, o, argv[++a], 0.0, 1e9,
+                               o[8] == 'b' ? &ro.band : &ro.corner) != 0) {
                 return 2;
             }
         } else if (a + 1 < argc && (strcmp(o, "--moment-noise") == 0 ||

@@ -83,6 +83,9 @@ aef_status_t aef_record_write(const char *path, const aef_model_t *m, const doub
     char names[4 + AEF_MAX_SENSORS + AEF_MAX_JOINTS][20], kinds[256];
     const char *np[4 + AEF_MAX_SENSORS + AEF_MAX_JOINTS], *up[4 + AEF_MAX_SENSORS + AEF_MAX_JOINTS];
     double row[4 + AEF_MAX_SENSORS + AEF_MAX_JOINTS], y[AEF_MAX_SENSORS], u[AEF_MAX_INPUTS];
+    double colour[AEF_MAX_SENSORS]; /* each output's noise, a first-order process */
+    const double a = o->corner > 0.0 ? exp(-6.283185307179586 * o->corner * dt) : 0.0;
+    const double b = sqrt(1.0 - a * a);
     aef_gauss_t g;
     aef_csv_t csv;
     unsigned i, k;
@@ -93,6 +96,9 @@ aef_status_t aef_record_write(const char *path, const aef_model_t *m, const doub
         return st;
     }
     aef_gauss_seed(&g, o->seed + 1u); /* not the process noise's stream */
+    for (i = 0; i < ny; ++i) {
+        colour[i] = aef_gauss_next(&g); /* stationary from the start */
+    }
     np[0] = "t";
     up[0] = "s";
     np[1] = "U";
@@ -125,8 +131,10 @@ aef_status_t aef_record_write(const char *path, const aef_model_t *m, const doub
     if (st == AEF_OK) {
         char text[400];
         snprintf(text, sizeof text,
-                 "outputs: %s; noise sd %g m/s^2, %g rad or m; root moment sd %g N m; seed %lu",
-                 kinds, o->accel_sd, o->angle_sd, o->moment_sd, o->seed);
+                 "outputs: %s; noise sd %g m/s^2, %g rad or m (%s%g Hz); root moment sd %g N m "
+                 "to %g Hz; seed %lu",
+                 kinds, o->accel_sd, o->angle_sd, o->corner > 0.0 ? "first-order, corner " : "white, ",
+                 o->corner > 0.0 ? o->corner : 0.5 / dt, o->moment_sd, o->band, o->seed);
         st = aef_csv_comment(&csv, text);
     }
     for (k = 0; k < ns && st == AEF_OK; ++k) {
@@ -152,7 +160,8 @@ aef_status_t aef_record_write(const char *path, const aef_model_t *m, const doub
             const double sd = kind == AEF_SENSOR_ACCEL      ? o->accel_sd
                               : kind == AEF_SENSOR_ESTIMATE ? 0.0
                                                             : o->angle_sd;
-            row[4 + i] = y[i] + sd * aef_gauss_next(&g);
+            colour[i] = a * colour[i] + b * aef_gauss_next(&g);
+            row[4 + i] = y[i] + sd * colour[i];
         }
         for (i = 0; i < nj; ++i) {
             const double *c = m->joint_c + (size_t)i * (m->nm + m->na);

@@ -11,9 +11,12 @@
  * (so its spectrum is flat up to about band and falls off above: a gust
  * or turbulence excites the fin's low modes, not its kilohertz ones),
  * added to the --input series if one is given; both integrators fly it.
- * Sensor noise: white, Gaussian, standard deviation accel_sd (m/s^2) on
- * each accelerometer and angle_sd (rad or m) on each position output; no
- * noise on the outputs to estimate. Deviates: Box-Muller on a 64-bit
+ * Sensor noise: Gaussian, standard deviation accel_sd (m/s^2) on each
+ * accelerometer and angle_sd (rad or m) on each position output, white
+ * (corner 0) or a first-order process of corner frequency `corner` (Hz:
+ * n_k = a n_k-1 + sqrt(1 - a^2) w_k, a = exp(-2 pi corner dt), the same
+ * standard deviation, its spectrum flat below the corner and falling as
+ * 1 / f^2 above); no noise on the outputs to estimate. Deviates: Box-Muller on a 64-bit
  * xorshift generator from seed, so that a seed gives the same recording on
  * every host.
  *
@@ -36,6 +39,7 @@ typedef struct aef_record_opts {
     double band;           /* Hz, >= 0: the moment's bandwidth (0: 1 / (2 dt)) */
     double accel_sd;       /* m/s^2, >= 0 */
     double angle_sd;       /* rad or m, >= 0 */
+    double corner;         /* Hz, >= 0: the sensor noise's corner (0: white) */
     unsigned long seed;
 } aef_record_opts_t;
 

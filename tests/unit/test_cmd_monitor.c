@@ -19,6 +19,8 @@
  * - a speed ramp through the flutter speed: the margin alarm before the
  *   joint passes 5 half-gaps (which it does below U_f: the freeplay's
  *   cycle grows as U nears U_f), the diverging class after U_f is crossed;
+ * - the sensor noise's standard deviation and correlation, white and
+ *   first-order;
  * - a recording is reproducible from its seed; bad inputs.
  * Arguments (test_cmd_monitor.args): the built aefin and the
  * generated-tables directory (fin/root/model.blob).
@@ -31,6 +33,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "aefin/csv.h"
 #include "csv_cell.h"
 
 static const char *aefin, *gen;
@@ -257,6 +260,55 @@ static void test_ramp_through_flutter(void **state)
     assert_true(t_div >= t_f && t_div < 3.0);
 }
 
+/* Sensor noise alone (the fin at rest, no moment): accelerometer 1's
+ * samples are the noise. White: lag-1 correlation 0 within 4 / sqrt(N)
+ * (N = 20001); first-order with a 50 Hz corner: the correlation is a =
+ * exp(-2 pi 50 1e-4) = 0.96907 (its estimate's spread about (1 - a^2) /
+ * sqrt(N / 32), 32 samples a correlation time: 4e-4; 0.005 is ten of
+ * those); the standard deviation 0.5 within 15 % (about 4 % expected over
+ * the 300 correlation times of the record). */
+static void test_sensor_noise(void **state)
+{
+    static const double corner[2] = {0.0, 50.0};
+    unsigned c;
+    (void)state;
+    for (c = 0; c < 2; ++c) {
+        char args[1024], path[256], err[256];
+        double s1 = 0.0, s2 = 0.0, s11 = 0.0, prev = 0.0, sd, rho1, want;
+        size_t r, n;
+        aef_csv_table_t t;
+        long col;
+        snprintf(args, sizeof args,
+                 "--quiet sim %s --speed 100 --density 1.206 --time 2 --dt 1e-4 --joint 0 "
+                 "--accel-noise 0.5 --noise-corner %g --seed 3 --record %s/noise%u.csv -o "
+                 "%s/sim_noise",
+                 blob, corner[c], dir, c, dir);
+        assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 0);
+        snprintf(path, sizeof path, "%s/noise%u.csv", dir, c);
+        assert_int_equal(aef_csv_read(path, &t, err, sizeof err), AEF_OK); /* once, whole */
+        col = aef_csv_column(&t, "y1");
+        assert_true(col >= 0);
+        n = t.nrow;
+        for (r = 0; r < n; ++r) {
+            const double y = t.v[r * t.ncol + (size_t)col];
+            s1 += y;
+            s2 += y * y;
+            if (r > 0) {
+                s11 += y * prev;
+            }
+            prev = y;
+        }
+        aef_csv_table_free(&t);
+        sd = sqrt(s2 / (double)n - (s1 / (double)n) * (s1 / (double)n));
+        rho1 = s11 / (double)(n - 1) / (s2 / (double)n);
+        want = corner[c] > 0.0 ? exp(-2.0 * 3.14159265358979323846 * corner[c] * 1e-4) : 0.0;
+        print_message("sensor noise, corner %g Hz: sd %.4f, lag-1 correlation %.5f (want %.5f)\n",
+                      corner[c], sd, rho1, want);
+        aef_assert_close(sd, 0.5, 0.15, 0.0);
+        aef_assert_close(rho1, want, 0.0, corner[c] > 0.0 ? 0.005 : 4.0 / sqrt((double)n));
+    }
+}
+
 static void test_reproducible_and_errors(void **state)
 {
     char args[1024], a[256], b[256];
@@ -337,6 +389,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_failed_accelerometer),
         cmocka_unit_test(test_half_flutter_speed),
         cmocka_unit_test(test_ramp_through_flutter),
+        cmocka_unit_test(test_sensor_noise),
         cmocka_unit_test(test_reproducible_and_errors),
     };
     if (argc != 3) {
