@@ -236,8 +236,8 @@ static aef_status_t plot(const char *dir, int truth)
     return st;
 }
 
-static const char *const alarm_names[6] = {"lco", "diverging", "amplitude", "accel", "margin",
-                                           "fault"};
+static const char *const alarm_names[7] = {"lco",    "diverging", "amplitude", "accel",
+                                           "margin", "fault",     "predicted"};
 
 int aef_cmd_monitor(int argc, char **argv)
 {
@@ -555,7 +555,7 @@ int aef_cmd_monitor(int argc, char **argv)
             t_div = t;
         }
         if (watch.alarms != prev_alarms) {
-            for (i = 0; i < 6 && st == AEF_OK; ++i) {
+            for (i = 0; i < 7 && st == AEF_OK; ++i) {
                 const unsigned bit = 1u << i;
                 if ((watch.alarms ^ prev_alarms) & bit) {
                     const double ev[3] = {t, (double)bit, (watch.alarms & bit) ? 1.0 : 0.0};

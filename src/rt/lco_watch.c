@@ -126,6 +126,15 @@ static void refresh(aef_watch_t *w)
             w->alarms &= ~AEF_ALARM_MARGIN;
         }
     }
+    if (w->p.amp_limit > AEF_R(0.0)) { /* where the motion is heading */
+        const int past = isfinite(w->margin) && w->margin < AEF_R(0.0) &&
+                         !stable_above(w->model, w->U / w->uf, w->amplitude);
+        if (past || (isfinite(w->predicted) && w->predicted > w->p.amp_limit)) {
+            w->alarms |= AEF_ALARM_PREDICTED;
+        } else if (!isfinite(w->predicted) || w->predicted < w->p.amp_limit - w->p.amp_hyst) {
+            w->alarms &= ~AEF_ALARM_PREDICTED;
+        }
+    }
 }
 
 aef_status_t aef_watch_set_condition(aef_watch_t *w, aef_real_t U, aef_real_t uf,

@@ -16,9 +16,10 @@
  * - at 0.5 U_f the fin has a limit cycle as well (the describing
  *   function's branch predicts 1.26 half-gaps there): the class follows
  *   the truth's, and the predicted amplitude is the branch's;
- * - a speed ramp through the flutter speed: the margin alarm before the
- *   joint passes 5 half-gaps (which it does below U_f: the freeplay's
- *   cycle grows as U nears U_f), the diverging class after U_f is crossed;
+ * - a speed ramp through the flutter speed: the margin and the
+ *   predicted-amplitude alarms before the joint passes 5 half-gaps (which
+ *   it does below U_f: the freeplay's cycle grows as U nears U_f), the
+ *   diverging class after U_f is crossed;
  * - the sensor noise's standard deviation and correlation, white and
  *   first-order;
  * - a recording is reproducible from its seed; bad inputs.
@@ -229,14 +230,16 @@ static void test_half_flutter_speed(void **state)
  * 1.206 kg/m^3): 346.8 to 423.8 m/s in 3 s, from 2 half-gaps. The
  * freeplay's limit cycle grows as U nears U_f (the branch's amplitude runs
  * to 20 half-gaps at 0.995 U_f), so the joint passes 5 half-gaps below the
- * flutter speed (0.98 U_f here): the warning that comes before it is the
- * margin alarm (10 m/s, hysteresis 2); the diverging class, which needs U
- * above U_f, follows once the growth has built up. */
+ * flutter speed (0.98 U_f here): the warnings that come before it are the
+ * margin alarm (10 m/s, hysteresis 2) and the predicted-amplitude alarm
+ * (the branch's cycle at the present speed past the 5 half-gap limit);
+ * the diverging class, which needs U above U_f, follows once the growth
+ * has built up. */
 static void test_ramp_through_flutter(void **state)
 {
     char args[1024], sum[256];
     const double uf = 385.3, t_f = (uf - 346.8) / (423.8 - 346.8) * 3.0;
-    double t5, t_margin, t_div, f;
+    double t5, t_margin, t_pred, t_div, f;
     (void)state;
     snprintf(args, sizeof args,
              "--quiet sim %s --speed 346.8 --ramp 423.8 --density 1.206 --time 3 --dt 1e-4 "
@@ -244,16 +247,19 @@ static void test_ramp_through_flutter(void **state)
              "--record %s/ramp.csv -o %s/sim_ramp",
              blob, dir, dir);
     assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 0);
-    monitor("ramp.csv", "--margin-limit 10:2", sum, sizeof sum);
+    monitor("ramp.csv", "--margin-limit 10:2 --amp-limit 5:0.5", sum, sizeof sum);
     t5 = aef_test_csv_cell(sum, "true_past_5", 0);
     t_div = aef_test_csv_cell(sum, "first_diverging_alarm", 0);
     f = aef_test_csv_cell(sum, "frequency", 0);
     t_margin = alarm_first("ramp.csv", 16u);
-    print_message("ramp: margin alarm at %.4f s, the joint past 5 half-gaps at %.4f s (U %.1f), "
-                  "U_f crossed at %.4f s, diverging at %.4f s (%.1f cycles later)\n",
-                  t_margin, t5, 346.8 + 77.0 * t5 / 3.0, t_f, t_div, (t_div - t_f) * f);
+    t_pred = alarm_first("ramp.csv", 64u);
+    print_message("ramp: margin alarm at %.4f s, predicted past 5 half-gaps at %.4f s, the joint "
+                  "past 5 half-gaps at %.4f s (U %.1f), U_f crossed at %.4f s, diverging at %.4f "
+                  "s (%.1f cycles later)\n",
+                  t_margin, t_pred, t5, 346.8 + 77.0 * t5 / 3.0, t_f, t_div, (t_div - t_f) * f);
     assert_true(t5 > 0.0 && t5 < t_f);          /* the physics above */
-    assert_true(t_margin > 0.0 && t_margin < t5); /* the warning first */
+    assert_true(t_margin > 0.0 && t_margin < t5); /* the warnings first */
+    assert_true(t_pred > 0.0 && t_pred < t5);
     /* diverging only above U_f, and during the ramp: just past U_f the
      * growth per cycle is near 0 and has to pass lco_tol (0.03) over 6
      * cycles: measured 12.5 cycles after the crossing, at 1.01 U_f */

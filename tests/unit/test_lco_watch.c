@@ -152,6 +152,18 @@ static void test_alarms(void **state)
     assert_true(w.alarms & AEF_ALARM_MARGIN); /* 12: inside the hysteresis */
     assert_int_equal(aef_watch_set_condition(&w, 104.0, 120.0, 8.0), AEF_OK);
     assert_false(w.alarms & AEF_ALARM_MARGIN); /* 16 > 15 */
+    /* the prediction against the amplitude limit: at 0.95 U_f the branch's
+     * stable cycle is 5.0 + 3 (0.95 - 0.92) / 0.05 = 6.8 half-gaps, past 5;
+     * at 0.9, 4.43, under 5 - 0.5; above U_f with no branch point, past */
+    assert_int_equal(aef_watch_set_condition(&w, 114.0, 120.0, 8.0), AEF_OK);
+    aef_assert_close(w.predicted, 6.8, 1e-12, 0.0);
+    assert_true(w.alarms & AEF_ALARM_PREDICTED);
+    assert_int_equal(aef_watch_set_condition(&w, 108.0, 120.0, 8.0), AEF_OK);
+    assert_false(w.alarms & AEF_ALARM_PREDICTED);
+    assert_int_equal(aef_watch_set_condition(&w, 130.0, 120.0, 8.0), AEF_OK);
+    assert_true(w.alarms & AEF_ALARM_PREDICTED);
+    assert_int_equal(aef_watch_set_condition(&w, 104.0, 120.0, 8.0), AEF_OK);
+    assert_false(w.alarms & AEF_ALARM_PREDICTED);
     t = feed(0.0, 1.0, 5e-4, 5.2, 0.0, 10.0, 3.2 * 9.80665);
     assert_true(w.alarms & AEF_ALARM_AMPLITUDE);
     assert_true(w.alarms & AEF_ALARM_ACCEL);

@@ -66,7 +66,13 @@
  * AEF_ALARM_ACCEL when an accelerometer's amplitude exceeds acc_limit
  * (cleared under acc_limit - acc_hyst); AEF_ALARM_MARGIN when the margin
  * falls under margin_limit (cleared over margin_limit + margin_hyst);
- * AEF_ALARM_FAULT while a measured output is judged failed (faults): not
+ * AEF_ALARM_PREDICTED when the motion is heading past amp_limit: the
+ * branch's stable cycle at the present speed (the prediction) is larger,
+ * or the speed is above U_f with no stable branch point above the present
+ * amplitude (cleared when the prediction falls under amp_limit -
+ * amp_hyst, or there is none below U_f): the warning that comes before
+ * the amplitude, since below U_f the cycle grows with the speed without
+ * being divergent; AEF_ALARM_FAULT while a measured output is judged failed (faults): not
  * finite for stuck_samples samples in a row, or the same value for as
  * many (a stuck sensor). A faulted output's samples are not used for its
  * amplitude.
@@ -105,6 +111,7 @@ typedef enum aef_watch_class {
 #define AEF_ALARM_ACCEL 8u
 #define AEF_ALARM_MARGIN 16u
 #define AEF_ALARM_FAULT 32u
+#define AEF_ALARM_PREDICTED 64u
 
 typedef struct aef_watch_params {
     aef_real_t quiet;        /* half-gaps, >= 0: below it the motion is quiet (1) */
