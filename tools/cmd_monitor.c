@@ -41,7 +41,8 @@
  *   summary.csv  the figures printed at the end (-1 for a time that did not
  *                come: first_lco_alarm, first_diverging_alarm, true_onset, the
  *                truth's first cycle above quiet, true_past_5, when it first
- *                passed 5 half-gaps)
+ *                passed 5 half-gaps; false_alarms, the estimate's alarms that
+ *                the truth's own watch does not raise within 0.1 s)
  *   monitor.png  the joint estimate against the truth, the amplitudes, the class
  */
 #include <math.h>
@@ -263,11 +264,12 @@ int aef_cmd_monitor(int argc, char **argv)
     char err[1024];
     void *blob = NULL;
     aef_model_t m;
-    long ct, cu, crho, ctrue, cy[AEF_MAX_SENSORS];
+    long ct, cu, crho, cmach, ctrue, cy[AEF_MAX_SENSORS];
     double r[AEF_MAX_SENSORS], dt, U, rho, uf = (double)NAN, ff = 0.0, zm = (double)NAN,
                                           fm = (double)NAN, zd = (double)NAN, fd = (double)NAN;
     double t_lco = -1.0, t_onset = -1.0, t_div = -1.0, t_true5 = -1.0, err2 = 0.0,
-           u_damp = 0.0;
+           u_damp = 0.0, pend_t[7];
+    unsigned pend = 0u, nfalse = 0u;
     unsigned long k, nbad = 0, nerr = 0;
     unsigned i, mask = 0u, measured = 0u, prev_alarms = 0u, nalarm_events = 0u, excluded = 0u, acc0 = 0u;
     int a, have_acc = 0, rc = 1;
@@ -373,6 +375,7 @@ int aef_cmd_monitor(int argc, char **argv)
     ct = aef_csv_column(&rec, "t");
     cu = aef_csv_column(&rec, "U");
     crho = aef_csv_column(&rec, "rho");
+    cmach = aef_csv_column(&rec, "mach");
     ctrue = aef_csv_column(&rec, "true_eps1");
     for (i = 0; i < m.n_y; ++i) {
         char name[16];
@@ -399,6 +402,17 @@ int aef_cmd_monitor(int argc, char **argv)
         aef_csv_table_free(&rec);
         free(blob);
         return 2;
+    }
+    for (k = 0; cmach >= 0 && k < rec.nrow; ++k) {
+        const double mk = rec.v[k * rec.ncol + (size_t)cmach];
+        if (!(fabs(mk - m.mach) <= 1e-6)) {
+            aef_cli_error(cmd, "%s: row %lu: Mach %g, and the table is for Mach %g (a recording "
+                               "at other Mach numbers needs a table made at them)",
+                          rec_path, k + 1, mk, (double)m.mach);
+            aef_csv_table_free(&rec);
+            free(blob);
+            return 2;
+        }
     }
     dt = rec.v[(size_t)rec.ncol + (size_t)ct] - rec.v[ct];
     for (k = 2; k < rec.nrow; ++k) {
@@ -554,6 +568,31 @@ int aef_cmd_monitor(int argc, char **argv)
         if ((watch.alarms & AEF_ALARM_DIVERGING) && t_div < 0.0) {
             t_div = t;
         }
+        if (ctrue >= 0) {
+            /* an alarm of the estimate's watch is false when the truth's
+             * watch (the same on the true joint) neither has it at that
+             * moment nor raises it within 0.1 s; the acceleration and fault
+             * alarms, of the samples themselves, are not judged */
+            const unsigned judged = AEF_ALARM_LCO | AEF_ALARM_DIVERGING | AEF_ALARM_AMPLITUDE |
+                                    AEF_ALARM_PREDICTED;
+            const unsigned on = watch.alarms & ~prev_alarms & judged;
+            for (i = 0; i < 7; ++i) {
+                const unsigned bit = 1u << i;
+                if ((on & bit) && !(truth_watch.alarms & bit) && !(pend & bit)) {
+                    pend |= bit;
+                    pend_t[i] = t;
+                }
+                if ((pend & bit) && (truth_watch.alarms & bit)) {
+                    pend &= ~bit;
+                } else if ((pend & bit) && t - pend_t[i] > 0.1) {
+                    pend &= ~bit;
+                    ++nfalse;
+                    aef_cli_progress(cmd, "t = %.4f s: the %s alarm is false (the truth's watch "
+                                          "does not raise it within 0.1 s)",
+                                     pend_t[i], alarm_names[i]);
+                }
+            }
+        }
         if (watch.alarms != prev_alarms) {
             for (i = 0; i < 7 && st == AEF_OK; ++i) {
                 const unsigned bit = 1u << i;
@@ -600,17 +639,17 @@ int aef_cmd_monitor(int argc, char **argv)
         aef_csv_abort(&alarms);
     }
     if (st == AEF_OK) {
-        static const char *const sn[19] = {"samples",      "skipped",        "class",
+        static const char *const sn[20] = {"samples",      "skipped",        "class",
                                            "amplitude",    "frequency",      "predicted",
                                            "margin",       "first_lco_alarm", "alarm_changes",
                                            "true_amplitude", "eps_rms_error", "damping",
                                            "model_damping", "true_onset",    "latency_cycles",
                                            "excluded", "true_class", "first_diverging_alarm",
-                                           "true_past_5"};
-        static const char *const su[19] = {"-", "-", "-", "half-gap", "Hz", "half-gap", "m/s",
+                                           "true_past_5", "false_alarms"};
+        static const char *const su[20] = {"-", "-", "-", "half-gap", "Hz", "half-gap", "m/s",
                                            "s", "-", "half-gap", "half-gap", "-", "-", "s",
-                                           "cycles", "-", "-", "s", "s"};
-        double sv[19];
+                                           "cycles", "-", "-", "s", "s", "-"};
+        double sv[20];
         char *p = aef_cli_join(dir, "summary.csv");
         sv[0] = (double)rec.nrow;
         sv[1] = (double)nbad;
@@ -632,7 +671,8 @@ int aef_cmd_monitor(int argc, char **argv)
         sv[16] = ctrue >= 0 ? (double)truth_watch.motion : (double)NAN;
         sv[17] = t_div;
         sv[18] = t_true5;
-        st = p != NULL ? aef_csv_write_table(p, "what the monitor found", 19, sn, su, 1, sv)
+        sv[19] = ctrue >= 0 ? (double)nfalse : (double)NAN;
+        st = p != NULL ? aef_csv_write_table(p, "what the monitor found", 20, sn, su, 1, sv)
                        : AEF_ERR_NOMEM;
         free(p);
         aef_cli_progress(cmd, "end: %s, joint amplitude %.4g half-gaps at %.4g Hz (predicted "
@@ -644,10 +684,11 @@ int aef_cmd_monitor(int argc, char **argv)
             aef_cli_progress(cmd, "against the truth: its amplitude %.4g half-gaps (%s), the "
                                   "estimate's %+.2f %%; rms error of the joint estimate %.3g "
                                   "half-gaps over the second half; the limit-cycle alarm %.3g "
-                                  "cycles after the truth's first cycle above quiet",
+                                  "cycles after the truth's first cycle above quiet; %u false "
+                                  "alarms",
                              truth_watch.amplitude, aef_watch_class_name(truth_watch.motion),
                              100.0 * (watch.amplitude / truth_watch.amplitude - 1.0), sv[10],
-                             sv[14]);
+                             sv[14], nfalse);
         }
         aef_cli_progress(cmd, "critical mode: model zeta %.4f at %.4g Hz, data %.4f at %.4g Hz",
                          zm, fm, zd, fd);

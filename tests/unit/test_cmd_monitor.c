@@ -113,6 +113,7 @@ static void limit_cycle_checks(const char *name)
     assert_true(lat >= 0.0 && lat <= 10.0); /* the 10 cycles */
     assert_false(alarm_ever(name, 2u));     /* below U_f: never diverging */
     assert_true(aef_test_csv_cell(sum, "margin", 0) > 100.0);
+    assert_true(aef_test_csv_cell(sum, "false_alarms", 0) == 0.0);
 }
 
 static void test_limit_cycle(void **state)
@@ -199,6 +200,7 @@ static void test_failed_accelerometer(void **state)
     assert_true(alarm_ever("failed.csv", 32u)); /* the fault */
     assert_int_equal((unsigned)aef_test_csv_cell(sum, "excluded", 0), 1u);
     assert_false(alarm_ever("failed.csv", 2u)); /* no false diverging alarm */
+    assert_true(aef_test_csv_cell(sum, "false_alarms", 0) == 0.0);
     aef_assert_close(amp, tamp, 0.05, 0.0);
     assert_int_equal((int)aef_test_csv_cell(sum, "class", 0), 2);
 }
@@ -260,6 +262,7 @@ static void test_ramp_through_flutter(void **state)
     assert_true(t5 > 0.0 && t5 < t_f);          /* the physics above */
     assert_true(t_margin > 0.0 && t_margin < t5); /* the warnings first */
     assert_true(t_pred > 0.0 && t_pred < t5);
+    assert_true(aef_test_csv_cell(sum, "false_alarms", 0) == 0.0);
     /* diverging only above U_f, and during the ramp: just past U_f the
      * growth per cycle is near 0 and has to pass lco_tol (0.03) over 6
      * cycles: measured 12.5 cycles after the crossing, at 1.01 U_f */
@@ -345,6 +348,31 @@ static void test_reproducible_and_errors(void **state)
     assert_non_null(strstr(out, "not measured"));
     snprintf(args, sizeof args, "monitor %s %s -o %s/m --amp-limit x", blob, a, dir);
     assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 2);
+    /* a recording at another Mach number than the table's */
+    {
+        char bad[256];
+        FILE *fi = fopen(a, "r"), *fo;
+        char line[4096];
+        int row = 0;
+        snprintf(bad, sizeof bad, "%s/mach.csv", dir);
+        fo = fopen(bad, "w");
+        assert_non_null(fi);
+        assert_non_null(fo);
+        while (fgets(line, sizeof line, fi) != NULL) {
+            char *c1 = strchr(line, ','), *c2 = c1 ? strchr(c1 + 1, ',') : NULL,
+                 *c3 = c2 ? strchr(c2 + 1, ',') : NULL, *c4 = c3 ? strchr(c3 + 1, ',') : NULL;
+            if (line[0] != '#' && line[0] != 't' && c4 != NULL && ++row == 3) {
+                fprintf(fo, "%.*s0.5%s", (int)(c3 + 1 - line), line, c4); /* mach 0.5 */
+            } else {
+                fputs(line, fo);
+            }
+        }
+        fclose(fi);
+        assert_int_equal(fclose(fo), 0);
+        snprintf(args, sizeof args, "monitor %s %s -o %s/m", blob, bad, dir);
+        assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 2);
+        assert_non_null(strstr(out, "row 3: Mach 0.5, and the table is for Mach 0.7"));
+    }
     snprintf(args, sizeof args, "monitor %s %s -o %s/m --frobnicate 1", blob, a, dir);
     assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 2);
     assert_non_null(strstr(out, "unknown setting"));
