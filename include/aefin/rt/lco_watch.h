@@ -11,8 +11,8 @@
  * cut it), and no sooner than 1 / f_max s after it (the highest cycle
  * frequency watched: the parameter, or when it is 0 twice the flutter
  * frequency given to aef_watch_set_condition, where the limit cycles of
- * freeplay lie below; none while neither is known). Each complete cycle gives
- * the joint amplitude max |s| over it and the period; each accelerometer
+ * freeplay lie below; none while neither is known). Each complete cycle
+ * gives the joint amplitude max |s| over it and the period; each accelerometer
  * output (sensor kind AEF_SENSOR_ACCEL) its amplitude (max - min) / 2 over
  * the same cycle, in g (9.80665 m/s^2).
  *
@@ -72,15 +72,17 @@
  * amplitude (cleared when the prediction falls under amp_limit -
  * amp_hyst, or there is none below U_f): the warning that comes before
  * the amplitude, since below U_f the cycle grows with the speed without
- * being divergent; AEF_ALARM_FAULT while a measured output is judged failed (faults): not
- * finite for stuck_samples samples in a row, or the same value for as
- * many (a stuck sensor). A faulted output's samples are not used for its
+ * being divergent; AEF_ALARM_FAULT while a measured output is judged
+ * failed (faults): not finite for stuck_samples samples in a row, or the
+ * same value for as many (a stuck sensor). A faulted output's samples are not used for its
  * amplitude.
  *
  * Work per update: O(n_y); per cycle end O(n_cycles + n_lco), of libm
- * only the logarithm. No allocation, no stdio. Memory: aef_watch_t is the caller's
- * (static storage is fine); it keeps a pointer to the model, which must
- * outlive it.
+ * only the logarithm (make test-embedded, the bundled fin's tables: a
+ * median of 300 to 350 instructions on Cortex-M7 in double and 550 to 600
+ * on M4F in float, about 2000 at a cycle's end). No allocation, no stdio.
+ * Memory: aef_watch_t is the caller's (static storage is fine); it keeps a
+ * pointer to the model, which must outlive it.
  */
 #ifndef AEFIN_RT_LCO_WATCH_H
 #define AEFIN_RT_LCO_WATCH_H
