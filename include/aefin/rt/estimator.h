@@ -247,9 +247,10 @@ aef_status_t aef_est_gains_run(aef_est_t *est, aef_est_ws_t *ws, unsigned long b
  * a state copy: per step, aef_sim_step_work(sim) + n_y n + n_acc nx + nx
  * nm + 2 nx multiply-adds (n_acc accelerometers), plus a switch step's
  * when the motion switches. Measured on the bundled fin's tables (make
- * test-embedded, every measured output used): a median of 5340 to 6860
- * instructions on Cortex-M7 in double and 5480 to 7190 on M4F in float,
- * about three times the simulator's own step.
+ * test-embedded, every measured output used): a median of 5360 to 6880
+ * instructions on Cortex-M7 in double and 5490 to 7210 on M4F in float,
+ * about three times the simulator's own step; the worst (a switch step)
+ * 34300 and 21700.
  */
 aef_status_t aef_est_step(aef_est_t *est, const aef_real_t *u, const aef_real_t *y);
 
