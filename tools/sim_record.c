@@ -129,7 +129,7 @@ aef_status_t aef_record_write(const char *path, const aef_model_t *m, const doub
     st = aef_csv_open(&csv, path, "recording: the sensors' samples with noise, and the truth", w,
                       np, up);
     if (st == AEF_OK) {
-        char text[400];
+        char text[768]; /* kinds (256) and the figures */
         snprintf(text, sizeof text,
                  "outputs: %s; noise sd %g m/s^2, %g rad or m (%s%g Hz); root moment sd %g N m "
                  "to %g Hz; seed %lu",
