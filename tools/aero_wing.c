@@ -6,12 +6,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/afile.h"
-#include "aefin/gaf.h"
-#include "aefin/gaf_file.h"
-#include "aefin/modes_file.h"
-#include "aefin/spline.h"
-#include "aefin/strip.h"
+#include "aefin/io/afile.h"
+#include "aefin/aero/gaf.h"
+#include "aefin/io/gaf_file.h"
+#include "aefin/io/modes_file.h"
+#include "aefin/aero/spline.h"
+#include "aefin/aero/strip.h"
 #include "cli.h"
 
 aef_status_t aef_aero_write_gaf(const char *dir, const char *stem, unsigned nk,
@@ -30,7 +30,7 @@ aef_status_t aef_aero_write_gaf(const char *dir, const char *stem, unsigned nk,
         g.nm = nm;
         g.mach = mach;
         g.b_ref = b_ref;
-        g.k = (double *)(size_t)k; /* read only for writing (aefin/gaf_file.h) */
+        g.k = (double *)(size_t)k; /* read only for writing (aefin/io/gaf_file.h) */
         g.Q = (double complex *)(size_t)Q;
         st = bin != NULL && csv != NULL ? aef_gaf_write(bin, csv, &g) : AEF_ERR_NOMEM;
         free(bin);

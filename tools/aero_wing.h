@@ -1,6 +1,6 @@
 /*
  * `aefin aero` on a beam-model wing (a general structure case with a
- * [wing] section, aefin/case_wing.h): the GAFs of its modes by strip
+ * [wing] section, aefin/io/case_wing.h): the GAFs of its modes by strip
  * theory or a doublet lattice, and the GAF files both paths write.
  */
 #ifndef AEFIN_TOOLS_AERO_WING_H
@@ -8,9 +8,9 @@
 
 #include <complex.h>
 
-#include "aefin/case_wing.h"
+#include "aefin/io/case_wing.h"
 
-/* STEM.bin and STEM.csv (aefin/gaf_file.h; stem "gaf", or "gaf_1", ...
+/* STEM.bin and STEM.csv (aefin/io/gaf_file.h; stem "gaf", or "gaf_1", ...
  * for the Mach numbers of a list) into dir (created). */
 aef_status_t aef_aero_write_gaf(const char *dir, const char *stem, unsigned nk,
                                 const double *k, unsigned nm, double mach, double b_ref,

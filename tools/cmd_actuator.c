@@ -7,11 +7,11 @@
  *
  * The tests' records come from --measured, else from the case's [sweep]
  * records, else (or with --simulate) they are simulated from its
- * [actuator] (aefin/sweep.h) and written as test_N.csv (t to 10
+ * [actuator] (aefin/actuator/sweep.h) and written as test_N.csv (t to 10
  * significant digits, force and angle to 6: two orders below the sensor
- * noise). A rig's records in the same CSV form go the same way. Then (aefin/h1.h) the
+ * noise). A rig's records in the same CSV form go the same way. Then (aefin/actuator/h1.h) the
  * dynamic stiffness of each test and of all averaged, and the fit of the
- * [identify] unknowns to the average (aefin/actuator_fit.h), starting from
+ * [identify] unknowns to the average (aefin/actuator/actuator_fit.h), starting from
  * the case's values.
  *
  * Writes into DIR (default out/actuator):
@@ -34,14 +34,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/actuator_fit.h"
-#include "aefin/afile.h"
-#include "aefin/case_actuator.h"
-#include "aefin/case_fin.h"
-#include "aefin/csv.h"
-#include "aefin/h1.h"
-#include "aefin/plot.h"
-#include "aefin/sweep.h"
+#include "aefin/actuator/actuator_fit.h"
+#include "aefin/io/afile.h"
+#include "aefin/io/case_actuator.h"
+#include "aefin/io/case_fin.h"
+#include "aefin/io/csv.h"
+#include "aefin/actuator/h1.h"
+#include "aefin/io/plot.h"
+#include "aefin/actuator/sweep.h"
 #include "cli.h"
 #include "commands.h"
 
@@ -275,7 +275,7 @@ static int write_fit(const char *dir, const aef_drive_train_t *start,
     aef_status_t st = AEF_OK;
     unsigned j;
     if (open_csv(&csv, dir, "identified.csv",
-                 "identified drive-train parameters (param: field number of aefin/drive_train.h, "
+                 "identified drive-train parameters (param: field number of aefin/actuator/drive_train.h, "
                  "Jm=0 Cm=1 Km=2 J1=3 N1=4 k1=5 c1=6 J2=7 N2=8 k=9 freeplay=10 JL=11 CL=12 KL=13)",
                  5, in, iu)) {
         return 1;

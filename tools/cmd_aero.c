@@ -5,22 +5,22 @@
  *   aefin aero CASE.ini [--modes FILE | --box-modes FILE.csv] [-o DIR]
  *                       [--scheme S] [--mem MB] [--mach M1,M2,...]
  *
- * Reads the case's [planform] and [aero] (aefin/case_fin.h) and a modes
- * file (aefin/modes_file.h, written by aefin modes: fm_basis.bin), splines
+ * Reads the case's [planform] and [aero] (aefin/io/case_fin.h) and a modes
+ * file (aefin/io/modes_file.h, written by aefin modes: fm_basis.bin), splines
  * the modes' normal displacement u_z to the boxes of the lower and the
- * folding fin (aefin/box_modes.h) and computes Q(ik) at the case's reduced
- * frequencies (aefin/gaf.h) by its scheme (aefin/dlm.h). With --box-modes
+ * folding fin (aefin/aero/box_modes.h) and computes Q(ik) at the case's reduced
+ * frequencies (aefin/aero/gaf.h) by its scheme (aefin/aero/dlm.h). With --box-modes
  * the modes are given at the boxes instead, in the columns hd1, hc1,
  * dhdx1, hd2, ... of a CSV with one row per box (boxes.csv's form; its
  * xd, yd, zd columns, when present, must match the case's boxes).
  *
- * A structure case (aefin/case_struct.h) with a [wing] section is a
- * beam-model wing (aefin/case_wing.h, aero_wing.h): its modes file
+ * A structure case (aefin/io/case_struct.h) with a [wing] section is a
+ * beam-model wing (aefin/io/case_wing.h, aero_wing.h): its modes file
  * (default out/modes/modes.bin) gives the beam's deflection and twist,
  * strip theory or a doublet lattice the GAFs (gaf.bin, gaf.csv only).
  *
  * Writes into DIR (default out/aero): gaf.bin and gaf.csv
- * (aefin/gaf_file.h), boxes.csv (the boxes: doublet and control points,
+ * (aefin/io/gaf_file.h), boxes.csv (the boxes: doublet and control points,
  * normal, area, chord, and the modes at them) and (with gnuplot) gaf.png.
  *
  * --mach replaces the case's [aero] mach: one value, the same files at
@@ -35,15 +35,15 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/box_modes.h"
-#include "aefin/case_fin.h"
-#include "aefin/csv.h"
-#include "aefin/fin_panels.h"
-#include "aefin/gaf.h"
-#include "aefin/gaf_file.h"
-#include "aefin/ini_lines.h"
-#include "aefin/modes_file.h"
-#include "aefin/plot.h"
+#include "aefin/aero/box_modes.h"
+#include "aefin/io/case_fin.h"
+#include "aefin/io/csv.h"
+#include "aefin/aero/fin_panels.h"
+#include "aefin/aero/gaf.h"
+#include "aefin/io/gaf_file.h"
+#include "aefin/io/ini_lines.h"
+#include "aefin/io/modes_file.h"
+#include "aefin/io/plot.h"
 #include "aefin/rt/config.h"
 #include "aero_wing.h"
 #include "cli.h"

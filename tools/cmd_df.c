@@ -12,9 +12,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/afile.h"
-#include "aefin/csv.h"
-#include "aefin/plot.h"
+#include "aefin/io/afile.h"
+#include "aefin/io/csv.h"
+#include "aefin/io/plot.h"
 #include "aefin/rt/df.h"
 #include "cli.h"
 #include "commands.h"

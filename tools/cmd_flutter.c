@@ -15,7 +15,7 @@
  *                   iterations, status (0 found)
  *   flutter_mode.csv  mode, f, share, strain, phase: the in-vacuo modes'
  *                   shares of the kinetic and the elastic energy of the
- *                   k-method's flutter mode (aefin/participation.h; when it
+ *                   k-method's flutter mode (aefin/flutter/participation.h; when it
  *                   flutters)
  *   root_sweep.csv  ratio (K / K_theta), K, U, f, branch, status (with a
  *                   root spring K_theta > 0)
@@ -27,14 +27,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/afile.h"
-#include "aefin/atmosphere.h"
-#include "aefin/csv.h"
-#include "aefin/divergence.h"
-#include "aefin/lco.h"
-#include "aefin/participation.h"
-#include "aefin/pk.h"
-#include "aefin/plot.h"
+#include "aefin/io/afile.h"
+#include "aefin/flutter/atmosphere.h"
+#include "aefin/io/csv.h"
+#include "aefin/flutter/divergence.h"
+#include "aefin/flutter/lco.h"
+#include "aefin/flutter/participation.h"
+#include "aefin/flutter/pk.h"
+#include "aefin/io/plot.h"
 #include "cli.h"
 #include "commands.h"
 #include "flutter_setup.h"

@@ -1,6 +1,6 @@
 /*
  * `aefin lco`: limit-cycle branches of the fin with freeplay at the root,
- * in the frequency domain (aefin/lco.h; the reference paper's Figs. 10a
+ * in the frequency domain (aefin/flutter/lco.h; the reference paper's Figs. 10a
  * and 11): at each root-pitch amplitude A/delta the freeplay's describing
  * function Gamma scales the linked stiffness, and the flutter point of the
  * linearized model is the cycle. Set 1 links K_theta (a constant spring);
@@ -21,10 +21,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/afile.h"
-#include "aefin/csv.h"
-#include "aefin/lco.h"
-#include "aefin/plot.h"
+#include "aefin/io/afile.h"
+#include "aefin/io/csv.h"
+#include "aefin/flutter/lco.h"
+#include "aefin/io/plot.h"
 #include "cli.h"
 #include "commands.h"
 #include "flutter_setup.h"

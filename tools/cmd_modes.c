@@ -5,13 +5,13 @@
  *
  *   aefin modes CASE.ini [-o DIR] [--k-theta K1,K2,...]
  *
- * A case with a [planform] is a fin (aefin/case_fin.h); any other is a
- * general structure (aefin/case_struct.h), for which frequencies.csv,
+ * A case with a [planform] is a fin (aefin/io/case_fin.h); any other is a
+ * general structure (aefin/io/case_struct.h), for which frequencies.csv,
  * mode_shapes.csv and modes.bin are written.
  *
  * Writes into DIR (default out/modes): frequencies.csv, table2.csv,
  * fm_basis.csv, fm_generalized_mass.csv, fm_generalized_stiffness.csv,
- * mode_shapes.csv, fm_shapes.csv, fm_basis.bin (aefin/modes_file.h),
+ * mode_shapes.csv, fm_shapes.csv, fm_basis.bin (aefin/io/modes_file.h),
  * mode_grid.dat and (with gnuplot) modes.png. Formats: README.md.
  */
 #include <math.h>
@@ -19,14 +19,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/afile.h"
-#include "aefin/case_fin.h"
-#include "aefin/case_struct.h"
-#include "aefin/ini_lines.h"
-#include "aefin/csv.h"
-#include "aefin/fm_basis.h"
-#include "aefin/modes_file.h"
-#include "aefin/plot.h"
+#include "aefin/io/afile.h"
+#include "aefin/io/case_fin.h"
+#include "aefin/io/case_struct.h"
+#include "aefin/io/ini_lines.h"
+#include "aefin/io/csv.h"
+#include "aefin/fem/fm_basis.h"
+#include "aefin/io/modes_file.h"
+#include "aefin/io/plot.h"
 #include "cli.h"
 #include "commands.h"
 
@@ -183,7 +183,7 @@ static aef_status_t write_plot(const char *png, const char *grid,
     return aef_plot_png(png, 1000, 900, script);
 }
 
-/* A general structure case (aefin/case_struct.h): modes, frequencies,
+/* A general structure case (aefin/io/case_struct.h): modes, frequencies,
  * shapes and the binary file (no fictitious mass, no root row). */
 static int run_struct_case(const char *case_path, const char *dir)
 {

@@ -50,10 +50,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/csv.h"
-#include "aefin/ini_lines.h"
-#include "aefin/plot.h"
-#include "aefin/table.h"
+#include "aefin/io/csv.h"
+#include "aefin/io/ini_lines.h"
+#include "aefin/io/plot.h"
+#include "aefin/io/table.h"
 #include "aefin/rt/damping.h"
 #include "aefin/rt/eig.h"
 #include "aefin/rt/estimator.h"

@@ -1,14 +1,14 @@
 /*
- * `aefin rfa`: rational-function approximation of a GAF table (aefin/rfa.h)
+ * `aefin rfa`: rational-function approximation of a GAF table (aefin/rfa/rfa.h)
  * for the time domain.
  *
  *   aefin rfa CASE.ini [--gaf FILE ...] [-o DIR]
  *
  * Fits Roger and minimum-state approximations with 1 to [rfa] max_lags
- * lags (aefin/case_rfa.h) and keeps one: [rfa] lags of [rfa] method, or by
+ * lags (aefin/io/case_rfa.h) and keeps one: [rfa] lags of [rfa] method, or by
  * default the smallest of that method whose normalized maximum error is
  * within [rfa] target and whose lag states fit the runtime
- * (AEF_MAX_LAGS), judged on the normalized maximum error (aefin/rfa.h;
+ * (AEF_MAX_LAGS), judged on the normalized maximum error (aefin/rfa/rfa.h;
  * the frequency-normalized one is reported beside it: where it is much
  * larger, the table reaches far beyond the flutter k and [rfa] exact_k or
  * weight_k keep the fit honest there).
@@ -17,13 +17,13 @@
  *   rfa_errors.csv  method (1 Roger, 2 minimum-state), lags, states (lag
  *                   states in the runtime's form), err_max, err_rms
  *                   (normalized by the largest term), err_kmax (frequency-
- *                   normalized maximum; aefin/rfa.h), seconds
+ *                   normalized maximum; aefin/rfa/rfa.h), seconds
  *   rfa_terms.csv   row, col, err (the kept fit's per-term normalized max)
  *   rfa_fit.csv     k, row, col, re, im, fit_re, fit_im (the table and the
  *                   kept fit at its reduced frequencies)
  *   rfa_curve.csv   k, re_1, im_1, re_2, ... (the kept fit's diagonal
  *                   terms on 200 reduced frequencies)
- *   rfa.bin         the kept fit (aefin/rfa_file.h), for aefin tables
+ *   rfa.bin         the kept fit (aefin/io/rfa_file.h), for aefin tables
  *   rfa.png         error against lags; the diagonal terms, table and fit
  *
  * Several --gaf (the tables of `aefin aero --mach M1,M2,...`, one per
@@ -44,12 +44,12 @@
 #include <string.h>
 #include <time.h>
 
-#include "aefin/afile.h"
-#include "aefin/case_rfa.h"
-#include "aefin/csv.h"
-#include "aefin/gaf_file.h"
-#include "aefin/plot.h"
-#include "aefin/rfa_file.h"
+#include "aefin/io/afile.h"
+#include "aefin/io/case_rfa.h"
+#include "aefin/io/csv.h"
+#include "aefin/io/gaf_file.h"
+#include "aefin/io/plot.h"
+#include "aefin/io/rfa_file.h"
 #include "aefin/rt/config.h"
 #include "cli.h"
 #include "commands.h"

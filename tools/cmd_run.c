@@ -36,13 +36,13 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "aefin/afile.h"
-#include "aefin/case_actuator.h"
-#include "aefin/case_fin.h"
-#include "aefin/case_flutter.h"
-#include "aefin/case_run.h"
-#include "aefin/ini_lines.h"
-#include "aefin/csv.h"
+#include "aefin/io/afile.h"
+#include "aefin/io/case_actuator.h"
+#include "aefin/io/case_fin.h"
+#include "aefin/io/case_flutter.h"
+#include "aefin/io/case_run.h"
+#include "aefin/io/ini_lines.h"
+#include "aefin/io/csv.h"
 #include "aefin/rt/version.h"
 #include "cli.h"
 #include "commands.h"

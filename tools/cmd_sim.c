@@ -1,8 +1,8 @@
 /*
  * `aefin sim`: a time response of a model table (aefin/rt/model.h; the
  * blob of `aefin tables`) at one flight condition, by the runtime's
- * real-time integrator (aefin/rt/sim.h), by CVODE (aefin/cvode_sim.h) or
- * both, and what it settles into (aefin/lco_extract.h).
+ * real-time integrator (aefin/rt/sim.h), by CVODE (aefin/sim/cvode_sim.h) or
+ * both, and what it settles into (aefin/sim/lco_extract.h).
  *
  *   aefin sim TABLE.blob --speed U [--density RHO] [--time T] [--dt H]
  *             [--joint A | --pitch A | --mode K:A] [--impulse H]
@@ -14,14 +14,14 @@
  * coordinates, or coordinate K (from 1) set to A; at rest, or with the
  * velocity an impulsive root moment H (N m s) gives, M^-1 r^T H (r the
  * root row). --bdf: CVODE's BDF instead of Adams. --input: the inputs
- * as a time series (aefin/input_series.h: t, u0 the actuator command
+ * as a time series (aefin/sim/input_series.h: t, u0 the actuator command
  * torque, u1 a root moment, N m), held over each runtime step at its
  * midpoint value, followed continuously by CVODE. Writes into DIR (default out/sim):
  *   runtime.csv, cvode.csv  t (s), eps_j (joint j's displacement over its
  *                           half-gap; none without joints), pitch (root
  *                           pitch, rad), q1..qn (coordinates)
  *   summary.csv             integrator (1 runtime, 2 CVODE), motion (code
- *                           of aefin/lco_extract.h), period, cycles,
+ *                           of aefin/sim/lco_extract.h), period, cycles,
  *                           amplitude, bias (the signal's units: half-gaps
  *                           for a joint, rad for the pitch), frequency
  *                           (Hz), h2, h3 (harmonics relative to the first)
@@ -40,14 +40,14 @@
 
 #include <lapacke.h>
 
-#include "aefin/afile.h"
-#include "aefin/bifurcation.h"
-#include "aefin/csv.h"
-#include "aefin/cvode_sim.h"
-#include "aefin/input_series.h"
-#include "aefin/lco_extract.h"
-#include "aefin/plot.h"
-#include "aefin/table.h"
+#include "aefin/io/afile.h"
+#include "aefin/sim/bifurcation.h"
+#include "aefin/io/csv.h"
+#include "aefin/sim/cvode_sim.h"
+#include "aefin/sim/input_series.h"
+#include "aefin/sim/lco_extract.h"
+#include "aefin/io/plot.h"
+#include "aefin/io/table.h"
 #include "aefin/rt/sim.h"
 #include "cli.h"
 #include "commands.h"

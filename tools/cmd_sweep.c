@@ -1,6 +1,6 @@
 /*
  * `aefin sweep`: the bifurcation diagram of a model table in the time
- * domain (aefin/bifurcation.h): airspeed sweeps up and down from several
+ * domain (aefin/sim/bifurcation.h): airspeed sweeps up and down from several
  * initial amplitudes, by the runtime's integrator, CVODE or both, drawn
  * against the describing-function branches of `aefin lco`.
  *
@@ -12,7 +12,7 @@
  *   sweep.csv        integrator (1 runtime, 2 CVODE), start (initial
  *                    amplitude, half-gaps), dir (+1 up, -1 down), U (m/s),
  *                    U_ratio (to the table's own linear flutter speed,
- *                    joints in contact), motion (aefin/lco_extract.h code),
+ *                    joints in contact), motion (aefin/sim/lco_extract.h code),
  *                    period, amplitude, bias (half-gaps), frequency (Hz)
  *   bifurcation.png  the amplitude of every sustained oscillation (limit
  *                    cycles; quasi-periodic or chaotic motion marked apart)
@@ -26,12 +26,12 @@
 #include <string.h>
 #include <time.h>
 
-#include "aefin/afile.h"
-#include "aefin/bifurcation.h"
-#include "aefin/csv.h"
-#include "aefin/model_flutter.h"
-#include "aefin/plot.h"
-#include "aefin/table.h"
+#include "aefin/io/afile.h"
+#include "aefin/sim/bifurcation.h"
+#include "aefin/io/csv.h"
+#include "aefin/flutter/model_flutter.h"
+#include "aefin/io/plot.h"
+#include "aefin/io/table.h"
 #include "cli.h"
 #include "commands.h"
 

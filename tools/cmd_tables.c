@@ -1,5 +1,5 @@
 /*
- * `aefin tables`: the runtime's model table of the fin (aefin/fin_table.h)
+ * `aefin tables`: the runtime's model table of the fin (aefin/rfa/fin_table.h)
  * from its modes and RFA fit, with its root held by the root spring and
  * its freeplay or by the case's actuator drive train, and the optional LCO
  * monitoring points of `aefin lco`.
@@ -31,19 +31,19 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/afile.h"
-#include "aefin/case_actuator.h"
-#include "aefin/case_fin.h"
-#include "aefin/case_flutter.h"
-#include "aefin/csv.h"
-#include "aefin/fin_table.h"
-#include "aefin/ini_lines.h"
-#include "aefin/model_flutter.h"
+#include "aefin/io/afile.h"
+#include "aefin/io/case_actuator.h"
+#include "aefin/io/case_fin.h"
+#include "aefin/io/case_flutter.h"
+#include "aefin/io/csv.h"
+#include "aefin/rfa/fin_table.h"
+#include "aefin/io/ini_lines.h"
+#include "aefin/flutter/model_flutter.h"
 #include "aefin/rt/schedule.h"
 #include "aefin/rt/version.h"
-#include "aefin/sha256.h"
-#include "aefin/table.h"
-#include "aefin/units.h"
+#include "aefin/io/sha256.h"
+#include "aefin/io/table.h"
+#include "aefin/io/units.h"
 #include "cli.h"
 #include "commands.h"
 #include "table_sensors.h"

@@ -5,10 +5,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/case_fin.h"
-#include "aefin/csv.h"
-#include "aefin/ini_lines.h"
-#include "aefin/modes_file.h"
+#include "aefin/io/case_fin.h"
+#include "aefin/io/csv.h"
+#include "aefin/io/ini_lines.h"
+#include "aefin/io/modes_file.h"
 #include "cli.h"
 
 void aef_flutter_setup_usage(FILE *fp, const char *default_dir)

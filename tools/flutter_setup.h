@@ -1,22 +1,22 @@
 /*
  * What `aefin flutter` and `aefin lco` share: their options, and the
- * modal model they load (aefin/vg.h's problem).
+ * modal model they load (aefin/flutter/vg.h's problem).
  *
  *   CASE.ini [--modes FILE | --structure FILE.csv --root-row FILE.csv]
  *            [--gaf FILE] [--dyn FILE.csv] [-o DIR]
  *
- * The structure comes from a modes file (aefin/modes_file.h: Mg, Kg, the
+ * The structure comes from a modes file (aefin/io/modes_file.h: Mg, Kg, the
  * root-pitch row; a structure case's modes have none and no root spring)
  * or from the user's CSVs: --structure with columns row,
  * col (from 1), M, K (generalized mass in kg m^2 per modal unit^2 and
  * stiffness in N m per modal unit^2, without the root spring), --root-row
  * with columns mode, phi_r (rad per modal unit). The GAFs are a gaf.bin
- * (aefin/gaf_file.h) over the same modes. The root spring K_theta (the
+ * (aefin/io/gaf_file.h) over the same modes. The root spring K_theta (the
  * case's [flutter] root_stiffness, else a fin case's [root] k_theta, else
  * 0) adds K_theta phi_r phi_r^T; g_struct multiplies K by (1 + i g).
- * --dyn: the actuator's dynamic_stiffness.csv (aefin/dyn_table.h);
+ * --dyn: the actuator's dynamic_stiffness.csv (aefin/flutter/dyn_table.h);
  * --dyn-model: the case's [actuator] drive train instead (its dynamic
- * stiffness with the gap closed, aefin/drive_train.h).
+ * stiffness with the gap closed, aefin/actuator/drive_train.h).
  *
  * Memory: aef_flutter_setup allocates into *s; aef_flutter_setup_free
  * releases it.
@@ -27,12 +27,12 @@
 #include <complex.h>
 #include <stdio.h>
 
-#include "aefin/case_actuator.h"
-#include "aefin/case_flutter.h"
-#include "aefin/dyn_table.h"
-#include "aefin/gaf_file.h"
-#include "aefin/gaf_interp.h"
-#include "aefin/vg_iter.h"
+#include "aefin/io/case_actuator.h"
+#include "aefin/io/case_flutter.h"
+#include "aefin/flutter/dyn_table.h"
+#include "aefin/io/gaf_file.h"
+#include "aefin/flutter/gaf_interp.h"
+#include "aefin/flutter/vg_iter.h"
 
 typedef struct aef_flutter_setup {
     const char *case_path, *dir;

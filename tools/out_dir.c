@@ -8,7 +8,7 @@
 #include <dirent.h>
 #include <unistd.h>
 
-#include "aefin/afile.h"
+#include "aefin/io/afile.h"
 #include "cli.h"
 #include "run_stage.h"
 

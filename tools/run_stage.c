@@ -10,7 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "aefin/afile.h"
+#include "aefin/io/afile.h"
 #include "cli.h"
 
 void aef_run_inputs_init(aef_run_inputs_t *in)

@@ -15,7 +15,7 @@
 #include <stddef.h>
 
 #include "aefin/rt/status.h"
-#include "aefin/sha256.h"
+#include "aefin/io/sha256.h"
 
 /* Section groups of a case file, as bits: the structure (every section no
  * later stage owns), then the owned ones. */

@@ -8,12 +8,12 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "aefin/afile.h"
-#include "aefin/csv.h"
-#include "aefin/rfa_file.h"
+#include "aefin/io/afile.h"
+#include "aefin/io/csv.h"
+#include "aefin/io/rfa_file.h"
 #include "aefin/rt/model.h"
 #include "aefin/rt/version.h"
-#include "aefin/table.h"
+#include "aefin/io/table.h"
 #include "cli.h"
 #include "run_paper.h"
 #include "run_text.h"

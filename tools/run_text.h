@@ -7,7 +7,7 @@
 
 #include <stddef.h>
 
-#include "aefin/csv.h"
+#include "aefin/io/csv.h"
 
 /* A CSV of the run (ok), or nothing (ok 0: every cell NaN, no rows). */
 typedef struct aef_tab {

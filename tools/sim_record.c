@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/csv.h"
+#include "aefin/io/csv.h"
 #include "aefin/rt/sensors.h"
 #include "aefin/rt/ssm.h"
 

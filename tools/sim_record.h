@@ -20,7 +20,7 @@
  * xorshift generator from seed, so that a seed gives the same recording on
  * every host.
  *
- * The recording (CSV, aefin/csv.h):
+ * The recording (CSV, aefin/io/csv.h):
  *   t (s), U (m/s), rho (kg/m^3), mach (-), y1..yN (the table's outputs in
  *   their order, each in its units: m/s^2 for an accelerometer, rad or m
  *   for a position, the noise added; the outputs to estimate without
@@ -31,7 +31,7 @@
 #ifndef AEF_TOOLS_SIM_RECORD_H
 #define AEF_TOOLS_SIM_RECORD_H
 
-#include "aefin/input_series.h"
+#include "aefin/sim/input_series.h"
 #include "aefin/rt/model.h"
 
 typedef struct aef_record_opts {

@@ -5,11 +5,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/afile.h"
-#include "aefin/box_modes.h"
-#include "aefin/case_fin.h"
-#include "aefin/fin_panels.h"
-#include "aefin/ini_lines.h"
+#include "aefin/io/afile.h"
+#include "aefin/aero/box_modes.h"
+#include "aefin/io/case_fin.h"
+#include "aefin/aero/fin_panels.h"
+#include "aefin/io/ini_lines.h"
 #include "cli.h"
 
 /* The accelerometers' rows: the normal displacement u_z of each FM mode

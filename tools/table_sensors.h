@@ -1,6 +1,6 @@
 /*
- * `aefin tables`: the case's [sensors] (aefin/case_sensors.h) as the
- * model table's sensor outputs (aefin/fin_table.h), with each
+ * `aefin tables`: the case's [sensors] (aefin/io/case_sensors.h) as the
+ * model table's sensor outputs (aefin/rfa/fin_table.h), with each
  * accelerometer's row the FM basis's normal displacement at its point,
  * splined from the nodes of the panel it sits on as the aerodynamics are
  * (aef_point_modes_ips), and sensors.csv, the list the table's outputs
@@ -9,9 +9,9 @@
 #ifndef AEF_TOOLS_TABLE_SENSORS_H
 #define AEF_TOOLS_TABLE_SENSORS_H
 
-#include "aefin/case_sensors.h"
-#include "aefin/fin_table.h"
-#include "aefin/modes_file.h"
+#include "aefin/io/case_sensors.h"
+#include "aefin/rfa/fin_table.h"
+#include "aefin/io/modes_file.h"
 
 typedef struct aef_table_sensors {
     aef_case_sensors_t cs;

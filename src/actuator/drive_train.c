@@ -1,5 +1,5 @@
-/* aefin offline: the actuator's drive train (aefin/drive_train.h). */
-#include "aefin/drive_train.h"
+/* aefin offline: the actuator's drive train (aefin/actuator/drive_train.h). */
+#include "aefin/actuator/drive_train.h"
 
 #include <math.h>
 #include <stdio.h>

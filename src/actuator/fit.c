@@ -1,6 +1,6 @@
 /* aefin offline: drive-train parameters fitted to a dynamic stiffness
- * (aefin/actuator_fit.h). */
-#include "aefin/actuator_fit.h"
+ * (aefin/actuator/actuator_fit.h). */
+#include "aefin/actuator/actuator_fit.h"
 
 #include <lapacke.h>
 #include <math.h>

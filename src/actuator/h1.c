@@ -1,11 +1,11 @@
-/* aefin offline: H1 dynamic stiffness from sweep records (aefin/h1.h). */
-#include "aefin/h1.h"
+/* aefin offline: H1 dynamic stiffness from sweep records (aefin/actuator/h1.h). */
+#include "aefin/actuator/h1.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/welch.h"
+#include "aefin/actuator/welch.h"
 
 size_t aef_h1_default_nseg(double fs, double duration)
 {

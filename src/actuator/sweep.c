@@ -1,12 +1,12 @@
-/* aefin offline: simulated sine-sweep tests (aefin/sweep.h). */
-#include "aefin/sweep.h"
+/* aefin offline: simulated sine-sweep tests (aefin/actuator/sweep.h). */
+#include "aefin/actuator/sweep.h"
 
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/ode.h"
+#include "aefin/sim/ode.h"
 
 static const double two_pi = 6.28318530717958647692;
 

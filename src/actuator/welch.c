@@ -1,5 +1,5 @@
-/* aefin offline: Welch estimates (aefin/welch.h), with FFTW3. */
-#include "aefin/welch.h"
+/* aefin offline: Welch estimates (aefin/actuator/welch.h), with FFTW3. */
+#include "aefin/actuator/welch.h"
 
 #include <fftw3.h>
 #include <math.h>

@@ -1,5 +1,5 @@
-/* aefin offline: lifting-surface boxes (aefin/aero_mesh.h). */
-#include "aefin/aero_mesh.h"
+/* aefin offline: lifting-surface boxes (aefin/aero/aero_mesh.h). */
+#include "aefin/aero/aero_mesh.h"
 
 #include <math.h>
 #include <stdlib.h>

@@ -1,11 +1,11 @@
-/* aefin offline: mode shapes at the boxes by panel splines (aefin/box_modes.h). */
-#include "aefin/box_modes.h"
+/* aefin offline: mode shapes at the boxes by panel splines (aefin/aero/box_modes.h). */
+#include "aefin/aero/box_modes.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/spline.h"
+#include "aefin/aero/spline.h"
 
 /* Panel frame: origin p1, spanwise unit es (yz), normal ns (yz). */
 typedef struct frame {

@@ -1,5 +1,5 @@
 /*
- * aefin offline: doublet-lattice and doublet-hybrid matrices (aefin/dlm.h).
+ * aefin offline: doublet-lattice and doublet-hybrid matrices (aefin/aero/dlm.h).
  *
  * Each box j sends from its doublet line (the quarter-chord line), in the
  * line's frame: midpoint m, spanwise unit e_s and normal n_s (both in the
@@ -14,7 +14,7 @@
  * The increment (Albano & Rodden; Rodden, Giesing & Kalman) is
  *   D1 = -(chord / (8 pi)) int [P1 / r1^2 + P2 / r1^4] d(eta),
  *   P1 = (e^{-i omega x0/U} K1 - K10) T1,  P2 = (e^{-i omega x0/U} K2 - K20) T2,
- * the numerators sampled at the scheme's points (aefin/dlm_line.h gives
+ * the numerators sampled at the scheme's points (aefin/aero/dlm_line.h gives
  * the weights; in s, d(eta) = e ds, r1^2 = e^2 ((y - s)^2 + z^2)). The
  * published kernel is written for the opposite sign of normalwash to this
  * file's (w along n): the increment enters negated, which is what makes
@@ -22,15 +22,15 @@
  * lattice (test_dlm.c). A receiving point within AEF_DLM_LINE_ZMIN e of
  * the sending plane is taken in it (zbar = 0, T2 = 0).
  */
-#include "aefin/dlm.h"
+#include "aefin/aero/dlm.h"
 
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/dlm_line.h"
-#include "aefin/vlm.h"
+#include "aefin/aero/dlm_line.h"
+#include "aefin/aero/vlm.h"
 
 static const double pi = 3.14159265358979323846;
 

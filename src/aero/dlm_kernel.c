@@ -1,6 +1,6 @@
 /*
  * aefin offline: kernel of the oscillatory lifting-surface equation
- * (aefin/dlm_kernel.h).
+ * (aefin/aero/dlm_kernel.h).
  *
  * The kernel integrals by parts. With g3 = (1 + u^2)^{-3/2}, g5 likewise,
  * B = 1 - u (1 + u^2)^{-1/2}: B' = -g3 and (u B)' = B - u g3, and
@@ -12,12 +12,12 @@
  *   int e^{-iku} u g3 du = I0 + e^{-iku1} u1 B(u1) - i k J0,
  * so 3 I2 = e^{-iku1} [(2 + i k u1) B(u1) - u1 g3(u1)] - i k I0 + k^2 J0.
  * With B ~ sum a_n e^{-p_n u}: I0 = e^{-iku1} S_I and J0 = e^{-iku1} S_J
- * (aefin/dlm_kernel.h), both integrals of exponentials in closed form.
+ * (aefin/aero/dlm_kernel.h), both integrals of exponentials in closed form.
  *
  * Complex arithmetic is spelled out in real pairs in the sums: they run a
  * few million times per matrix and C99 complex division is a library call.
  */
-#include "aefin/dlm_kernel.h"
+#include "aefin/aero/dlm_kernel.h"
 
 #include <math.h>
 

@@ -1,5 +1,5 @@
 /*
- * aefin offline: doublet-line integration weights (aefin/dlm_line.h).
+ * aefin offline: doublet-line integration weights (aefin/aero/dlm_line.h).
  *
  * Weights are W[m] = int l_m(s) w(s) ds = sum_n l_mn M_n with l_mn the
  * coefficients of the nodes' Lagrange polynomials and M_n = int s^n w ds
@@ -18,7 +18,7 @@
  *     L2_1 = [1/(ta^2 + z^2) - 1/(tb^2 + z^2)] / 2
  *     L2_n = L1_{n-2} - z^2 L2_{n-2}.
  */
-#include "aefin/dlm_line.h"
+#include "aefin/aero/dlm_line.h"
 
 #include <math.h>
 

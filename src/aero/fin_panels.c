@@ -1,5 +1,5 @@
-/* aefin offline: the fin's aerodynamic panels (aefin/fin_panels.h). */
-#include "aefin/fin_panels.h"
+/* aefin offline: the fin's aerodynamic panels (aefin/aero/fin_panels.h). */
+#include "aefin/aero/fin_panels.h"
 
 #include <string.h>
 

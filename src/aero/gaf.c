@@ -1,5 +1,5 @@
-/* aefin offline: generalized aerodynamic forces (aefin/gaf.h). */
-#include "aefin/gaf.h"
+/* aefin offline: generalized aerodynamic forces (aefin/aero/gaf.h). */
+#include "aefin/aero/gaf.h"
 
 #include <stdlib.h>
 

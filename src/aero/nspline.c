@@ -1,5 +1,5 @@
-/* aefin offline: natural cubic splines (aefin/nspline.h). */
-#include "aefin/nspline.h"
+/* aefin offline: natural cubic splines (aefin/aero/nspline.h). */
+#include "aefin/aero/nspline.h"
 
 void aef_nspline_m2(unsigned n, const double *x, const double *y, size_t stride, double *M,
                     double *work)

@@ -1,16 +1,16 @@
 /*
- * aefin offline: beam spline (aefin/spline.h). The natural cubic spline's
+ * aefin offline: beam spline (aefin/aero/spline.h). The natural cubic spline's
  * second derivatives come from the tridiagonal system
  *   h_{i-1} M_{i-1} + 2 (h_{i-1} + h_i) M_i + h_i M_{i+1}
  *     = 6 [(w_{i+1} - w_i)/h_i - (w_i - w_{i-1})/h_{i-1}],  M_0 = M_{n-1} = 0,
  * solved by the Thomas algorithm (diagonally dominant).
  */
-#include "aefin/spline.h"
+#include "aefin/aero/spline.h"
 
 #include <math.h>
 #include <stdlib.h>
 
-#include "aefin/nspline.h"
+#include "aefin/aero/nspline.h"
 
 aef_status_t aef_beam_spline(const double *a, const double *t, unsigned n, const double *s,
                              const double *w, const double *th, unsigned np, const double *p,

@@ -1,5 +1,5 @@
-/* aefin offline: infinite-plate spline (aefin/spline.h). */
-#include "aefin/spline.h"
+/* aefin offline: infinite-plate spline (aefin/aero/spline.h). */
+#include "aefin/aero/spline.h"
 
 #include <lapacke.h>
 #include <math.h>

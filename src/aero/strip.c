@@ -1,10 +1,10 @@
-/* aefin offline: strip-theory (Theodorsen) GAFs (aefin/strip.h). */
+/* aefin offline: strip-theory (Theodorsen) GAFs (aefin/aero/strip.h). */
 #define _XOPEN_SOURCE 700 /* j0, j1, y0, y1 */
 #include <math.h>
 #include <stddef.h>
 
-#include "aefin/strip.h"
-#include "aefin/fem_element.h"
+#include "aefin/aero/strip.h"
+#include "aefin/fem/fem_element.h"
 
 #define CI ((double complex)I)
 

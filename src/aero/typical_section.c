@@ -1,6 +1,6 @@
 /*
  * aefin offline: the typical section with Jones' Wagner approximation as a
- * model table (aefin/typical_section.h).
+ * model table (aefin/aero/typical_section.h).
  *
  * Derivation. Theodorsen's forces per unit span (h down, alpha nose up):
  *   L   = pi rho b^2 (h'' + U alpha' - b a alpha'')
@@ -20,7 +20,7 @@
  * - sum 4 pi psi_i l (r0 - eps_i r1) p/(p + eps_i): the minimum-state form
  * with one lag per Wagner term and no approximation beyond Jones'.
  */
-#include "aefin/typical_section.h"
+#include "aefin/aero/typical_section.h"
 
 #include <math.h>
 #include <string.h>

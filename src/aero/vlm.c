@@ -1,5 +1,5 @@
-/* aefin offline: steady vortex lattice (aefin/vlm.h). */
-#include "aefin/vlm.h"
+/* aefin offline: steady vortex lattice (aefin/aero/vlm.h). */
+#include "aefin/aero/vlm.h"
 
 #include <lapacke.h>
 #include <math.h>

@@ -1,9 +1,9 @@
-/* aefin offline: FE model and assembly (aefin/fem.h). */
+/* aefin offline: FE model and assembly (aefin/fem/fem.h). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/fem.h"
+#include "aefin/fem/fem.h"
 
 double aef_fem_dense_bytes(double ndof)
 {

@@ -1,8 +1,8 @@
-/* aefin offline: two-node Euler-Bernoulli space beam (aefin/fem_element.h). */
+/* aefin offline: two-node Euler-Bernoulli space beam (aefin/fem/fem_element.h). */
 #include <math.h>
 #include <string.h>
 
-#include "aefin/fem_element.h"
+#include "aefin/fem/fem_element.h"
 #include "element_common.h"
 
 /* Symmetric fill helper on a 12 x 12 matrix. */

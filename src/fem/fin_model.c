@@ -3,7 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/fin_model.h"
+#include "aefin/fem/fin_model.h"
 
 void aef_fin_params_default(aef_fin_params_t *p)
 {

@@ -1,10 +1,10 @@
-/* aefin offline: fictitious-mass modal basis (aefin/fm_basis.h). */
+/* aefin offline: fictitious-mass modal basis (aefin/fem/fm_basis.h). */
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/fm_basis.h"
+#include "aefin/fem/fm_basis.h"
 
 void aef_fm_free(aef_fm_basis_t *fm)
 {

@@ -1,10 +1,10 @@
-/* aefin offline: normal modes of an FE model by LAPACK dsygvx (aefin/fem.h). */
+/* aefin offline: normal modes of an FE model by LAPACK dsygvx (aefin/fem/fem.h). */
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/fem.h"
+#include "aefin/fem/fem.h"
 #include "subspace.h"
 
 void aef_fem_modes_free(aef_fem_modes_t *md)

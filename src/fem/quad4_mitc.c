@@ -1,6 +1,6 @@
 /*
  * aefin offline: flat four-node shell, MITC4 bending + bilinear membrane
- * (aefin/fem_element.h).
+ * (aefin/fem/fem_element.h).
  *
  * Kinematics in the element's local frame (x, y in the plane, z normal),
  * rotations theta_x, theta_y as right-handed rotation vectors:
@@ -17,7 +17,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "aefin/fem_element.h"
+#include "aefin/fem/fem_element.h"
 #include "element_common.h"
 
 static const double node_r[4] = {-1.0, 1.0, 1.0, -1.0};

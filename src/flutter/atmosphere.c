@@ -1,5 +1,5 @@
-/* aefin offline: the standard atmosphere (aefin/atmosphere.h). */
-#include "aefin/atmosphere.h"
+/* aefin offline: the standard atmosphere (aefin/flutter/atmosphere.h). */
+#include "aefin/flutter/atmosphere.h"
 
 #include <math.h>
 #include <stddef.h>

@@ -1,5 +1,5 @@
-/* aefin offline: static divergence (aefin/divergence.h). */
-#include "aefin/divergence.h"
+/* aefin offline: static divergence (aefin/flutter/divergence.h). */
+#include "aefin/flutter/divergence.h"
 
 #include <lapacke.h>
 #include <math.h>

@@ -1,11 +1,11 @@
-/* aefin offline: dynamic root-stiffness tables (aefin/dyn_table.h). */
-#include "aefin/dyn_table.h"
+/* aefin offline: dynamic root-stiffness tables (aefin/flutter/dyn_table.h). */
+#include "aefin/flutter/dyn_table.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/csv.h"
+#include "aefin/io/csv.h"
 
 void aef_dyn_table_free(aef_dyn_table_t *t)
 {

@@ -1,10 +1,10 @@
-/* aefin offline: GAF interpolation in k (aefin/gaf_interp.h). */
-#include "aefin/gaf_interp.h"
+/* aefin offline: GAF interpolation in k (aefin/flutter/gaf_interp.h). */
+#include "aefin/flutter/gaf_interp.h"
 
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/nspline.h"
+#include "aefin/aero/nspline.h"
 
 void aef_gaf_interp_free(aef_gaf_interp_t *g)
 {

@@ -1,5 +1,5 @@
-/* aefin offline: frequency-domain limit cycles (aefin/lco.h). */
-#include "aefin/lco.h"
+/* aefin offline: frequency-domain limit cycles (aefin/flutter/lco.h). */
+#include "aefin/flutter/lco.h"
 
 #include <math.h>
 #include <stddef.h>

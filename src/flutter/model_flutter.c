@@ -1,5 +1,5 @@
-/* aefin offline: flutter of a model table's state space (aefin/model_flutter.h). */
-#include "aefin/model_flutter.h"
+/* aefin offline: flutter of a model table's state space (aefin/flutter/model_flutter.h). */
+#include "aefin/flutter/model_flutter.h"
 
 #include <stdlib.h>
 

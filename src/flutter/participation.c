@@ -1,6 +1,6 @@
 /* aefin offline: the in-vacuo modes' shares of a flutter mode
- * (aefin/participation.h). */
-#include "aefin/participation.h"
+ * (aefin/flutter/participation.h). */
+#include "aefin/flutter/participation.h"
 
 #include <lapacke.h>
 #include <math.h>

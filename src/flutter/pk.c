@@ -1,5 +1,5 @@
-/* aefin offline: the p-k method (aefin/pk.h). */
-#include "aefin/pk.h"
+/* aefin offline: the p-k method (aefin/flutter/pk.h). */
+#include "aefin/flutter/pk.h"
 
 #include <lapacke.h>
 #include <math.h>

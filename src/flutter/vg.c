@@ -1,5 +1,5 @@
-/* aefin offline: the k-method (aefin/vg.h). */
-#include "aefin/vg.h"
+/* aefin offline: the k-method (aefin/flutter/vg.h). */
+#include "aefin/flutter/vg.h"
 
 #include <lapacke.h>
 #include <math.h>

@@ -1,5 +1,5 @@
-/* aefin offline: the iterative v-g (aefin/vg_iter.h). */
-#include "aefin/vg_iter.h"
+/* aefin offline: the iterative v-g (aefin/flutter/vg_iter.h). */
+#include "aefin/flutter/vg_iter.h"
 
 #include <math.h>
 #include <stdlib.h>

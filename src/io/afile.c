@@ -1,5 +1,5 @@
-/* aefin offline: atomic output files (see aefin/afile.h). */
-#include "aefin/afile.h"
+/* aefin offline: atomic output files (see aefin/io/afile.h). */
+#include "aefin/io/afile.h"
 
 #include <errno.h>
 #include <stdlib.h>

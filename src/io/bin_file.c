@@ -1,5 +1,5 @@
-/* aefin offline: checked binary files (aefin/bin_file.h). */
-#include "aefin/bin_file.h"
+/* aefin offline: checked binary files (aefin/io/bin_file.h). */
+#include "aefin/io/bin_file.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/afile.h"
+#include "aefin/io/afile.h"
 #include "aefin/rt/model.h"
 
 aef_status_t aef_bin_write(const char *path, const void *const *part, const size_t *len,

@@ -1,5 +1,5 @@
-/* aefin offline: the actuator sections of a case file (aefin/case_actuator.h). */
-#include "aefin/case_actuator.h"
+/* aefin offline: the actuator sections of a case file (aefin/io/case_actuator.h). */
+#include "aefin/io/case_actuator.h"
 
 #include <ini.h>
 #include <math.h>
@@ -7,12 +7,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/actuator_fit.h"
-#include "aefin/ini_keys.h"
-#include "aefin/ini_lines.h"
-#include "aefin/units.h"
+#include "aefin/actuator/actuator_fit.h"
+#include "aefin/io/ini_keys.h"
+#include "aefin/io/ini_lines.h"
+#include "aefin/io/units.h"
 
-/* The numeric keys: [actuator] by drive-train field (aefin/actuator_fit.h
+/* The numeric keys: [actuator] by drive-train field (aefin/actuator/actuator_fit.h
  * numbering), then [sweep]. */
 typedef aef_ini_key_t num_key_t;
 

@@ -1,5 +1,5 @@
-/* aefin offline: the fin case file (aefin/case_fin.h), read with inih. */
-#include "aefin/case_fin.h"
+/* aefin offline: the fin case file (aefin/io/case_fin.h), read with inih. */
+#include "aefin/io/case_fin.h"
 
 #include <ini.h>
 #include <math.h>
@@ -7,9 +7,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/ini_keys.h"
-#include "aefin/ini_lines.h"
-#include "aefin/units.h"
+#include "aefin/io/ini_keys.h"
+#include "aefin/io/ini_lines.h"
+#include "aefin/io/units.h"
 
 /* Raw values as read, SI. */
 typedef struct raw {

@@ -1,14 +1,14 @@
-/* aefin offline: the [flutter] and [lco] sections (aefin/case_flutter.h). */
-#include "aefin/case_flutter.h"
+/* aefin offline: the [flutter] and [lco] sections (aefin/io/case_flutter.h). */
+#include "aefin/io/case_flutter.h"
 
 #include <ini.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "aefin/atmosphere.h"
-#include "aefin/ini_keys.h"
-#include "aefin/ini_lines.h"
+#include "aefin/flutter/atmosphere.h"
+#include "aefin/io/ini_keys.h"
+#include "aefin/io/ini_lines.h"
 
 enum {
     K_RHO, K_ALT, K_UMIN, K_UMAX, K_NU, K_NK, K_G, K_KROOT, K_TOL, K_ITER, K_SWMAX, K_SWN,

@@ -1,13 +1,13 @@
-/* aefin offline: the [rfa] section (aefin/case_rfa.h). */
-#include "aefin/case_rfa.h"
+/* aefin offline: the [rfa] section (aefin/io/case_rfa.h). */
+#include "aefin/io/case_rfa.h"
 
 #include <ini.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "aefin/ini_keys.h"
-#include "aefin/ini_lines.h"
+#include "aefin/io/ini_keys.h"
+#include "aefin/io/ini_lines.h"
 #include "aefin/rt/config.h"
 
 enum { K_MAXL, K_LAGS, K_TARGET, K_OPT, K_KEX, K_WK, NKEYS };

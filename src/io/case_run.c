@@ -1,14 +1,14 @@
-/* aefin offline: the [run] section (aefin/case_run.h). */
-#include "aefin/case_run.h"
+/* aefin offline: the [run] section (aefin/io/case_run.h). */
+#include "aefin/io/case_run.h"
 
 #include <ini.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "aefin/ini_keys.h"
-#include "aefin/ini_lines.h"
-#include "aefin/units.h"
+#include "aefin/io/ini_keys.h"
+#include "aefin/io/ini_lines.h"
+#include "aefin/io/units.h"
 
 enum {
     K_FP, K_DT, K_SIMU, K_SIMT, K_SWA, K_SWB, K_SWN, K_SWT, K_CHA, K_CHB, K_CHN, K_CHT, NKEYS

@@ -1,13 +1,13 @@
-/* aefin offline: the [sensors] section (aefin/case_sensors.h). */
-#include "aefin/case_sensors.h"
+/* aefin offline: the [sensors] section (aefin/io/case_sensors.h). */
+#include "aefin/io/case_sensors.h"
 
 #include <ctype.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "aefin/ini_keys.h"
-#include "aefin/ini_lines.h"
-#include "aefin/units.h"
+#include "aefin/io/ini_keys.h"
+#include "aefin/io/ini_lines.h"
+#include "aefin/io/units.h"
 
 typedef struct ctx {
     aef_case_sensors_t *out;

@@ -1,5 +1,5 @@
-/* aefin offline: general structure case file (aefin/case_struct.h). */
-#include "aefin/case_struct.h"
+/* aefin offline: general structure case file (aefin/io/case_struct.h). */
+#include "aefin/io/case_struct.h"
 
 #include <ini.h>
 #include <math.h>
@@ -7,10 +7,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/fem_element.h"
-#include "aefin/ini_keys.h"
-#include "aefin/ini_lines.h"
-#include "aefin/units.h"
+#include "aefin/fem/fem_element.h"
+#include "aefin/io/ini_keys.h"
+#include "aefin/io/ini_lines.h"
+#include "aefin/io/units.h"
 
 /* ---- the file, as (section, key, value) triples ---- */
 
@@ -197,7 +197,7 @@ static unsigned whole(reader_t *r, const char *section, const char *key, int req
 }
 
 /* The centre-of-mass offset cg (global vector, m) of a beam from a to b in
- * the element's local y, z axes (aefin/fem_element.h); 0 0 where the axes
+ * the element's local y, z axes (aefin/fem/fem_element.h); 0 0 where the axes
  * are undefined (the element then reports the bad `up`). */
 static void beam_offset(const double a[3], const double b[3], const double up[3],
                         const double cg[3], double e[2])
@@ -268,7 +268,7 @@ static int is_kind(const char *section, const char *kind, const char **name)
     return 0;
 }
 
-/* A section of the later stages' readers (aefin/case_wing.h and
+/* A section of the later stages' readers (aefin/io/case_wing.h and
  * aef_ini_stage_section's): not this reader's to check. */
 static int later_stage(const char *section)
 {

@@ -1,13 +1,13 @@
-/* aefin offline: the [wing] section (aefin/case_wing.h). */
-#include "aefin/case_wing.h"
+/* aefin offline: the [wing] section (aefin/io/case_wing.h). */
+#include "aefin/io/case_wing.h"
 
 #include <ini.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "aefin/ini_keys.h"
-#include "aefin/ini_lines.h"
+#include "aefin/io/ini_keys.h"
+#include "aefin/io/ini_lines.h"
 
 enum { K_YT, K_YR, K_XA, K_C, K_CT, K_EA, K_NC, K_NS, K_MACH, K_BREF, NKEYS };
 

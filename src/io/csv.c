@@ -1,5 +1,5 @@
-/* aefin offline: CSV result files (see aefin/csv.h). */
-#include "aefin/csv.h"
+/* aefin offline: CSV result files (see aefin/io/csv.h). */
+#include "aefin/io/csv.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -1,5 +1,5 @@
-/* aefin offline: GAF files (aefin/gaf_file.h). */
-#include "aefin/gaf_file.h"
+/* aefin offline: GAF files (aefin/io/gaf_file.h). */
+#include "aefin/io/gaf_file.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -7,8 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/bin_file.h"
-#include "aefin/csv.h"
+#include "aefin/io/bin_file.h"
+#include "aefin/io/csv.h"
 
 #define HEADER 40u /* 8 + 4 x 4 + 2 x 8 */
 

@@ -1,12 +1,12 @@
-/* aefin offline: tables of numeric case-file keys (aefin/ini_keys.h). */
-#include "aefin/ini_keys.h"
+/* aefin offline: tables of numeric case-file keys (aefin/io/ini_keys.h). */
+#include "aefin/io/ini_keys.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/ini_lines.h"
+#include "aefin/io/ini_lines.h"
 
 int aef_ini_key_set(const aef_ini_key_t *keys, size_t n, const char *section, const char *name,
                     const char *value, double *v, unsigned char *given, char *msg,

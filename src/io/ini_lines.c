@@ -1,12 +1,12 @@
-/* aefin offline: line numbers of INI keys (aefin/ini_lines.h). */
-#include "aefin/ini_lines.h"
+/* aefin offline: line numbers of INI keys (aefin/io/ini_lines.h). */
+#include "aefin/io/ini_lines.h"
 
 #include <ini.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/afile.h"
+#include "aefin/io/afile.h"
 
 /* A case file larger than this is refused before it is read whole. */
 #define MAX_BYTES (64ul << 20)

@@ -1,12 +1,12 @@
-/* aefin offline: the binary modes file (aefin/modes_file.h). */
-#include "aefin/modes_file.h"
+/* aefin offline: the binary modes file (aefin/io/modes_file.h). */
+#include "aefin/io/modes_file.h"
 
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/bin_file.h"
+#include "aefin/io/bin_file.h"
 
 #define HEADER 40u /* 8 + 6 x 4 + 8 */
 

@@ -1,11 +1,11 @@
-/* aefin offline: PNG plots through gnuplot (see aefin/plot.h). */
-#include "aefin/plot.h"
+/* aefin offline: PNG plots through gnuplot (see aefin/io/plot.h). */
+#include "aefin/io/plot.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/afile.h"
+#include "aefin/io/afile.h"
 
 int aef_plot_available(void)
 {

@@ -1,12 +1,12 @@
-/* aefin offline: RFA files (aefin/rfa_file.h). */
-#include "aefin/rfa_file.h"
+/* aefin offline: RFA files (aefin/io/rfa_file.h). */
+#include "aefin/io/rfa_file.h"
 
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/bin_file.h"
+#include "aefin/io/bin_file.h"
 
 #define HEADER 80u /* 8 + 4 x 4 + 7 x 8 */
 

@@ -1,5 +1,5 @@
-/* aefin offline: SHA-256 (aefin/sha256.h), FIPS 180-4. */
-#include "aefin/sha256.h"
+/* aefin offline: SHA-256 (aefin/io/sha256.h), FIPS 180-4. */
+#include "aefin/io/sha256.h"
 
 #include <stdio.h>
 #include <string.h>

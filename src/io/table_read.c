@@ -1,9 +1,9 @@
-/* aefin offline: reading a model-table blob file (aefin/table.h). */
+/* aefin offline: reading a model-table blob file (aefin/io/table.h). */
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "aefin/afile.h"
-#include "aefin/table.h"
+#include "aefin/io/afile.h"
+#include "aefin/io/table.h"
 
 aef_status_t aef_table_read_blob(const char *path, void **buf, aef_model_t *model)
 {

@@ -1,12 +1,12 @@
-/* aefin offline: model table writers, blob and C source (aefin/table.h). */
-#include "aefin/table.h"
+/* aefin offline: model table writers, blob and C source (aefin/io/table.h). */
+#include "aefin/io/table.h"
 
 #include <ctype.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/afile.h"
+#include "aefin/io/afile.h"
 #include "aefin/rt/config.h"
 
 static void put_u32(unsigned char *p, uint32_t v)

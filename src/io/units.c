@@ -1,5 +1,5 @@
-/* aefin offline: numbers with units (aefin/units.h). */
-#include "aefin/units.h"
+/* aefin offline: numbers with units (aefin/io/units.h). */
+#include "aefin/io/units.h"
 
 #include <ctype.h>
 #include <errno.h>

@@ -1,5 +1,5 @@
-/* aefin offline: a fin's model table (aefin/fin_table.h). */
-#include "aefin/fin_table.h"
+/* aefin offline: a fin's model table (aefin/rfa/fin_table.h). */
+#include "aefin/rfa/fin_table.h"
 
 #include <stdlib.h>
 #include <string.h>

@@ -1,12 +1,12 @@
-/* aefin offline: Roger and minimum-state fits (aefin/rfa.h). */
-#include "aefin/rfa.h"
+/* aefin offline: Roger and minimum-state fits (aefin/rfa/rfa.h). */
+#include "aefin/rfa/rfa.h"
 
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/gaf_interp.h"
+#include "aefin/flutter/gaf_interp.h"
 
 /* The default roots: geometric from 0.3 to 3 times the table's largest k
  * (lags at and beyond the k range; on the bundled fin's GAFs this spread

@@ -1,11 +1,11 @@
-/* aefin offline: airspeed sweeps in the time domain (aefin/bifurcation.h). */
-#include "aefin/bifurcation.h"
+/* aefin offline: airspeed sweeps in the time domain (aefin/sim/bifurcation.h). */
+#include "aefin/sim/bifurcation.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/cvode_sim.h"
+#include "aefin/sim/cvode_sim.h"
 #include "aefin/rt/sim.h"
 
 double aef_model_signal(const aef_model_t *m, const double *x)

@@ -1,11 +1,11 @@
 /* aefin offline: CVODE reference simulation of a model table
- * (aefin/cvode_sim.h), on the piecewise-smooth ODE driver (aefin/ode.h). */
-#include "aefin/cvode_sim.h"
+ * (aefin/sim/cvode_sim.h), on the piecewise-smooth ODE driver (aefin/sim/ode.h). */
+#include "aefin/sim/cvode_sim.h"
 
 #include <math.h>
 #include <stdlib.h>
 
-#include "aefin/ode.h"
+#include "aefin/sim/ode.h"
 #include "aefin/rt/ssm.h"
 
 void aef_cvode_opts_default(aef_cvode_opts_t *o)

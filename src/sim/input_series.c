@@ -1,11 +1,11 @@
-/* aefin offline: input time series (aefin/input_series.h). */
-#include "aefin/input_series.h"
+/* aefin offline: input time series (aefin/sim/input_series.h). */
+#include "aefin/sim/input_series.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/csv.h"
+#include "aefin/io/csv.h"
 
 aef_status_t aef_input_load(const char *path, aef_input_series_t *s, char *err, size_t len)
 {

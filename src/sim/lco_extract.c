@@ -1,5 +1,5 @@
-/* aefin offline: classification of a time response (aefin/lco_extract.h). */
-#include "aefin/lco_extract.h"
+/* aefin offline: classification of a time response (aefin/sim/lco_extract.h). */
+#include "aefin/sim/lco_extract.h"
 
 #include <complex.h>
 #include <fftw3.h>

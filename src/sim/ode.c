@@ -1,5 +1,5 @@
-/* aefin offline: piecewise-smooth ODEs with CVODE (aefin/ode.h). */
-#include "aefin/ode.h"
+/* aefin offline: piecewise-smooth ODEs with CVODE (aefin/sim/ode.h). */
+#include "aefin/sim/ode.h"
 
 #include <stdint.h>
 

@@ -20,7 +20,7 @@
 #include <omp.h>
 #endif
 
-#include "aefin/dlm.h"
+#include "aefin/aero/dlm.h"
 #include "bench_clock.h"
 
 static void set_threads(int n)

@@ -8,7 +8,7 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "aefin/fem.h"
+#include "aefin/fem/fem.h"
 #include "bench_clock.h"
 
 int main(void)

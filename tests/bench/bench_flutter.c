@@ -13,12 +13,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "aefin/case_actuator.h"
-#include "aefin/gaf_file.h"
-#include "aefin/gaf_interp.h"
-#include "aefin/lco.h"
-#include "aefin/modes_file.h"
-#include "aefin/vg.h"
+#include "aefin/io/case_actuator.h"
+#include "aefin/io/gaf_file.h"
+#include "aefin/flutter/gaf_interp.h"
+#include "aefin/flutter/lco.h"
+#include "aefin/io/modes_file.h"
+#include "aefin/flutter/vg.h"
 #include "bench_clock.h"
 
 static double urand(unsigned long *s)

@@ -10,7 +10,7 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "aefin/rfa.h"
+#include "aefin/rfa/rfa.h"
 #include "bench_clock.h"
 
 static double urand(unsigned long *s)

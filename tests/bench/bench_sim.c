@@ -18,9 +18,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/cvode_sim.h"
+#include "aefin/sim/cvode_sim.h"
 #include "aefin/rt/sim.h"
-#include "aefin/typical_section.h"
+#include "aefin/aero/typical_section.h"
 #include "bench_clock.h"
 #include "synth_model.h"
 

@@ -8,8 +8,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "aefin/bifurcation.h"
-#include "aefin/table.h"
+#include "aefin/sim/bifurcation.h"
+#include "aefin/io/table.h"
 #include "bench_clock.h"
 
 int main(int argc, char **argv)

@@ -14,9 +14,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "aefin/bifurcation.h"
+#include "aefin/sim/bifurcation.h"
 #include "aefin/rt/sim.h"
-#include "aefin/table.h"
+#include "aefin/io/table.h"
 #include "bench_clock.h"
 
 #define STEPS 8000

@@ -5,7 +5,7 @@
 #include <setjmp.h>
 #include <cmocka.h>
 
-#include "aefin/csv.h"
+#include "aefin/io/csv.h"
 
 double aef_test_csv_cell(const char *path, const char *name, size_t r)
 {

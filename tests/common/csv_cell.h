@@ -1,4 +1,4 @@
-/* Test helpers: one number of a CSV result file (aefin/csv.h's form), and
+/* Test helpers: one number of a CSV result file (aefin/io/csv.h's form), and
  * its row count; each fails the current test when the file, the column or
  * the row is missing. */
 #ifndef AEF_TEST_CSV_CELL_H

@@ -13,7 +13,7 @@
 #ifndef AEF_GOLAND_H
 #define AEF_GOLAND_H
 
-#include "aefin/fem.h"
+#include "aefin/fem/fem.h"
 
 #define AEF_GOLAND_SPAN 6.096
 #define AEF_GOLAND_CHORD 1.8288

@@ -4,7 +4,7 @@
 #ifndef AEF_SECTION_CASE_H
 #define AEF_SECTION_CASE_H
 
-#include "aefin/typical_section.h"
+#include "aefin/aero/typical_section.h"
 
 void aef_test_section(aef_section_t *sec, double freeplay);
 

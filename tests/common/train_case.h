@@ -6,7 +6,7 @@
 #ifndef AEF_TRAIN_CASE_H
 #define AEF_TRAIN_CASE_H
 
-#include "aefin/drive_train.h"
+#include "aefin/actuator/drive_train.h"
 
 aef_drive_train_t aef_test_train(double delta);
 

@@ -16,8 +16,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "aefin/bifurcation.h"
-#include "aefin/lco_extract.h"
+#include "aefin/sim/bifurcation.h"
+#include "aefin/sim/lco_extract.h"
 #include "aefin/rt/sim.h"
 #include "fin/root/model.h"   /* aefin tables --freeplay (aef_table_fin_root) */
 #include "fin/tables/model.h" /* aefin tables --actuator (aef_table_fin) */

@@ -15,18 +15,18 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "aefin/case_actuator.h"
-#include "aefin/case_fin.h"
-#include "aefin/case_flutter.h"
-#include "aefin/case_rfa.h"
-#include "aefin/case_run.h"
-#include "aefin/case_sensors.h"
-#include "aefin/case_struct.h"
-#include "aefin/case_wing.h"
-#include "aefin/fem.h"
-#include "aefin/gaf_file.h"
-#include "aefin/modes_file.h"
-#include "aefin/rfa_file.h"
+#include "aefin/io/case_actuator.h"
+#include "aefin/io/case_fin.h"
+#include "aefin/io/case_flutter.h"
+#include "aefin/io/case_rfa.h"
+#include "aefin/io/case_run.h"
+#include "aefin/io/case_sensors.h"
+#include "aefin/io/case_struct.h"
+#include "aefin/io/case_wing.h"
+#include "aefin/fem/fem.h"
+#include "aefin/io/gaf_file.h"
+#include "aefin/io/modes_file.h"
+#include "aefin/io/rfa_file.h"
 #include "aefin/rt/schedule.h"
 
 /* The target by name (-DAEF_FUZZ_NAME, as make fuzz's FUZZ_TARGETS),

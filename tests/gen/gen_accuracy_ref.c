@@ -16,14 +16,14 @@
  * one half-gap, at least 10 crossings) fails the generator.
  *
  *   gen_accuracy_ref OUT
- * writes OUT whole or not at all (aefin/afile.h).
+ * writes OUT whole or not at all (aefin/io/afile.h).
  */
 #include <stdio.h>
 #include <stdlib.h>
 
 #include "accuracy.h"
-#include "aefin/afile.h"
-#include "aefin/bifurcation.h"
+#include "aefin/io/afile.h"
+#include "aefin/sim/bifurcation.h"
 
 static aef_sim_t sim;
 static acc_result_t r, rr, rs;

@@ -13,8 +13,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "aefin/table.h"
-#include "aefin/typical_section.h"
+#include "aefin/io/table.h"
+#include "aefin/aero/typical_section.h"
 
 int main(int argc, char **argv)
 {

@@ -3,7 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "aefin/csv.h"
+#include "aefin/io/csv.h"
 #include "aefin/rt/df.h"
 #include "aefin/rt/version.h"
 

@@ -17,9 +17,9 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "aefin/actuator_fit.h"
-#include "aefin/h1.h"
-#include "aefin/sweep.h"
+#include "aefin/actuator/actuator_fit.h"
+#include "aefin/actuator/h1.h"
+#include "aefin/actuator/sweep.h"
 #include "train_case.h"
 
 static const double pi = 3.14159265358979323846;

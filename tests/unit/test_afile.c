@@ -8,7 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "aefin/afile.h"
+#include "aefin/io/afile.h"
 
 static char dir[256];
 

@@ -9,8 +9,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "aefin/actuator_fit.h"
-#include "aefin/case_actuator.h"
+#include "aefin/actuator/actuator_fit.h"
+#include "aefin/io/case_actuator.h"
 
 static char path[64];
 

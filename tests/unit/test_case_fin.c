@@ -7,8 +7,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "aefin/case_fin.h"
-#include "aefin/units.h"
+#include "aefin/io/case_fin.h"
+#include "aefin/io/units.h"
 
 static char path[64];
 

@@ -9,7 +9,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "aefin/case_sensors.h"
+#include "aefin/io/case_sensors.h"
 #include "case_variant.h"
 
 static char path[64];

@@ -11,8 +11,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "aefin/case_struct.h"
-#include "aefin/case_wing.h"
+#include "aefin/io/case_struct.h"
+#include "aefin/io/case_wing.h"
 
 static const double pi = 3.14159265358979323846;
 
@@ -133,7 +133,7 @@ static void test_errors(void **state)
                  "thickness = 1 mm\n", "[plate.p] material: missing");
 }
 
-/* A [wing] section's error (aefin/case_wing.h) from text. */
+/* A [wing] section's error (aefin/io/case_wing.h) from text. */
 static void expect_wing_error(const char *text, const char *want)
 {
     char path[] = "/tmp/aef_wing_XXXXXX", err[512];

@@ -15,7 +15,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "aefin/csv.h"
+#include "aefin/io/csv.h"
 #include "case_variant.h"
 
 static const char *aefin;

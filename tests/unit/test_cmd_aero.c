@@ -14,13 +14,13 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "aefin/gaf_file.h"
-#include "aefin/case_actuator.h"
-#include "aefin/gaf_interp.h"
-#include "aefin/vg_iter.h"
-#include "aefin/modes_file.h"
-#include "aefin/pk.h"
-#include "aefin/vg.h"
+#include "aefin/io/gaf_file.h"
+#include "aefin/io/case_actuator.h"
+#include "aefin/flutter/gaf_interp.h"
+#include "aefin/flutter/vg_iter.h"
+#include "aefin/io/modes_file.h"
+#include "aefin/flutter/pk.h"
+#include "aefin/flutter/vg.h"
 
 static const char *aefin;
 

@@ -20,9 +20,9 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "aefin/csv.h"
+#include "aefin/io/csv.h"
 #include "csv_cell.h"
-#include "aefin/modes_file.h"
+#include "aefin/io/modes_file.h"
 #include "case_variant.h"
 
 static const char *aefin;

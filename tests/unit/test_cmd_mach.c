@@ -22,10 +22,10 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "aefin/model_flutter.h"
+#include "aefin/flutter/model_flutter.h"
 #include "aefin/rt/schedule.h"
 #include "aefin/rt/sim.h"
-#include "aefin/table.h"
+#include "aefin/io/table.h"
 #include "case_variant.h"
 
 static const char *aefin;

@@ -12,7 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "aefin/modes_file.h"
+#include "aefin/io/modes_file.h"
 #include "case_variant.h"
 
 static const char *aefin;
@@ -69,7 +69,7 @@ static void test_bundled_case(void **state)
         assert_int_equal(mf.nm, 8);
         aef_assert_close(mf.fm_inertia, 1.0, 1e-15, 0.0);
         assert_true(mf.root_dof < 6 * mf.nnode);
-        /* Mg = I - I_F phi_r phi_r^T (aefin/fm_basis.h) */
+        /* Mg = I - I_F phi_r phi_r^T (aefin/fem/fm_basis.h) */
         aef_assert_close(mf.Mg[0], 1.0 - mf.phi_r[0] * mf.phi_r[0], 0.0, 1e-9);
         aef_modes_file_free(&mf);
     }

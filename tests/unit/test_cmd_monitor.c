@@ -34,7 +34,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "aefin/csv.h"
+#include "aefin/io/csv.h"
 #include "csv_cell.h"
 
 static const char *aefin, *gen;

@@ -20,11 +20,11 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "aefin/csv.h"
+#include "aefin/io/csv.h"
 #include "csv_cell.h"
-#include "aefin/model_flutter.h"
+#include "aefin/flutter/model_flutter.h"
 #include "aefin/rt/model.h"
-#include "aefin/table.h"
+#include "aefin/io/table.h"
 #include "case_variant.h"
 
 static const char *aefin;

@@ -23,9 +23,9 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "aefin/modes_file.h"
+#include "aefin/io/modes_file.h"
 #include "aefin/rt/sim.h"
-#include "aefin/table.h"
+#include "aefin/io/table.h"
 #include "case_variant.h"
 #include "csv_cell.h"
 

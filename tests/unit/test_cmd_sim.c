@@ -37,13 +37,13 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "aefin/bifurcation.h"
-#include "aefin/csv.h"
-#include "aefin/cvode_sim.h"
-#include "aefin/lco_extract.h"
-#include "aefin/model_flutter.h"
+#include "aefin/sim/bifurcation.h"
+#include "aefin/io/csv.h"
+#include "aefin/sim/cvode_sim.h"
+#include "aefin/sim/lco_extract.h"
+#include "aefin/flutter/model_flutter.h"
 #include "aefin/rt/sim.h"
-#include "aefin/table.h"
+#include "aefin/io/table.h"
 #include "bench_clock.h"
 #include "csv_cell.h"
 

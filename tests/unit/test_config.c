@@ -19,7 +19,7 @@
 #include "aefin/rt/monitor.h"
 #include "aefin/rt/sim.h"
 #include "aefin/rt/ssm.h"
-#include "aefin/table.h"
+#include "aefin/io/table.h"
 #include "config_other.h"
 #include "section_case.h"
 

@@ -9,7 +9,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "aefin/csv.h"
+#include "aefin/io/csv.h"
 #include "aefin/rt/version.h"
 
 static const char *const names[] = {"x", "y", "z"};

@@ -21,7 +21,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "aefin/cvode_sim.h"
+#include "aefin/sim/cvode_sim.h"
 #include "aefin/rt/ssm.h"
 #include "section_case.h"
 

@@ -17,8 +17,8 @@
 #include "aefin/rt/eig.h"
 #include "aefin/rt/sensors.h"
 #include "aefin/rt/sim.h"
-#include "aefin/table.h"
-#include "aefin/typical_section.h"
+#include "aefin/io/table.h"
+#include "aefin/aero/typical_section.h"
 #include "section_case.h"
 
 static const double pi = 3.14159265358979323846;

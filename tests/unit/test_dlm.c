@@ -11,9 +11,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/dlm.h"
-#include "aefin/strip.h"
-#include "aefin/dlm_kernel.h"
+#include "aefin/aero/dlm.h"
+#include "aefin/aero/strip.h"
+#include "aefin/aero/dlm_kernel.h"
 
 static const double pi = 3.14159265358979323846;
 #define CI ((double complex)I)

@@ -6,7 +6,7 @@
  *    quadrature (checks the algebra, 1e-9);
  *  - the by-parts identities hold for the exact integrands (1e-9);
  *  - the fits' own errors, printed, and for I1 bounded by
- *    3 k1 int_0^inf |B - fit| du (aefin/dlm_kernel.h; the 3 covers the
+ *    3 k1 int_0^inf |B - fit| du (aefin/aero/dlm_kernel.h; the 3 covers the
  *    reflection for u1 < 0);
  *  - K1 -> K10 and K2 -> K20 as k1 -> 0.
  */
@@ -15,7 +15,7 @@
 #include <complex.h>
 #include <math.h>
 
-#include "aefin/dlm_kernel.h"
+#include "aefin/aero/dlm_kernel.h"
 
 #define CI ((double complex)I)
 

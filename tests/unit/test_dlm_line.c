@@ -9,7 +9,7 @@
 
 #include <math.h>
 
-#include "aefin/dlm_line.h"
+#include "aefin/aero/dlm_line.h"
 
 /* int_{-1}^{1} s^n / ((y - s)^2 + z^2)^q ds, composite Gauss-Legendre on
  * panels of width z/4 (the integrand's scale), z > 0. */

@@ -11,7 +11,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "aefin/drive_train.h"
+#include "aefin/actuator/drive_train.h"
 #include "train_case.h"
 
 static const double pi = 3.14159265358979323846;

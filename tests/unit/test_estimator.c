@@ -20,7 +20,7 @@
 #include "aefin/rt/estimator.h"
 #include "aefin/rt/sensors.h"
 #include "aefin/rt/sim.h"
-#include "aefin/typical_section.h"
+#include "aefin/aero/typical_section.h"
 #include "est_track.h"
 #include "section_case.h"
 

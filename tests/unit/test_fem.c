@@ -10,7 +10,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "aefin/fem.h"
+#include "aefin/fem/fem.h"
 
 static const double pi = 3.14159265358979323846;
 

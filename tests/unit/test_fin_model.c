@@ -11,7 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "aefin/fin_model.h"
+#include "aefin/fem/fin_model.h"
 
 static aef_fem_modes_t md;
 static aef_fem_t f;

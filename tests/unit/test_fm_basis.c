@@ -9,8 +9,8 @@
 
 #include <math.h>
 
-#include "aefin/fin_model.h"
-#include "aefin/fm_basis.h"
+#include "aefin/fem/fin_model.h"
+#include "aefin/fem/fm_basis.h"
 
 #define NM 6
 

@@ -21,12 +21,12 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "aefin/box_modes.h"
-#include "aefin/fin_model.h"
-#include "aefin/fin_panels.h"
-#include "aefin/gaf.h"
-#include "aefin/gaf_file.h"
-#include "aefin/vlm.h"
+#include "aefin/aero/box_modes.h"
+#include "aefin/fem/fin_model.h"
+#include "aefin/aero/fin_panels.h"
+#include "aefin/aero/gaf.h"
+#include "aefin/io/gaf_file.h"
+#include "aefin/aero/vlm.h"
 
 #define CI ((double complex)I)
 
@@ -66,7 +66,7 @@ static void test_steady_and_damping(void **state)
         o.symmetry = 1;
         assert_int_equal(aef_gaf_compute(&m, &o, 3, ks, 2, hd, hc, dhc, 0, NULL, NULL, Q),
                          AEF_OK);
-        /* the vortex lattice (aefin/vlm.h): rhs = -U sin(alpha) n_z for
+        /* the vortex lattice (aefin/aero/vlm.h): rhs = -U sin(alpha) n_z for
          * alpha = 1 rad linearized, U = 1; lift per q = 2 sum Gamma l_y */
         for (i = 0; i < m.nbox; ++i) {
             rhs[i] = -1.0;

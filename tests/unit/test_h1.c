@@ -1,7 +1,7 @@
 /*
  * Tests of the sweep simulation and H1 identification (src/actuator/
  * sweep.c, h1.c): the H1 dynamic stiffness of a simulated linear drive
- * train against its analytic frequency response (aefin/drive_train.h),
+ * train against its analytic frequency response (aefin/actuator/drive_train.h),
  * the coherence there, and the freeplay's signature: lower forces see a
  * softer actuator.
  */
@@ -11,9 +11,9 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "aefin/h1.h"
+#include "aefin/actuator/h1.h"
 #include "train_case.h"
-#include "aefin/sweep.h"
+#include "aefin/actuator/sweep.h"
 
 static const double pi = 3.14159265358979323846;
 static const double kgf = 9.80665;

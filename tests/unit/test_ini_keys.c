@@ -7,7 +7,7 @@
 
 #include <string.h>
 
-#include "aefin/ini_keys.h"
+#include "aefin/io/ini_keys.h"
 
 static void test_items(void **state)
 {

@@ -9,7 +9,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "aefin/lco_extract.h"
+#include "aefin/sim/lco_extract.h"
 
 #define PI 3.14159265358979323846
 

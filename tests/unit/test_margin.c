@@ -11,7 +11,7 @@
 #include <math.h>
 
 #include "aefin/rt/margin.h"
-#include "aefin/typical_section.h"
+#include "aefin/aero/typical_section.h"
 #include "section_case.h"
 
 static aef_section_t sec;

@@ -16,8 +16,8 @@
 #include <string.h>
 
 #include "aefin/rt/model.h"
-#include "aefin/table.h"
-#include "aefin/typical_section.h"
+#include "aefin/io/table.h"
+#include "aefin/aero/typical_section.h"
 #include "section_case.h"
 #include "section_fp.h"
 

@@ -9,7 +9,7 @@
 #include <unistd.h>
 
 #include "aefin/rt/model.h"
-#include "aefin/modes_file.h"
+#include "aefin/io/modes_file.h"
 
 static double xyz[6] = {0, 0, 0, 1, 0.5, -0.25};
 static double freq[2] = {12.5, 47.0};

@@ -28,7 +28,7 @@
 #include "aefin/rt/estimator.h"
 #include "aefin/rt/lco_watch.h"
 #include "aefin/rt/margin.h"
-#include "aefin/table.h"
+#include "aefin/io/table.h"
 #include "est_track.h"
 
 static const char *gen;

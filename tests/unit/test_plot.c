@@ -6,7 +6,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "aefin/plot.h"
+#include "aefin/io/plot.h"
 
 static void test_png_is_made(void **state)
 {

@@ -14,10 +14,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "aefin/rfa.h"
+#include "aefin/rfa/rfa.h"
 #include <unistd.h>
-#include "aefin/rfa_file.h"
-#include "aefin/strip.h"
+#include "aefin/io/rfa_file.h"
+#include "aefin/aero/strip.h"
 
 #define CI ((double complex)I)
 
@@ -400,7 +400,7 @@ static void test_mach_one(void **state)
     }
 }
 
-/* The wide objective (aefin/rfa.h's weights on the table of all Mach,
+/* The wide objective (aefin/rfa/rfa.h's weights on the table of all Mach,
  * weight_k on) of the fits out[0 .. nm - 1] of tabs. */
 static double wide_objective(unsigned nm, unsigned nk, const double *k,
                              const double complex *const *tabs, const aef_rfa_t *out)
@@ -587,7 +587,7 @@ static void test_mach_bad_input(void **state)
 }
 
 /* rfa.bin: a valid CRC over impossible contents is refused, the field
- * named (aefin/rfa_file.h). */
+ * named (aefin/io/rfa_file.h). */
 static void test_file_meaning(void **state)
 {
     static const struct {

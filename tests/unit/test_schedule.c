@@ -16,7 +16,7 @@
 
 #include "aefin/rt/schedule.h"
 #include "aefin/rt/sim.h"
-#include "aefin/table.h"
+#include "aefin/io/table.h"
 #include "synth_model.h"
 
 #define NM AEF_SYNTH_NM

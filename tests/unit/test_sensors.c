@@ -13,7 +13,7 @@
 
 #include "aefin/rt/sensors.h"
 #include "aefin/rt/sim.h"
-#include "aefin/typical_section.h"
+#include "aefin/aero/typical_section.h"
 #include "ref_linear.h"
 #include "section_case.h"
 

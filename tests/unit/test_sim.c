@@ -9,9 +9,9 @@
 #include <math.h>
 #include <string.h>
 
-#include "aefin/cvode_sim.h"
+#include "aefin/sim/cvode_sim.h"
 #include "aefin/rt/sim.h"
-#include "aefin/typical_section.h"
+#include "aefin/aero/typical_section.h"
 #include "ref_linear.h"
 #include "section_case.h"
 #include "synth_model.h"

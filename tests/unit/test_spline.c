@@ -6,8 +6,8 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "aefin/box_modes.h"
-#include "aefin/spline.h"
+#include "aefin/aero/box_modes.h"
+#include "aefin/aero/spline.h"
 
 #define NS 36
 #define NP 25

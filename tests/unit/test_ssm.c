@@ -11,7 +11,7 @@
 
 #include "aefin/rt/df.h"
 #include "aefin/rt/ssm.h"
-#include "aefin/typical_section.h"
+#include "aefin/aero/typical_section.h"
 #include "ref_linear.h"
 #include "section_case.h"
 #include "synth_model.h"

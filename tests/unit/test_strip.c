@@ -1,5 +1,5 @@
 /*
- * Strip theory (aefin/strip.h): Theodorsen's function against tabulated
+ * Strip theory (aefin/aero/strip.h): Theodorsen's function against tabulated
  * values, the strip sums against the section, the beam stations against an
  * exact cubic, and the Goland wing's flutter against the published strip-
  * theory answer (137.2 m/s, 70.7 rad/s), then with doublet-lattice GAFs at
@@ -11,13 +11,13 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "aefin/dlm.h"
-#include "aefin/gaf.h"
-#include "aefin/gaf_interp.h"
-#include "aefin/pk.h"
-#include "aefin/spline.h"
-#include "aefin/strip.h"
-#include "aefin/vg.h"
+#include "aefin/aero/dlm.h"
+#include "aefin/aero/gaf.h"
+#include "aefin/flutter/gaf_interp.h"
+#include "aefin/flutter/pk.h"
+#include "aefin/aero/spline.h"
+#include "aefin/aero/strip.h"
+#include "aefin/flutter/vg.h"
 #include "goland.h"
 
 static void test_theodorsen_function(void **state)

@@ -2,7 +2,7 @@
  * Tests of the k-method and the p-k method (src/flutter/vg.c, pk.c) on the
  * two-degree-of-freedom
  * section with Theodorsen's exact aerodynamics (the strip-theory section
- * of aefin/strip.h, from Bessel functions): mass ratio 100, a_h = -0.5,
+ * of aefin/aero/strip.h, from Bessel functions): mass ratio 100, a_h = -0.5,
  * x_alpha = 0.25, r_alpha = 0.5, omega_h/omega_alpha = 0.2, no damping.
  * Published: U/(b omega_alpha) = 6.2566, omega/omega_alpha = 0.5233; with
  * the pitch stiffness scaled by 0.5, 0.3 and 0.1 the speed falls to
@@ -14,17 +14,17 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "aefin/gaf_interp.h"
-#include "aefin/dyn_table.h"
-#include "aefin/pk.h"
-#include "aefin/lco.h"
+#include "aefin/flutter/gaf_interp.h"
+#include "aefin/flutter/dyn_table.h"
+#include "aefin/flutter/pk.h"
+#include "aefin/flutter/lco.h"
 #include "aefin/rt/df.h"
-#include "aefin/vg_iter.h"
-#include "aefin/vg.h"
-#include "aefin/strip.h"
-#include "aefin/atmosphere.h"
-#include "aefin/divergence.h"
-#include "aefin/participation.h"
+#include "aefin/flutter/vg_iter.h"
+#include "aefin/flutter/vg.h"
+#include "aefin/aero/strip.h"
+#include "aefin/flutter/atmosphere.h"
+#include "aefin/flutter/divergence.h"
+#include "aefin/flutter/participation.h"
 
 #define CI ((double complex)I)
 /* frequencies in Hz back to omega / omega_alpha (omega_alpha = 1 here) */
@@ -35,7 +35,7 @@
  * x = (h/b, alpha), M = [[1, x_a], [x_a, r_a^2]], K = diag(w_h^2, r_a^2),
  * and, from Theodorsen's lift (up) and moment (nose up, about the axis at
  * a b behind midchord) with h down, the generalized forces
- * (U^2/(mu b^2)) A(k) x (A of aefin/strip.h), so Q = 2 A / mu here
+ * (U^2/(mu b^2)) A(k) x (A of aefin/aero/strip.h), so Q = 2 A / mu here
  * (q = U^2/2).
  */
 static void section_q(double k, double a, double mu, double complex *Q)

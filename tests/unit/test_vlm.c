@@ -10,7 +10,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "aefin/vlm.h"
+#include "aefin/aero/vlm.h"
 
 /* C_L per radian of a mesh (U = 1, alpha = 1 in the linear problem). */
 static double cl_alpha(const aef_aero_mesh_t *m, double mach, int sym, double sref)

@@ -12,7 +12,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 
-#include "aefin/welch.h"
+#include "aefin/actuator/welch.h"
 
 static const double pi = 3.14159265358979323846;
 

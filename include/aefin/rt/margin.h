@@ -13,7 +13,7 @@
  * AEF_MARGIN_GTOL: a neutral mode the air does not touch stays out), found
  * on n_scan rising speeds and refined by bisection to rtol relative.
  * Eigenvalues by aef_eig_real (aefin/rt/eig.h). The offline tools' answer
- * (aefin/model_flutter.h) is this function.
+ * (aefin/flutter/model_flutter.h) is this function.
  *
  * Work: n_scan + about log2(1 / rtol) state-space builds and eigenvalue
  * solves, each O(nx^3) (make test-embedded measures one on the bundled

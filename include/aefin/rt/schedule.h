@@ -5,7 +5,7 @@
  *
  * A schedule holds n tables (aefin/rt/model.h) of one fin at rising Mach
  * numbers M_0 < M_1 < ... < M_(n-1), made by `aefin tables` from one
- * `aefin rfa` fit over all of them (aefin/rfa.h, aef_rfa_fit_mach): the
+ * `aefin rfa` fit over all of them (aefin/rfa/rfa.h, aef_rfa_fit_mach): the
  * structure, the joints, the inputs, b_ref, the fitted k range, the lag
  * roots R and the lag matrix D are the same in every table, only A0, A1,
  * A2 and E depend on Mach. Then the aerodynamics

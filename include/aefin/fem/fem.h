@@ -1,0 +1,148 @@
+/*
+ * aefin offline: a structural finite-element model, its assembly and its
+ * normal modes.
+ *
+ * Nodes carry 6 DOFs [u_x, u_y, u_z, theta_x, theta_y, theta_z] (m, rad);
+ * DOF d of node i is global index 6 i + d. The stiffness and mass are
+ * assembled dense (symmetric, row-major, (6 nnode)^2 each): meant for the
+ * fin models of this project (up to a few thousand DOFs).
+ *
+ * Memory: aef_fem_create allocates, aef_fem_free releases; the mode set of
+ * aef_fem_modes is released by aef_fem_modes_free.
+ */
+#ifndef AEFIN_FEM_H
+#define AEFIN_FEM_H
+
+#include <stddef.h>
+
+#include "aefin/fem/fem_element.h"
+
+/* Most independent DOFs of one multipoint constraint. */
+#define AEF_FEM_MPC_TERMS 4
+
+/* u_dep = sum_k c[k] u_{ind[k]}; n = 0 marks an independent DOF. */
+typedef struct aef_fem_mpc {
+    unsigned n;
+    unsigned ind[AEF_FEM_MPC_TERMS];
+    double c[AEF_FEM_MPC_TERMS];
+} aef_fem_mpc_t;
+
+typedef struct aef_fem {
+    unsigned nnode, ndof;
+    double *xyz;          /* nnode x 3, m */
+    double *K, *M;        /* ndof x ndof */
+    unsigned char *fixed; /* ndof: 1 = constrained to zero */
+    aef_fem_mpc_t *mpc;   /* ndof: the constraint of each dependent DOF */
+} aef_fem_t;
+
+typedef struct aef_fem_modes {
+    unsigned n;        /* modes found */
+    unsigned ndof;     /* length of each shape */
+    unsigned nrigid;   /* modes with |omega| below the rigid-body floor */
+    double *omega;     /* n, rad/s (negative eigenvalues give -sqrt(-l)) */
+    double *freq;      /* n, Hz */
+    double *shape;     /* n x ndof, mass-normalized (phi^T M phi = 1) */
+} aef_fem_modes_t;
+
+aef_status_t aef_fem_create(aef_fem_t *fem, unsigned nnode);
+
+/* The memory (bytes) of a dense model of ndof DOFs when its modes are
+ * computed: K and M and an eigensolver's copies of them, 4 ndof^2
+ * doubles. For a memory budget before anything is allocated. */
+double aef_fem_dense_bytes(double ndof);
+void aef_fem_free(aef_fem_t *fem);
+
+/* Node i at (x, y, z) m. AEF_ERR_RANGE for i >= nnode. */
+aef_status_t aef_fem_node(aef_fem_t *fem, unsigned i, double x, double y,
+                          double z);
+
+/* Add a shell quadrilateral on nodes n[4] (see aef_fem_quad4). */
+aef_status_t aef_fem_add_quad4(aef_fem_t *fem, const unsigned n[4], double h,
+                               const aef_fem_material_t *mat);
+
+/* Add a beam from node a to node b (see aef_fem_beam2). */
+aef_status_t aef_fem_add_beam2(aef_fem_t *fem, unsigned a, unsigned b,
+                               const double up[3],
+                               const aef_fem_beam_section_t *sec);
+
+/* Spring k (N/m or N m/rad, >= 0) between DOFs a and b; b < 0: to ground. */
+aef_status_t aef_fem_add_spring(aef_fem_t *fem, unsigned a, long b, double k);
+
+/* Concentrated mass m (kg) and inertias (kg m^2) at a node. */
+aef_status_t aef_fem_add_mass(aef_fem_t *fem, unsigned node, double m,
+                              double ixx, double iyy, double izz);
+
+/*
+ * aef_fem_add_mass_offset: a point mass m (kg, >= 0) at r (m, finite) from
+ * a node, rigidly attached to it (as NASTRAN's CONM2 with an offset): the
+ * point moves by t + theta x r, t and theta the node's translations and
+ * rotations, so the node gains m T^T T, T = [I, -[r]x] (3 x 6). Only the
+ * node's DOFs whose bits are set in dof_mask (bit d: DOF d, 0..2 the
+ * translations, 3..5 the rotations) carry it, and only the point's
+ * translations along the axes whose bits are set: leave out a rotation
+ * without stiffness (a flat shell's drilling rotation), which the mass
+ * would otherwise make a zero-frequency mode. The point has no inertia of
+ * its own about its centre. AEF_ERR_RANGE for a node out of range, m < 0,
+ * a component of r not finite or dof_mask > 63.
+ */
+aef_status_t aef_fem_add_mass_offset(aef_fem_t *fem, unsigned node, double m,
+                                     const double r[3], unsigned dof_mask);
+
+/* Constrain the DOFs of a node whose bits are set in mask (bit d: DOF d). */
+aef_status_t aef_fem_fix(aef_fem_t *fem, unsigned node, unsigned mask);
+
+/*
+ * aef_fem_mpc: multipoint constraint u_dep = sum_k c[k] u_{ind[k]},
+ * 1 <= n <= AEF_FEM_MPC_TERMS terms (m/m, m/rad, rad/m, rad/rad). The
+ * dependent DOF is eliminated when modes are computed (A' = T^T A T) and
+ * recovered in the shapes. AEF_ERR_RANGE when dep is already dependent or
+ * already serves as an independent DOF, an independent DOF is itself
+ * dependent, dep is among the independents, or a coefficient is not finite.
+ */
+aef_status_t aef_fem_mpc(aef_fem_t *fem, unsigned dep, unsigned n,
+                         const unsigned *ind, const double *c);
+
+/* aef_fem_tie: u_dep = u_ind (e.g. the translations across a hinge). */
+aef_status_t aef_fem_tie(aef_fem_t *fem, unsigned dep, unsigned ind);
+
+/*
+ * aef_fem_rigid_link: the DOFs of node `slave` whose bits are set in mask
+ * follow node `master` as a rigid body: u_s = u_m + theta_m x (x_s - x_m),
+ * theta_s = theta_m (NASTRAN's RBE2). Statuses of aef_fem_mpc.
+ */
+aef_status_t aef_fem_rigid_link(aef_fem_t *fem, unsigned master, unsigned slave,
+                                unsigned mask);
+
+/*
+ * aef_fem_modes: the lowest `count` modes of K phi = omega^2 M phi over the
+ * free DOFs (not fixed, and with stiffness or mass: DOFs with neither, such
+ * as a flat shell's drilling rotation, are dropped), by LAPACK dsygvx.
+ * AEF_ERR_RANGE when count exceeds the free DOFs; AEF_ERR_NOT_PD when the
+ * free DOFs' mass matrix is not positive definite (a DOF with stiffness but
+ * no mass); AEF_ERR_SINGULAR when an eigenvalue comes out not finite or
+ * negative beyond the rigid-body floor (1e-8 of the largest stiffness over
+ * the largest mass): K and M are semi-definite, so such a value is
+ * roundoff swamping a model whose scales span more than double precision
+ * holds (a modulus of 1e-300 Pa, a spring of 1e300 N m/rad), and its modes
+ * mean nothing; AEF_ERR_NOMEM. A negative eigenvalue within the floor is
+ * a rigid mode's roundoff: its omega is 0 exactly (never negative).
+ */
+aef_status_t aef_fem_modes(const aef_fem_t *fem, unsigned count,
+                           aef_fem_modes_t *modes);
+
+/* Eigensolver choice: AUTO takes subspace iteration for models over 1500
+ * free DOFs whose reverse-Cuthill-McKee band is narrow, dense LAPACK
+ * (dsygvx) otherwise. */
+typedef enum aef_fem_method {
+    AEF_FEM_AUTO,
+    AEF_FEM_DENSE,
+    AEF_FEM_SUBSPACE
+} aef_fem_method_t;
+
+/* aef_fem_modes with a given eigensolver; same statuses (and AEF_ERR_NOCONV
+ * if subspace iteration does not converge in 500 iterations). */
+aef_status_t aef_fem_modes_with(const aef_fem_t *fem, unsigned count,
+                                aef_fem_method_t method, aef_fem_modes_t *modes);
+void aef_fem_modes_free(aef_fem_modes_t *modes);
+
+#endif /* AEFIN_FEM_H */
