@@ -154,6 +154,8 @@ void aef_cli_file_error(const char *cmd, const char *path, aef_status_t st, cons
 {
     if (st == AEF_ERR_IO) {
         aef_cli_error(cmd, "%s: cannot read it (run aefin %s first)", path, maker);
+    } else if (st == AEF_ERR_PARSE && why != NULL && why[0] != '\0') {
+        aef_cli_error(cmd, "%s", why); /* a text form's message names the file and the line */
     } else if (st == AEF_ERR_RANGE && why != NULL && why[0] != '\0') {
         aef_cli_error(cmd, "%s: %s (impossible contents: not a file aefin %s wrote, or "
                            "changed since)",

@@ -59,7 +59,8 @@ static const char cmd[] = "rfa";
 static void usage(FILE *fp)
 {
     fprintf(fp, "usage: aefin rfa CASE.ini [--gaf FILE ...] [-o DIR]\n"
-                "  --gaf FILE  gaf.bin from aefin aero (default out/aero/gaf.bin); repeated,\n"
+                "  --gaf FILE  gaf.bin from aefin aero, or its CSV form (default\n"
+                "              out/aero/gaf.bin); repeated,\n"
                 "              tables at rising Mach fitted together (shared lags)\n"
                 "  -o DIR      output directory (default out/rfa; created)\n"
                 "The case's [rfa] section sets the method, the lag sweep, the target error\n"

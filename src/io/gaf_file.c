@@ -130,16 +130,141 @@ static aef_status_t check_meaning(const aef_gaf_file_t *g, char *why, size_t why
     return AEF_OK;
 }
 
+/* The CSV form's "# mach M, b_ref B m" comment line: 0, or -1 when the
+ * file has none. */
+static int csv_condition(const char *path, double *mach, double *b_ref)
+{
+    char line[512];
+    int found = 0;
+    FILE *fp = fopen(path, "r");
+    if (fp == NULL) {
+        return -1;
+    }
+    while (!found && fgets(line, sizeof line, fp) != NULL) {
+        found = line[0] == '#' && sscanf(line, "# mach %lf, b_ref %lf", mach, b_ref) == 2;
+    }
+    fclose(fp);
+    return found ? 0 : -1;
+}
+
+/* The CSV form (columns k, row, col, re, im; every entry of every k once,
+ * k rising; the condition in a comment line), as aef_gaf_write writes it
+ * or a user does. */
+static aef_status_t read_csv(const char *path, aef_gaf_file_t *g, char *why, size_t why_len)
+{
+    static const char *const cols[5] = {"k", "row", "col", "re", "im"};
+    aef_csv_table_t t;
+    char err[512];
+    long c[5];
+    size_t r, nq;
+    unsigned i, *seen = NULL;
+    aef_status_t st = aef_csv_read(path, &t, err, sizeof err);
+    if (st != AEF_OK) {
+        if (why != NULL) {
+            snprintf(why, why_len, "%s", err);
+        }
+        return st;
+    }
+    for (i = 0; i < 5; ++i) {
+        c[i] = aef_csv_column(&t, cols[i]);
+        if (c[i] < 0) {
+            if (why != NULL) {
+                snprintf(why, why_len, "%s: no column %s (want k, row, col, re, im)", path,
+                         cols[i]);
+            }
+            aef_csv_table_free(&t);
+            return AEF_ERR_PARSE;
+        }
+    }
+    if (csv_condition(path, &g->mach, &g->b_ref) != 0) {
+        if (why != NULL) {
+            snprintf(why, why_len,
+                     "%s: no comment line '# mach M, b_ref B m' (the Mach number and the "
+                     "reference semichord of k = omega b_ref / U)",
+                     path);
+        }
+        aef_csv_table_free(&t);
+        return AEF_ERR_PARSE;
+    }
+    /* the dimensions: k's distinct values in order, the largest row and col */
+    for (r = 0; r < t.nrow; ++r) {
+        const double *v = t.v + r * t.ncol;
+        const double row = v[c[1]], col = v[c[2]];
+        if (!(row >= 1.0 && col >= 1.0 && row <= 65536.0 && col <= 65536.0) ||
+            row != floor(row) || col != floor(col)) {
+            st = AEF_ERR_PARSE;
+            if (why != NULL) {
+                snprintf(why, why_len, "%s: data row %lu: row and col are whole numbers from 1",
+                         path, (unsigned long)r + 1);
+            }
+            break;
+        }
+        g->nm = (unsigned)fmax((double)g->nm, fmax(row, col));
+        if (r == 0 || v[c[0]] != t.v[(r - 1) * t.ncol + (size_t)c[0]]) {
+            ++g->nk;
+        }
+    }
+    nq = (size_t)g->nk * g->nm * g->nm;
+    if (st == AEF_OK && (t.nrow != nq || nq == 0)) {
+        st = AEF_ERR_PARSE;
+        if (why != NULL) {
+            snprintf(why, why_len,
+                     "%s: %lu entries for %u reduced frequencies of %u x %u: want each once "
+                     "(k rising, a block of rows per k)",
+                     path, (unsigned long)t.nrow, g->nk, g->nm, g->nm);
+        }
+    }
+    if (st == AEF_OK) {
+        g->k = malloc(g->nk * sizeof *g->k);
+        g->Q = malloc(nq * sizeof *g->Q);
+        seen = calloc(nq, sizeof *seen);
+        st = g->k == NULL || g->Q == NULL || seen == NULL ? AEF_ERR_NOMEM : AEF_OK;
+    }
+    for (r = 0, i = 0; r < t.nrow && st == AEF_OK; ++r) {
+        const double *v = t.v + r * t.ncol;
+        size_t e;
+        if (r > 0 && v[c[0]] != t.v[(r - 1) * t.ncol + (size_t)c[0]]) {
+            ++i;
+        }
+        g->k[i] = v[c[0]];
+        e = ((size_t)i * g->nm + (size_t)v[c[1]] - 1) * g->nm + (size_t)v[c[2]] - 1;
+        if (seen[e]++) {
+            st = AEF_ERR_PARSE;
+            if (why != NULL) {
+                snprintf(why, why_len, "%s: data row %lu: entry (%g, %g) of k = %g given twice",
+                         path, (unsigned long)r + 1, v[c[1]], v[c[2]], v[c[0]]);
+            }
+        }
+        g->Q[e] = v[c[3]] + (double complex)I * v[c[4]];
+    }
+    free(seen);
+    aef_csv_table_free(&t);
+    if (st == AEF_OK) {
+        st = finite_all(g);
+    }
+    if (st == AEF_OK) {
+        st = check_meaning(g, why, why_len);
+    }
+    if (st != AEF_OK) {
+        aef_gaf_file_free(g);
+    }
+    return st;
+}
+
 aef_status_t aef_gaf_read(const char *path, aef_gaf_file_t *g, char *why, size_t why_len)
 {
     unsigned char *buf;
-    size_t size, nq;
+    size_t size, nq, len;
     uint32_t u[4];
     aef_status_t st;
     if (path == NULL || g == NULL) {
         return AEF_ERR_NULL;
     }
     memset(g, 0, sizeof *g);
+    len = strlen(path);
+    if (len > 4 && strcmp(path + len - 4, ".csv") == 0) {
+        return read_csv(path, g, why, why_len);
+    }
     st = aef_bin_load(path, "AEFGAF01", 1u, HEADER + 4, &buf, &size);
     if (st != AEF_OK) {
         return st;

@@ -116,6 +116,21 @@ static void test_flutter(void **state)
         assert_true(aef_test_csv_cell(fm, "share", 0) + aef_test_csv_cell(fm, "share", 1) >
                     0.9);
     }
+    /* the GAFs given in their CSV form (the aero stage's gaf.csv, as a user
+     * would bring them): the same flutter points to the bit (17 digits) */
+    {
+        char p2[160];
+        snprintf(args, sizeof args,
+                 "--quiet flutter data/fin/fin.ini --modes %s/modes/fm_basis.bin --gaf "
+                 "%s/aero/gaf.csv --dyn %s -o %s/fl_csv",
+                 dir, dir, dyn, dir);
+        assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 0);
+        snprintf(p2, sizeof p2, "%s/fl_csv/flutter.csv", dir);
+        for (i = 0; i < 3; ++i) {
+            assert_true(aef_test_csv_cell(p2, "U", i) == aef_test_csv_cell(path, "U", i));
+            assert_true(aef_test_csv_cell(p2, "f", i) == aef_test_csv_cell(path, "f", i));
+        }
+    }
     /* a frequency-independent root: the plain result exactly, one iteration */
     assert_true(u3 == uk && f3 == fk);
     assert_true(aef_test_csv_cell(path, "iterations", 2) == 1.0);

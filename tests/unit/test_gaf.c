@@ -264,6 +264,54 @@ static void test_schemes_on_the_fin(void **state)
     assert_true(diff[1][1] < diff[0][1] && diff[2][1] < diff[1][1]);
 }
 
+/* A user's CSV: its errors named. */
+static void csv_with(const char *path, const char *text)
+{
+    FILE *fp = fopen(path, "w");
+    assert_non_null(fp);
+    fputs(text, fp);
+    assert_int_equal(fclose(fp), 0);
+}
+
+static void test_user_csv(void **state)
+{
+    static const struct {
+        const char *text, *want;
+    } bad[5] = {
+        {"k,row,col,re,im\n0,1,1,1,0\n", "no comment line '# mach M, b_ref B m'"},
+        {"# mach 0.5, b_ref 0.2 m\nk,row,re,im\n0,1,1,0\n", "no column col"},
+        {"# mach 0.5, b_ref 0.2 m\nk,row,col,re,im\n0,1,1,1,0\n0,1,2,1,0\n0,2,1,1,0\n",
+         "3 entries for 1 reduced frequencies of 2 x 2"},
+        {"# mach 0.5, b_ref 0.2 m\nk,row,col,re,im\n0,1,1,1,0\n0,1,1,2,0\n0,2,1,1,0\n"
+         "0,2,2,1,0\n",
+         "entry (1, 1) of k = 0 given twice"},
+        {"# mach 0.5, b_ref 0.2 m\nk,row,col,re,im\n0,0,1,1,0\n", "row and col are whole"}};
+    char path[] = "/tmp/aef_gaf_user_XXXXXX", csv[64], why[256];
+    aef_gaf_file_t r;
+    unsigned i;
+    int fd = mkstemp(path);
+    (void)state;
+    assert_true(fd >= 0);
+    close(fd);
+    snprintf(csv, sizeof csv, "%s.csv", path);
+    /* good: one k, 1 x 1, the condition as a user writes it */
+    csv_with(csv, "# mach 0.3, b_ref 0.5 m\nk,row,col,re,im\n0.2,1,1,-1.5,0.25\n");
+    assert_int_equal(aef_gaf_read(csv, &r, why, sizeof why), AEF_OK);
+    assert_true(r.nk == 1 && r.nm == 1 && r.mach == 0.3 && r.b_ref == 0.5 && r.k[0] == 0.2);
+    assert_true(creal(r.Q[0]) == -1.5 && cimag(r.Q[0]) == 0.25);
+    aef_gaf_file_free(&r);
+    for (i = 0; i < 5; ++i) {
+        csv_with(csv, bad[i].text);
+        why[0] = '\0';
+        assert_int_equal(aef_gaf_read(csv, &r, why, sizeof why), AEF_ERR_PARSE);
+        print_message("%s\n", why);
+        assert_non_null(strstr(why, bad[i].want));
+        assert_null(r.k);
+    }
+    unlink(csv);
+    unlink(path);
+}
+
 static void test_file_round_trip(void **state)
 {
     double k[3] = {0.0, 0.1, 0.5};
@@ -289,6 +337,20 @@ static void test_file_round_trip(void **state)
     assert_memory_equal(r.k, k, sizeof k);
     assert_memory_equal(r.Q, Q, sizeof Q);
     aef_gaf_file_free(&r);
+    /* the CSV form read back: the same numbers, to the bit (17 digits) */
+    {
+        char csv[64];
+        snprintf(csv, sizeof csv, "%s.csv", bin);
+        assert_int_equal(aef_gaf_write(NULL, csv, &g), AEF_OK);
+        assert_int_equal(aef_gaf_read(csv, &r, NULL, 0), AEF_OK);
+        assert_int_equal(r.nk, 3);
+        assert_int_equal(r.nm, 2);
+        assert_true(r.mach == 0.7 && r.b_ref == 0.1);
+        assert_memory_equal(r.k, k, sizeof k);
+        assert_memory_equal(r.Q, Q, sizeof Q);
+        aef_gaf_file_free(&r);
+        unlink(csv);
+    }
     /* a flipped bit in the payload: CRC */
     fp = fopen(bin, "r+b");
     assert_non_null(fp);
@@ -345,6 +407,7 @@ int main(void)
         cmocka_unit_test(test_panel_spline_rigid),
         cmocka_unit_test(test_schemes_on_the_fin),
         cmocka_unit_test(test_file_round_trip),
+        cmocka_unit_test(test_user_csv),
     };
     return cmocka_run_group_tests_name("gaf", tests, NULL, NULL);
 }
