@@ -16,7 +16,8 @@ void aef_flutter_setup_usage(FILE *fp, const char *default_dir)
     fprintf(fp,
             "  --modes FILE      modes file from aefin modes (default out/modes/fm_basis.bin)\n"
             "  --structure F.csv generalized M and K instead (columns row,col,M,K; without\n"
-            "                    the root spring), with --root-row F.csv (columns mode,phi_r)\n"
+            "                    the root spring), and with a root spring --root-row F.csv\n"
+            "                    (columns mode,phi_r: the root rotation's row of the modes)\n"
             "  --gaf FILE        gaf.bin from aefin aero, or its CSV form (k, row, col, re,\n"
             "                    im; default out/aero/gaf.bin)\n"
             "  --dyn FILE        the actuator's dynamic_stiffness.csv (aefin actuator)\n"
@@ -41,7 +42,8 @@ static int load_csv_structure(const char *cmd, const char *spath, const char *rp
         aef_cli_error(cmd, "%s", err);
         return 1;
     }
-    if (aef_csv_read(rpath, &r, err, sizeof err) != AEF_OK) {
+    memset(&r, 0, sizeof r);
+    if (rpath != NULL && aef_csv_read(rpath, &r, err, sizeof err) != AEF_OK) {
         aef_cli_error(cmd, "%s", err);
         aef_csv_table_free(&t);
         return 1;
@@ -50,15 +52,28 @@ static int load_csv_structure(const char *cmd, const char *spath, const char *rp
     c[1] = aef_csv_column(&t, "col");
     c[2] = aef_csv_column(&t, "M");
     c[3] = aef_csv_column(&t, "K");
-    cm = aef_csv_column(&r, "mode");
-    cp = aef_csv_column(&r, "phi_r");
+    cm = rpath != NULL ? aef_csv_column(&r, "mode") : 0;
+    cp = rpath != NULL ? aef_csv_column(&r, "phi_r") : 0;
     if (c[0] < 0 || c[1] < 0 || c[2] < 0 || c[3] < 0 || cm < 0 || cp < 0) {
-        aef_cli_error(cmd, "%s must have columns row,col,M,K and %s mode,phi_r", spath, rpath);
+        if (rpath != NULL) {
+            aef_cli_error(cmd, "%s must have columns row,col,M,K and %s mode,phi_r", spath, rpath);
+        } else {
+            aef_cli_error(cmd, "%s must have columns row,col,M,K", spath);
+        }
         goto fail;
     }
-    n = (unsigned)r.nrow;
+    if (rpath != NULL) {
+        n = (unsigned)r.nrow;
+    } else { /* no root row: the modes are those the matrices name */
+        for (i = 0; i < t.nrow; ++i) {
+            const double a = t.v[i * t.ncol + (size_t)c[0]], b = t.v[i * t.ncol + (size_t)c[1]];
+            if (a >= 1.0 && b >= 1.0 && a <= 32.0 && b <= 32.0) {
+                n = (unsigned)fmax((double)n, fmax(floor(a), floor(b)));
+            }
+        }
+    }
     if (n == 0 || n > 32) {
-        aef_cli_error(cmd, "%s: 1 to 32 modes, found %u", rpath, n);
+        aef_cli_error(cmd, "%s: 1 to 32 modes, found %u", rpath != NULL ? rpath : spath, n);
         goto fail;
     }
     s->M = calloc((size_t)n * n, sizeof *s->M);
@@ -80,8 +95,8 @@ static int load_csv_structure(const char *cmd, const char *spath, const char *rp
         const double *v = t.v + i * t.ncol;
         const double a = v[c[0]], b = v[c[1]];
         if (a != floor(a) || b != floor(b) || a < 1 || b < 1 || a > n || b > n) {
-            aef_cli_error(cmd, "%s: row %zu: (%g, %g) is not within the %u modes of %s", spath,
-                          i + 1, a, b, n, rpath);
+            aef_cli_error(cmd, "%s: row %zu: (%g, %g) is not within the %u modes%s%s", spath,
+                          i + 1, a, b, n, rpath != NULL ? " of " : "", rpath != NULL ? rpath : "");
             goto fail;
         }
         s->M[((unsigned)a - 1) * n + (unsigned)b - 1] = v[c[2]];
@@ -180,8 +195,8 @@ int aef_flutter_setup(const char *cmd, int argc, char **argv, const char *defaul
         aef_cli_error(cmd, "no case file");
         return 2;
     }
-    if ((structure == NULL) != (root_row == NULL) || (structure != NULL && modes_given)) {
-        aef_cli_error(cmd, "--structure goes with --root-row, and not with --modes");
+    if ((structure == NULL && root_row != NULL) || (structure != NULL && modes_given)) {
+        aef_cli_error(cmd, "--root-row goes with --structure, and --structure not with --modes");
         return 2;
     }
     if (dyn != NULL && dyn_model) {
@@ -205,6 +220,12 @@ int aef_flutter_setup(const char *cmd, int argc, char **argv, const char *defaul
             return 1;
         }
         s->k_theta = fin ? cf.fin.k_theta : 0.0;
+    }
+    if (structure != NULL && root_row == NULL && s->k_theta > 0.0) {
+        aef_cli_error(cmd, "%s: a root spring of %g N m/rad needs the root's row of the modes: "
+                           "give --root-row F.csv (columns mode,phi_r)",
+                      s->case_path, s->k_theta);
+        return 2;
     }
     if (structure != NULL ? load_csv_structure(cmd, structure, root_row, s)
                           : load_modes(cmd, modes, s)) {

@@ -160,10 +160,10 @@ static void test_flutter(void **state)
     /* the same structure as the user's CSV matrices: the same flutter */
     {
         aef_modes_file_t mf;
-        char sp[96], rp[96];
+        char sp[96], rp[96], path_modes[160];
         unsigned a, b;
-        snprintf(path, sizeof path, "%s/modes/fm_basis.bin", dir);
-        assert_int_equal(aef_modes_read(path, &mf, NULL, 0), AEF_OK);
+        snprintf(path_modes, sizeof path_modes, "%s/modes/fm_basis.bin", dir);
+        assert_int_equal(aef_modes_read(path_modes, &mf, NULL, 0), AEF_OK);
         snprintf(sp, sizeof sp, "%s/structure.csv", dir);
         snprintf(rp, sizeof rp, "%s/root.csv", dir);
         fp = fopen(sp, "w");
@@ -191,6 +191,37 @@ static void test_flutter(void **state)
         assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 0);
         snprintf(path, sizeof path, "%s/csv/flutter.csv", dir);
         assert_true(aef_test_csv_cell(path, "U", 0) == uk);
+        /* the root spring inside the user's stiffness (K + K_theta phi_r
+         * phi_r^T) and none in the case ([flutter] root_stiffness = 0): the
+         * root's row is not needed, --structure alone gives the same
+         * flutter (to the rounding of the sum) */
+        {
+            char cv[64], sk[96];
+            assert_int_equal(aef_modes_read(path_modes, &mf, NULL, 0), AEF_OK);
+            snprintf(sk, sizeof sk, "%s/structure_k.csv", dir);
+            fp = fopen(sk, "w");
+            assert_non_null(fp);
+            fputs("row,col,M,K\n", fp);
+            for (a = 0; a < mf.nm; ++a) {
+                for (b = 0; b < mf.nm; ++b) {
+                    fprintf(fp, "%u,%u,%.17g,%.17g\n", a + 1, b + 1, mf.Mg[a * mf.nm + b],
+                            mf.Kg[a * mf.nm + b] + 4900.0 * mf.phi_r[a] * mf.phi_r[b]);
+                }
+            }
+            fclose(fp);
+            aef_modes_file_free(&mf);
+            aef_test_case_variant("speed_count", "speed_count = 200\nroot_stiffness = 0", cv);
+            snprintf(args, sizeof args,
+                     "--quiet flutter %s --structure %s --gaf %s/aero/gaf.bin -o %s/free_csv", cv,
+                     sk, dir, dir);
+            assert_int_equal(aef_test_run(aefin, args, out, sizeof out), 0);
+            unlink(cv);
+            snprintf(path, sizeof path, "%s/free_csv/flutter.csv", dir);
+            print_message("the root spring in the matrices, no --root-row: flutter %.6f m/s "
+                          "against %.6f\n",
+                          aef_test_csv_cell(path, "U", 0), uk);
+            aef_assert_close(aef_test_csv_cell(path, "U", 0), uk, 1e-9, 0.0);
+        }
     }
 }
 
