@@ -9,7 +9,7 @@
  *
  *   aefin monitor TABLE.blob|CASE.ini RECORDING.csv [-o DIR] [options]
  *
- * The recording (aefin sim --record writes one; tools/sim_record.h): a CSV
+ * The recording (aefin sim --record writes one; tools/recording.h): a CSV
  * with a column t (s, uniform steps) and y1..yN, the table's outputs in its
  * order and units (m/s^2 for an accelerometer, rad or m for a position; a
  * missing sample NaN), optional U (m/s), rho (kg/m^3) columns (else

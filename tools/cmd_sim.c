@@ -51,7 +51,7 @@
 #include "aefin/rt/sim.h"
 #include "cli.h"
 #include "commands.h"
-#include "sim_record.h"
+#include "recording.h"
 
 static const char cmd[] = "sim";
 

@@ -1,5 +1,5 @@
-/* `aefin sim --record`: recordings with noise (sim_record.h). */
-#include "sim_record.h"
+/* `aefin sim --record`: recordings with noise (recording.h). */
+#include "recording.h"
 
 #include <math.h>
 #include <stdio.h>
