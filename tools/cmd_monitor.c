@@ -281,6 +281,7 @@ int aef_cmd_monitor(int argc, char **argv)
     s.qacc = 1.0;
     s.rho = 1.225;
     s.quiet = 1.0;
+    /* the positionals and -o first, then the case, then the options over it */
     for (a = 1; a < argc; ++a) {
         const char *o = argv[a];
         if (strcmp(o, "-h") == 0 || strcmp(o, "--help") == 0) {
@@ -289,16 +290,7 @@ int aef_cmd_monitor(int argc, char **argv)
         } else if (strcmp(o, "-o") == 0 && a + 1 < argc) {
             dir = argv[++a];
         } else if (strncmp(o, "--", 2) == 0 && a + 1 < argc) {
-            char name[64];
-            size_t j;
-            snprintf(name, sizeof name, "%s", o + 2);
-            for (j = 0; name[j] != '\0'; ++j) {
-                name[j] = name[j] == '-' ? '_' : name[j];
-            }
-            if (setting(&s, name, argv[++a]) != 0) {
-                usage(stderr);
-                return 2;
-            }
+            ++a; /* applied below */
         } else if (o[0] == '-' || rec_path != NULL) {
             aef_cli_error(cmd, "unexpected argument '%s'", o);
             usage(stderr);
@@ -341,20 +333,24 @@ int aef_cmd_monitor(int argc, char **argv)
                               src);
                 return 1;
             }
-            /* the command line wins over the case: parse it again */
-            for (a = 1; a < argc; ++a) {
-                if (strncmp(argv[a], "--", 2) == 0 && a + 1 < argc) {
-                    char name[64];
-                    size_t j;
-                    snprintf(name, sizeof name, "%s", argv[a] + 2);
-                    for (j = 0; name[j] != '\0'; ++j) {
-                        name[j] = name[j] == '-' ? '_' : name[j];
-                    }
-                    (void)setting(&s, name, argv[++a]);
-                }
-            }
         } else {
             snprintf(s.table, sizeof s.table, "%s", src);
+        }
+    }
+    for (a = 1; a < argc; ++a) {
+        if (strcmp(argv[a], "-o") == 0 && a + 1 < argc) {
+            ++a;
+        } else if (strncmp(argv[a], "--", 2) == 0 && a + 1 < argc) {
+            char name[64];
+            size_t j;
+            snprintf(name, sizeof name, "%s", argv[a] + 2);
+            for (j = 0; name[j] != '\0'; ++j) {
+                name[j] = name[j] == '-' ? '_' : name[j];
+            }
+            if (setting(&s, name, argv[++a]) != 0) {
+                usage(stderr);
+                return 2;
+            }
         }
     }
     st = aef_table_read_blob(s.table, &blob, &m);

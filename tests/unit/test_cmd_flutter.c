@@ -53,6 +53,23 @@ static int teardown(void **state)
     return system(cmd) != 0;
 }
 
+/* The modes file's generalized matrices as the user's CSV (row, col, M,
+ * K), with a root spring k_root (N m/rad) added into K along the root row. */
+static void write_structure(const char *path, const aef_modes_file_t *mf, double k_root)
+{
+    unsigned a, b;
+    FILE *fp = fopen(path, "w");
+    assert_non_null(fp);
+    fputs("# generalized matrices\nrow,col,M,K\n", fp);
+    for (a = 0; a < mf->nm; ++a) {
+        for (b = 0; b < mf->nm; ++b) {
+            fprintf(fp, "%u,%u,%.17g,%.17g\n", a + 1, b + 1, mf->Mg[a * mf->nm + b],
+                    mf->Kg[a * mf->nm + b] + k_root * mf->phi_r[a] * mf->phi_r[b]);
+        }
+    }
+    assert_int_equal(fclose(fp), 0);
+}
+
 static void test_flutter(void **state)
 {
     char args[1024], out[16384], path[160], dyn[160];
@@ -161,21 +178,12 @@ static void test_flutter(void **state)
     {
         aef_modes_file_t mf;
         char sp[96], rp[96], path_modes[160];
-        unsigned a, b;
+        unsigned a;
         snprintf(path_modes, sizeof path_modes, "%s/modes/fm_basis.bin", dir);
         assert_int_equal(aef_modes_read(path_modes, &mf, NULL, 0), AEF_OK);
         snprintf(sp, sizeof sp, "%s/structure.csv", dir);
         snprintf(rp, sizeof rp, "%s/root.csv", dir);
-        fp = fopen(sp, "w");
-        assert_non_null(fp);
-        fputs("# generalized matrices\nrow,col,M,K\n", fp);
-        for (a = 0; a < mf.nm; ++a) {
-            for (b = 0; b < mf.nm; ++b) {
-                fprintf(fp, "%u,%u,%.17g,%.17g\n", a + 1, b + 1, mf.Mg[a * mf.nm + b],
-                        mf.Kg[a * mf.nm + b]);
-            }
-        }
-        fclose(fp);
+        write_structure(sp, &mf, 0.0);
         fp = fopen(rp, "w");
         assert_non_null(fp);
         fputs("mode,phi_r\n", fp);
@@ -199,16 +207,7 @@ static void test_flutter(void **state)
             char cv[64], sk[96];
             assert_int_equal(aef_modes_read(path_modes, &mf, NULL, 0), AEF_OK);
             snprintf(sk, sizeof sk, "%s/structure_k.csv", dir);
-            fp = fopen(sk, "w");
-            assert_non_null(fp);
-            fputs("row,col,M,K\n", fp);
-            for (a = 0; a < mf.nm; ++a) {
-                for (b = 0; b < mf.nm; ++b) {
-                    fprintf(fp, "%u,%u,%.17g,%.17g\n", a + 1, b + 1, mf.Mg[a * mf.nm + b],
-                            mf.Kg[a * mf.nm + b] + 4900.0 * mf.phi_r[a] * mf.phi_r[b]);
-                }
-            }
-            fclose(fp);
+            write_structure(sk, &mf, 4900.0); /* the case's [root] k_theta */
             aef_modes_file_free(&mf);
             aef_test_case_variant("speed_count", "speed_count = 200\nroot_stiffness = 0", cv);
             snprintf(args, sizeof args,

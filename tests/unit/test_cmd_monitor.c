@@ -112,7 +112,8 @@ static void limit_cycle_checks(const char *name)
     aef_assert_close(amp, tamp, 0.05, 0.0); /* the 5 % */
     assert_true(lat >= 0.0 && lat <= 10.0); /* the 10 cycles */
     assert_false(alarm_ever(name, 2u));     /* below U_f: never diverging */
-    assert_true(aef_test_csv_cell(sum, "margin", 0) > 100.0);
+    /* U_f - U: 385.3 m/s is the table's flutter speed to four digits */
+    aef_assert_close(aef_test_csv_cell(sum, "margin", 0), 385.3 - 274.874, 0.0, 0.05);
     assert_true(aef_test_csv_cell(sum, "false_alarms", 0) == 0.0);
 }
 

@@ -220,6 +220,9 @@ static void test_fin_against_model(void **state)
                           "zeta %.5f (%+.4f)\n",
                           frac[i], seed, f, z, fm, zm, z - zm);
             aef_assert_close(z, zm, 0.0, 0.005);
+            /* the estimate's damped frequency against the model's |lambda|
+             * / 2 pi differs by zeta^2 / 2 < 2e-4; its scatter measured 0.2 %:
+             * 1 % is five of those */
             aef_assert_close(f, fm, 0.01, 0.0);
         }
     }

@@ -264,6 +264,19 @@ static void test_schemes_on_the_fin(void **state)
     assert_true(diff[1][1] < diff[0][1] && diff[2][1] < diff[1][1]);
 }
 
+/* The file at path read back: g's numbers exactly. */
+static void read_back(const char *path, const aef_gaf_file_t *g)
+{
+    aef_gaf_file_t r;
+    assert_int_equal(aef_gaf_read(path, &r, NULL, 0), AEF_OK);
+    assert_int_equal(r.nk, g->nk);
+    assert_int_equal(r.nm, g->nm);
+    assert_true(r.mach == g->mach && r.b_ref == g->b_ref);
+    assert_memory_equal(r.k, g->k, g->nk * sizeof *g->k);
+    assert_memory_equal(r.Q, g->Q, (size_t)g->nk * g->nm * g->nm * sizeof *g->Q);
+    aef_gaf_file_free(&r);
+}
+
 /* A user's CSV: its errors named. */
 static void csv_with(const char *path, const char *text)
 {
@@ -330,25 +343,13 @@ static void test_file_round_trip(void **state)
         Q[i] = 0.1 * i - CI * (1.0 / (i + 3.0));
     }
     assert_int_equal(aef_gaf_write(bin, NULL, &g), AEF_OK);
-    assert_int_equal(aef_gaf_read(bin, &r, NULL, 0), AEF_OK);
-    assert_int_equal(r.nk, 3);
-    assert_int_equal(r.nm, 2);
-    assert_true(r.mach == 0.7 && r.b_ref == 0.1);
-    assert_memory_equal(r.k, k, sizeof k);
-    assert_memory_equal(r.Q, Q, sizeof Q);
-    aef_gaf_file_free(&r);
+    read_back(bin, &g);
     /* the CSV form read back: the same numbers, to the bit (17 digits) */
     {
         char csv[64];
         snprintf(csv, sizeof csv, "%s.csv", bin);
         assert_int_equal(aef_gaf_write(NULL, csv, &g), AEF_OK);
-        assert_int_equal(aef_gaf_read(csv, &r, NULL, 0), AEF_OK);
-        assert_int_equal(r.nk, 3);
-        assert_int_equal(r.nm, 2);
-        assert_true(r.mach == 0.7 && r.b_ref == 0.1);
-        assert_memory_equal(r.k, k, sizeof k);
-        assert_memory_equal(r.Q, Q, sizeof Q);
-        aef_gaf_file_free(&r);
+        read_back(csv, &g);
         unlink(csv);
     }
     /* a flipped bit in the payload: CRC */

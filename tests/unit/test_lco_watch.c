@@ -85,7 +85,7 @@ static void test_classes(void **state)
      * spans it too, and is not a prediction */
     aef_assert_close(w.predicted, 1.6 + (100.0 / 120.0 - 0.75) / 0.10 * 1.4, 1e-12, 0.0);
     aef_assert_close(w.pred_freq, 8.0 * (0.65 + (100.0 / 120.0 - 0.75) / 0.10 * 0.15), 1e-12, 0.0);
-    aef_assert_close(w.ratio, w.amplitude / w.predicted, 1e-12, 0.0);
+    aef_assert_close(w.ratio, 4.0 / (1.6 + (100.0 / 120.0 - 0.75) / 0.10 * 1.4), 2e-4, 0.0);
     aef_assert_close(w.margin, 20.0, 1e-12, 0.0);
     /* decaying: 0.1 per cycle, judged from the 6th cycle (0.7 s) on */
     assert_int_equal(aef_watch_init(&w, &sec.model, 0, NULL), AEF_OK);
