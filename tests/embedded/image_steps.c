@@ -635,7 +635,8 @@ static aef_watch_t watch;
  * 1e-2 (m/s^2)^2 and 1e-6 rad^2, qacc 1e-2. */
 static aef_status_t estimate(const steps_case_t *c, uint32_t empty, uint32_t *init,
                              uint32_t *smed, uint32_t *smax, unsigned long *slices,
-                             uint32_t *slice_max, uint32_t *wmed, uint32_t *wmax)
+                             uint32_t *slice_max, uint32_t *wmed, uint32_t *wmax,
+                             uint32_t *sp99)
 {
     const aef_model_t *m = aef_sim_active(&sim)->ssm.model;
     aef_real_t r[AEF_MAX_SENSORS];
@@ -700,9 +701,10 @@ static aef_status_t estimate(const steps_case_t *c, uint32_t empty, uint32_t *in
            ews.work);
 #ifdef __arm__
     med_max(mon_est, STEPS_MONITOR, smed, smax);
+    *sp99 = percentile(sorted, STEPS_MONITOR, 99u); /* med_max leaves them sorted */
     med_max(mon_watch, STEPS_MONITOR, wmed, wmax);
 #else
-    *smed = *smax = *wmed = *wmax = 0u;
+    *smed = *smax = *wmed = *wmax = *sp99 = 0u;
 #endif
     return AEF_OK;
 }
@@ -712,7 +714,8 @@ static aef_status_t monitor(const steps_case_t *c, uint32_t empty)
 {
     aef_real_t y[AEF_MAX_SENSORS], f = 0, z = 0;
     const aef_model_t *m = aef_sim_active(&sim)->ssm.model;
-    uint32_t a, b, mode_ticks, eval_ticks, est_init, est_med, est_max, est_slice, w_med, w_max;
+    uint32_t a, b, mode_ticks, eval_ticks, est_init, est_med, est_max, est_slice, w_med, w_max,
+        est_p99;
     unsigned long est_slices;
     unsigned k;
     aef_status_t st = aef_damping_init(&dmp, 8, 64, c->h, AEF_R(1.0), AEF_R(20.0), AEF_R(400.0));
@@ -767,7 +770,7 @@ static aef_status_t monitor(const steps_case_t *c, uint32_t empty)
         st = AEF_OK;
     }
     st = estimate(c, empty, &est_init, &est_med, &est_max, &est_slices, &est_slice, &w_med,
-                  &w_max);
+                  &w_max, &est_p99);
     if (st != AEF_OK) {
         return st;
     }
@@ -778,12 +781,13 @@ static aef_status_t monitor(const steps_case_t *c, uint32_t empty)
         med_max(mon_upd, STEPS_MONITOR, &mu, &xu);
         /* run.sh: name n_y sensors-median sensors-max update-median update-max mode
          * flutter-evaluation estimator-median estimator-max gains-at-once
-         * gain-slices largest-gain-slice watch-median watch-max */
-        printf("# monitor-summary %s %u %lu %lu %lu %lu %lu %lu %lu %lu %lu %lu %lu %lu %lu\n",
+         * gain-slices largest-gain-slice watch-median watch-max estimator-p99 */
+        printf("# monitor-summary %s %u %lu %lu %lu %lu %lu %lu %lu %lu %lu %lu %lu %lu %lu %lu\n",
                c->name, m->n_y, instructions(ms), instructions(xs), instructions(mu),
                instructions(xu), instructions(mode_ticks), instructions(eval_ticks),
                instructions(est_med), instructions(est_max), instructions(est_init), est_slices,
-               instructions(est_slice), instructions(w_med), instructions(w_max));
+               instructions(est_slice), instructions(w_med), instructions(w_max),
+               instructions(est_p99));
     }
 #else
     (void)mode_ticks;
@@ -794,6 +798,7 @@ static aef_status_t monitor(const steps_case_t *c, uint32_t empty)
     (void)est_slice;
     (void)w_med;
     (void)w_max;
+    (void)est_p99;
     printf("# monitor %s: %u sensor outputs, host build (no instruction counts)\n", c->name,
            m->n_y);
 #endif

@@ -185,10 +185,10 @@ if [ $bench -eq 0 ]; then
          "64 lags; mode: one aef_damping_mode; flutter-ev: one evaluation of" \
          "aef_flutter_speed's search, a state-space build and eigenvalue solve)"
     echo "state estimator on those steps' samples (every measured output), instructions"
-    printf '%-11s %-6s %-11s %9s %9s %11s %7s %10s %9s %9s %9s\n' target real table est-med \
-        est-max gains-once slices slice-max max/step watch-med watch-max
-    sums monitor | awk '{ printf "%-11s %-6s %-11s %9d %9d %11d %7d %10d %9.2f %9d %9d\n",
-        $1, $2, $3, $11, $12, $13, $14, $15, $15 / $11, $16, $17 }'
+    printf '%-11s %-6s %-11s %9s %9s %9s %11s %7s %10s %9s %9s %9s\n' target real table \
+        est-med est-p99 est-max gains-once slices slice-max max/step watch-med watch-max
+    sums monitor | awk '{ printf "%-11s %-6s %-11s %9d %9d %9d %11d %7d %10d %9.2f %9d %9d\n",
+        $1, $2, $3, $11, $18, $12, $13, $14, $15, $15 / $11, $16, $17 }'
     echo "(est: aef_est_step, a step, the sensors and the correction; gains-once: aef_est_init," \
          "every configuration's Riccati equation at once; slices: aef_est_gains_run of one" \
          "normal step's work per tick after a condition change; max/step: the largest slice" \
